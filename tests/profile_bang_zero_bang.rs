@@ -6,7 +6,8 @@ use cycletune::model::{JointLimits, PathDynamics};
 use cycletune::profile::{
     ActiveLimit, BangZeroBang, BangZeroBangLimits, ProfileError, TimeLaw, bang_zero_bang,
 };
-use profile_support::{Rng, axis, cases, straight};
+use cycletune::profile::{Profile, ProfileEvaluation};
+use profile_support::{Rng, axis, cases, straight, thermal};
 
 #[test]
 fn trapezoid_phases_match_hand_computation() {
@@ -76,6 +77,37 @@ fn the_most_limiting_joint_decides_on_a_straight_path() {
     assert!((peak_a2 - 1.0).abs() < 1e-9, "{peak_a2}");
     let last = samples.last().unwrap();
     assert!((last.position[1] + 2.0).abs() < 1e-12);
+}
+
+/// Peaks of a BANG-zero-BANG motion of one axis with friction, by hand: the torque
+/// J·a + F_v·v + F_s is largest at the end of the acceleration phase, where the speed peaks,
+/// and the braking torque −J·d + F_v·v + F_s largest in magnitude at the start of braking.
+#[test]
+fn peaks_are_found_at_the_ends_of_the_phases() {
+    let (inertia, viscous, coulomb) = (2.0, 3.0, 1.5);
+    let robot = straight(vec![axis(inertia, viscous, coulomb)], &[0.0], &[1.0]);
+    let law = BangZeroBang::new(1.0, 4.0, 2.0).unwrap();
+    let profile = Profile {
+        active_limit: law.active_limit(),
+        law: TimeLaw::BangZeroBang(law),
+    };
+    let ProfileEvaluation {
+        peak_torque,
+        peak_velocity,
+        peak_acceleration,
+        ..
+    } = profile.evaluate(&robot, &thermal(&[1e-3], &[1e-3], 50.0));
+    let accel_end = inertia * 4.0 + viscous * 1.0 + coulomb;
+    let brake_start = (-inertia * 2.0 + viscous * 1.0 + coulomb).abs();
+    assert!(
+        (peak_torque[0] - accel_end.max(brake_start)).abs() < 1e-6,
+        "{peak_torque:?}"
+    );
+    assert!((peak_velocity[0] - 1.0).abs() < 1e-6, "{peak_velocity:?}");
+    assert!(
+        (peak_acceleration[0] - 4.0).abs() < 1e-12,
+        "{peak_acceleration:?}"
+    );
 }
 
 fn nominal(velocity: f64, acceleration: f64) -> JointLimits {

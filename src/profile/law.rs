@@ -6,7 +6,8 @@
 //! Gauss–Legendre quadrature of order [`GAUSS_POINTS`] on every smooth piece of the law, each
 //! piece cut into [`EVALUATION_PANELS`] panels: exact for the polynomial laws along a straight
 //! path with constant dynamics, and far more accurate than the trapezoid rule of eq. (36)
-//! elsewhere. Peaks and limit checks use a dense sampling of [`DENSE_SAMPLES`] points per piece.
+//! elsewhere. Peaks and limit checks use a dense sampling of [`DENSE_SAMPLES`] points per piece,
+//! plus the end of each piece seen from inside it (the law can jump at a breakpoint).
 
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
@@ -23,6 +24,9 @@ pub const GAUSS_POINTS: usize = 5;
 pub const EVALUATION_PANELS: usize = 4;
 /// Samples per smooth piece in the dense verification and the peak search.
 pub const DENSE_SAMPLES: usize = 24;
+/// The end of a smooth piece is sampled this fraction of its length before the breakpoint [-],
+/// so the one-sided state of the piece is seen.
+const PIECE_END_SIDE: f64 = 1e-9;
 /// Boundary conditions hold when |λ(0)|, |λ(t_f) − 1|, |λ̇(0)| t_f, |λ̇(t_f)| t_f are under this.
 pub const BOUNDARY_TOLERANCE: f64 = 1e-8;
 /// Relative slack on joint velocity, acceleration and torque limits in the dense verification.
@@ -266,24 +270,13 @@ impl Profile {
         dynamics: &dyn PathDynamics,
         thermal: &ThermalModel,
     ) -> ProfileEvaluation {
-        let axes = dynamics.axes();
         let duration = self.duration();
         let (int_sq_torque, int_sq_velocity) = self.thermal_integrals(dynamics);
         let constraint = thermal.constraint(&int_sq_torque, &int_sq_velocity, duration);
         let mean_t = &int_sq_torque / duration;
         let mean_v = &int_sq_velocity / duration;
         let temperature = thermal.stabilized_temperature(&mean_t, &mean_v);
-        let mut peak_torque = vec![0.0; axes];
-        let mut peak_velocity = vec![0.0; axes];
-        let mut peak_acceleration = vec![0.0; axes];
-        for t in self.dense_times() {
-            let state = joint_state_at(dynamics, t, self.at_closed(t));
-            for k in 0..axes {
-                peak_torque[k] = f64::max(peak_torque[k], state.torque[k].abs());
-                peak_velocity[k] = f64::max(peak_velocity[k], state.velocity[k].abs());
-                peak_acceleration[k] = f64::max(peak_acceleration[k], state.acceleration[k].abs());
-            }
-        }
+        let [peak_torque, peak_velocity, peak_acceleration] = self.peaks(dynamics);
         ProfileEvaluation {
             duration,
             int_sq_torque: int_sq_torque.iter().copied().collect(),
@@ -324,11 +317,16 @@ impl Profile {
     /// Times of the dense verification grid, breakpoints included.
     fn dense_times(&self) -> Vec<f64> {
         let breaks = self.law.breakpoints();
-        let mut times = Vec::with_capacity(breaks.len() * DENSE_SAMPLES);
+        let mut times = Vec::with_capacity(breaks.len() * (DENSE_SAMPLES + 1));
         for piece in breaks.windows(2) {
+            let length = piece[1] - piece[0];
             for i in 0..DENSE_SAMPLES {
-                times.push(piece[0] + (piece[1] - piece[0]) * i as f64 / DENSE_SAMPLES as f64);
+                times.push(piece[0] + length * i as f64 / DENSE_SAMPLES as f64);
             }
+            // The law at a breakpoint is the next piece's, so the end of this piece (where a
+            // BANG phase reaches its largest speed, and friction its largest torque) is taken
+            // from just inside it.
+            times.push(piece[1] - PIECE_END_SIDE * length);
         }
         times.push(*breaks.last().unwrap_or(&0.0));
         times
@@ -390,21 +388,29 @@ impl Profile {
         Ok(evaluation)
     }
 
-    /// Peaks and integrals when no thermal model is at hand (constraint rows left empty).
-    fn evaluate_without_thermal(&self, dynamics: &dyn PathDynamics) -> ProfileEvaluation {
+    /// Peak |Γ_k|, |q̇_k| and |q̈_k| per axis over the dense samples [N·m, rad/s, rad/s²].
+    fn peaks(&self, dynamics: &dyn PathDynamics) -> [Vec<f64>; 3] {
         let axes = dynamics.axes();
-        let (int_sq_torque, int_sq_velocity) = self.thermal_integrals(dynamics);
-        let mut peak_torque = vec![0.0; axes];
-        let mut peak_velocity = vec![0.0; axes];
-        let mut peak_acceleration = vec![0.0; axes];
+        let mut peaks = [vec![0.0; axes], vec![0.0; axes], vec![0.0; axes]];
         for t in self.dense_times() {
             let state = joint_state_at(dynamics, t, self.at_closed(t));
-            for k in 0..axes {
-                peak_torque[k] = f64::max(peak_torque[k], state.torque[k].abs());
-                peak_velocity[k] = f64::max(peak_velocity[k], state.velocity[k].abs());
-                peak_acceleration[k] = f64::max(peak_acceleration[k], state.acceleration[k].abs());
+            for (peak, values) in
+                peaks
+                    .iter_mut()
+                    .zip([&state.torque, &state.velocity, &state.acceleration])
+            {
+                for (p, v) in peak.iter_mut().zip(values) {
+                    *p = f64::max(*p, v.abs());
+                }
             }
         }
+        peaks
+    }
+
+    /// Peaks and integrals when no thermal model is at hand (constraint rows left empty).
+    fn evaluate_without_thermal(&self, dynamics: &dyn PathDynamics) -> ProfileEvaluation {
+        let (int_sq_torque, int_sq_velocity) = self.thermal_integrals(dynamics);
+        let [peak_torque, peak_velocity, peak_acceleration] = self.peaks(dynamics);
         ProfileEvaluation {
             duration: self.duration(),
             int_sq_torque: int_sq_torque.iter().copied().collect(),
