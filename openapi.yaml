@@ -791,6 +791,41 @@ paths:
                 $ref: "#/components/schemas/SessionResult"
         "404":
           $ref: "#/components/responses/NotFound"
+  /v1/sessions/{session_id}/profiles:
+    parameters:
+      - $ref: "#/components/parameters/SessionId"
+    get:
+      tags: [sessions]
+      operationId: sessionProfiles
+      summary: Joint velocity and torque profiles of the current and the best cycle
+      description: |
+        Samples every motion of the pending cycle (`current`, null once the session has ended)
+        and of the best cycle measured within the temperature limits (`best`, null before any)
+        through the cell frozen at the session's start: joint velocities q̇ = Q'·λ̇ and torques Γ
+        of eq. (37) of the report (inertia, Coriolis and centrifugal, friction, gravity), against
+        time from the start of each motion. `samples` instants are spread evenly over each motion,
+        plus both sides of every breakpoint of its time law, so torque steps plot as steps; the
+        first and last samples are the robot at rest. The joint limits come along for drawing.
+      parameters:
+        - name: samples
+          in: query
+          required: false
+          description: Evenly spread samples per motion, ends included. Default 101.
+          schema:
+            type: integer
+            minimum: 2
+            maximum: 2001
+      responses:
+        "200":
+          description: The profiles.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/SessionProfiles"
+        "404":
+          $ref: "#/components/responses/NotFound"
+        "422":
+          $ref: "#/components/responses/Invalid"
   /v1/sessions/{session_id}/pause:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -2270,6 +2305,93 @@ components:
           type: [string, "null"]
         outer_iteration:
           type: [integer, "null"]
+    SessionProfiles:
+      type: object
+      required: [session_id, samples, velocity_limit, torque_limit, current, best]
+      properties:
+        session_id:
+          type: integer
+        samples:
+          type: integer
+          description: Evenly spread samples per motion (breakpoints come on top).
+        velocity_limit:
+          type: array
+          description: Joint speed limit per axis [rad/s].
+          items:
+            type: number
+        torque_limit:
+          type: array
+          description: Joint torque limit per axis [N·m].
+          items:
+            type: number
+        current:
+          description: The pending cycle; null once the session has ended.
+          oneOf:
+            - $ref: "#/components/schemas/CycleTrace"
+            - type: "null"
+        best:
+          description: The best cycle measured within the temperature limits; null before any.
+          oneOf:
+            - $ref: "#/components/schemas/CycleTrace"
+            - type: "null"
+    CycleTrace:
+      type: object
+      required: [evaluation, cycle, motions]
+      properties:
+        evaluation:
+          type: integer
+          description: Evaluation (history row) the cycle belongs to.
+        cycle:
+          type: [integer, "null"]
+          description: Cycle number of the pending cycle; null for the best cycle.
+        motions:
+          type: array
+          items:
+            $ref: "#/components/schemas/MotionTrace"
+    MotionTrace:
+      type: object
+      required: [motion, duration_s, time_s, velocity, torque, peak_velocity, peak_torque, rms_torque]
+      properties:
+        motion:
+          type: integer
+          description: Index of the motion in the task.
+        duration_s:
+          type: number
+          description: Duration of the motion [s].
+        time_s:
+          type: array
+          description: Sample times from the start of the motion, increasing [s].
+          items:
+            type: number
+        velocity:
+          type: array
+          description: Joint velocities, velocity[axis][sample] [rad/s].
+          items:
+            type: array
+            items:
+              type: number
+        torque:
+          type: array
+          description: Joint torques of eq. (37), torque[axis][sample] [N·m].
+          items:
+            type: array
+            items:
+              type: number
+        peak_velocity:
+          type: array
+          description: Peak |q̇| per axis [rad/s].
+          items:
+            type: number
+        peak_torque:
+          type: array
+          description: Peak |Γ| per axis [N·m].
+          items:
+            type: number
+        rms_torque:
+          type: array
+          description: Root mean square torque per axis, √(∫Γ²dt / duration) [N·m].
+          items:
+            type: number
     SessionResult:
       type: object
       required: [is_final, evaluation, parameters, cycle_time_s, nominal_cycle_time_s, gain, predicted_temperature_c, max_temperature_c, constraints, motions]

@@ -4,7 +4,8 @@
 //!
 //! The session page runs against a session driven over HTTP by a simulated PLC gateway (GET
 //! next, simulate the cycle, POST cycles): the page shows the cell, its cycle-time plot has one
-//! data point per measured evaluation, and more after more cycles are posted.
+//! data point per measured evaluation, and more after more cycles are posted; the velocity and
+//! torque plots of every motion draw every sample of `GET /v1/sessions/{id}/profiles`.
 //!
 //! Skips with a message when no chromium is installed, except in CI (`CI=true`), where
 //! `.ci/run` installs it and a missing browser is a failure. `CYCLETUNE_CHROMIUM` overrides
@@ -266,6 +267,38 @@ async fn the_session_page_plots_more_evaluations_as_cycles_are_measured() {
         dom.contains("class=\"limit\""),
         "the temperature limit is drawn"
     );
+    // The torque and velocity plots of each motion draw every sample the service computed
+    // through the cell's dynamics, for the current and for the best cycle.
+    let profiles = server
+        .get(&format!("/v1/sessions/{session_id}/profiles"))
+        .await;
+    assert_eq!(profiles.status, 200, "{}", profiles.text);
+    assert!(
+        !profiles.json["best"].is_null(),
+        "a feasible cycle is measured"
+    );
+    let motions = profiles.json["current"]["motions"]
+        .as_array()
+        .unwrap()
+        .len();
+    assert_eq!(motions, 4);
+    for motion in 0..motions {
+        let samples: usize = ["current", "best"]
+            .iter()
+            .map(|cycle| {
+                let trace = &profiles.json[cycle]["motions"][motion];
+                trace["time_s"].as_array().unwrap().len()
+                    * trace["torque"].as_array().unwrap().len()
+            })
+            .sum();
+        for kind in ["torque", "velocity"] {
+            assert_eq!(
+                plotted(&dom, &format!("{kind}-plot-{}", motion + 1)),
+                samples,
+                "{kind} of motion {motion}: every sample of both cycles"
+            );
+        }
+    }
 
     common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 10).await;
     let later = measured_evaluations(&server, session_id).await;

@@ -137,6 +137,7 @@ function labelCells(table) {
 
 const PLOT = { width: 560, height: 260, left: 56, right: 16, top: 12, bottom: 40 };
 const DASHES = ["", "6 3", "2 3", "10 3 2 3"];
+const JOINT_COLOURS = 6; // .joint-0 … .joint-5 in dashboard.css
 
 function niceRange(values) {
   let low = Math.min(...values);
@@ -151,12 +152,14 @@ function niceRange(values) {
 }
 
 // series: [{ label, points: [[x, y, flag]], best }], limits: [{ y, label }]
-function drawPlot(container, { label, xLabel, yLabel, series, limits, markers, integerX }) {
+// integerX: evaluations from 0; exactX: the x-axis spans the data exactly (time of a motion).
+function drawPlot(container, { label, xLabel, yLabel, series, limits, markers, integerX, exactX, axisColours }) {
   const xs = series.flatMap((s) => s.points.map((p) => p[0]));
   const ys = series.flatMap((s) => s.points.map((p) => p[1])).concat((limits || []).map((l) => l.y));
-  const [x0, x1] = integerX
+  let [x0, x1] = integerX
     ? [Math.min(0, ...xs), Math.max(1, ...xs)]
     : niceRange(xs.length ? xs : [0, 1]);
+  if (exactX && xs.length && Math.max(...xs) > Math.min(...xs)) [x0, x1] = [Math.min(...xs), Math.max(...xs)];
   const [y0, y1] = niceRange(ys.length ? ys : [0, 1]);
   const innerW = PLOT.width - PLOT.left - PLOT.right;
   const innerH = PLOT.height - PLOT.top - PLOT.bottom;
@@ -196,9 +199,10 @@ function drawPlot(container, { label, xLabel, yLabel, series, limits, markers, i
   series.forEach((s, index) => {
     if (!s.points.length) return;
     const path = s.points.map((p, i) => `${i ? "L" : "M"}${sx(p[0]).toFixed(1)},${sy(p[1]).toFixed(1)}`).join("");
-    const line = svg("path", { class: `series${s.best ? " best" : ""}`, d: path });
+    const colour = axisColours ? ` joint-${s.axis % JOINT_COLOURS}` : "";
+    const line = svg("path", { class: `series${s.best ? " best" : ""}${colour}`, d: path });
     line.append(svg("title", {}, s.label));
-    if (!s.best && DASHES[index % DASHES.length]) line.setAttribute("stroke-dasharray", DASHES[index % DASHES.length]);
+    if (!axisColours && !s.best && DASHES[index % DASHES.length]) line.setAttribute("stroke-dasharray", DASHES[index % DASHES.length]);
     root.append(line);
     if (markers) {
       for (const p of s.points) {
@@ -214,74 +218,65 @@ function drawPlot(container, { label, xLabel, yLabel, series, limits, markers, i
   container.setAttribute("data-points", count);
 }
 
-// λ̇(t) of a time law [1/s], sampled; null for a law the page cannot sample.
-function pathSpeed(law) {
-  const samples = [];
-  if (law.kind === "bang_zero_bang") {
-    const t1 = law.accel_time;
-    const t2 = t1 + law.cruise_time;
-    const t3 = t2 + law.decel_time;
-    const steps = 60;
-    for (let i = 0; i <= steps; i += 1) {
-      const t = (t3 * i) / steps;
-      let v;
-      if (t <= t1) v = law.acceleration * t;
-      else if (t <= t2) v = law.peak_speed;
-      else v = Math.max(0, law.peak_speed - law.deceleration * (t - t2));
-      samples.push([t, v]);
-    }
-    return samples;
-  }
-  if (law.kind === "spline") {
-    // Cubic between knots with linear λ̈ (eq. 33–34): λ̇ at knot j from positions and A_j.
-    const { knots, intervals, knot_accelerations: acc, times } = law;
-    for (let j = 0; j < intervals.length; j += 1) {
-      const h = intervals[j];
-      const v0 = (knots[j + 1] - knots[j]) / h - (h * (2 * acc[j] + acc[j + 1])) / 6;
-      for (let i = 0; i < 6; i += 1) {
-        const tau = (h * i) / 6;
-        samples.push([times[j] + tau, v0 + acc[j] * tau + ((acc[j + 1] - acc[j]) * tau * tau) / (2 * h)]);
-      }
-    }
-    const j = intervals.length - 1;
-    const h = intervals[j];
-    const v0 = (knots[j + 1] - knots[j]) / h - (h * (2 * acc[j] + acc[j + 1])) / 6;
-    samples.push([times[j] + h, v0 + acc[j] * h + ((acc[j + 1] - acc[j]) * h) / 2]);
-    return samples;
-  }
-  return null;
+// Velocity and torque of each motion, sampled by the service through the cell's dynamics
+// (GET /v1/sessions/{id}/profiles): current cycle solid, best feasible cycle dashed, one colour
+// per joint.
+const PROFILE_KINDS = [
+  { field: "velocity", name: "velocity", unit: "rad/s", limit: "velocity_limit" },
+  { field: "torque", name: "torque", unit: "N·m", limit: "torque_limit" },
+];
+// A joint limit is drawn when the motion reaches this share of it; a far limit would flatten
+// the curves.
+const LIMIT_SHOWN_FROM = 0.5;
+
+function traceSeries(trace, field, isBest) {
+  if (!trace) return [];
+  return trace[field].map((values, axis) => ({
+    label: `${isBest ? "best " : ""}J${axis + 1}`,
+    points: trace.time_s.map((t, i) => [t, values[i]]),
+    best: isBest,
+    axis,
+  }));
 }
 
-// Joint velocities of one motion [rad/s]: along a straight joint path q̇_k = (end_k − start_k)·λ̇.
-function jointVelocities(motion) {
-  const speed = pathSpeed(motion.law || {});
-  if (!speed) return [];
-  return motion.start.map((start, axis) => {
-    const span = motion.end[axis] - start;
-    return speed.map(([t, v]) => [t, span * v]);
-  });
+function peakSummary(trace) {
+  if (!trace) return "";
+  const joints = trace.peak_torque.map((peak, axis) => `J${axis + 1} ${fmt(peak, 1)} / ${fmt(trace.rms_torque[axis], 1)}`);
+  return `peak / rms torque [N·m]: ${joints.join(", ")}`;
 }
 
-function drawProfiles(current, best) {
+function jointLegend(axes) {
+  const list = el("ul", { class: "legend" });
+  for (let axis = 0; axis < axes; axis += 1) {
+    list.append(el("li", {}, el("span", { class: `swatch joint-${axis % JOINT_COLOURS}` }), `J${axis + 1}`));
+  }
+  list.append(el("li", {}, el("span", { class: "swatch" }), "current cycle"), el("li", {}, el("span", { class: "swatch dashed" }), "best cycle"));
+  return list;
+}
+
+function drawProfiles(profiles) {
   const host = document.getElementById("profiles");
-  const motions = (current || best || []).map((_, i) => i);
-  const figures = motions.map((index) => {
-    const series = [];
-    const add = (motion, isBest) => {
-      if (!motion) return;
-      jointVelocities(motion).forEach((points, axis) => {
-        series.push({ label: `${isBest ? "best " : ""}J${axis + 1}`, points, best: isBest });
-      });
-    };
-    add(current && current[index], false);
-    add(best && best[index], true);
-    const caption = `Motion ${index + 1}: joint velocities [rad/s] against time [s]`;
-    const figure = el("figure", {}, el("figcaption", {}, caption));
-    const plot = el("div", { class: "plot" });
-    figure.append(plot);
-    drawPlot(plot, { label: caption, xLabel: "time [s]", yLabel: "velocity [rad/s]", series, limits: [], markers: false });
-    return figure;
-  });
+  const current = profiles && profiles.current ? profiles.current.motions : [];
+  const best = profiles && profiles.best ? profiles.best.motions : [];
+  const count = Math.max(current.length, best.length);
+  const figures = [];
+  for (let index = 0; index < count; index += 1) {
+    const figure = el("figure", { "data-motion": index + 1 }, el("figcaption", {}, `Motion ${index + 1}`));
+    figure.append(jointLegend((profiles.torque_limit || []).length));
+    for (const kind of PROFILE_KINDS) {
+      const series = traceSeries(current[index], kind.field, false).concat(traceSeries(best[index], kind.field, true));
+      const peak = Math.max(0, ...series.flatMap((s) => s.points.map((p) => Math.abs(p[1]))));
+      const limits = (profiles[kind.limit] || []).flatMap((limit, axis) =>
+        peak >= LIMIT_SHOWN_FROM * limit ? [{ y: limit, label: `limit J${axis + 1}` }, { y: -limit, label: `limit J${axis + 1}` }] : []);
+      const label = `Motion ${index + 1}: joint ${kind.name} [${kind.unit}] against time [s]`;
+      const plot = el("div", { class: "plot", id: `${kind.field}-plot-${index + 1}`, "data-kind": kind.field });
+      figure.append(el("p", { class: "hint" }, `Joint ${kind.name} [${kind.unit}]`), plot);
+      drawPlot(plot, { label, xLabel: "time [s]", yLabel: `${kind.name} [${kind.unit}]`, series, limits, markers: false, exactX: true, axisColours: true });
+    }
+    const summary = peakSummary(current[index] || best[index]);
+    if (summary) figure.append(el("p", { class: "hint" }, `${current[index] ? "Current" : "Best"} cycle, ${summary}`));
+    figures.push(figure);
+  }
   if (!figures.length) figures.push(el("p", { class: "hint" }, "No cycle requested yet."));
   host.replaceChildren(...figures);
 }
@@ -311,6 +306,8 @@ function drawParameters(current, best, motions) {
   }
   document.getElementById("parameters-body").replaceChildren(...rows);
 }
+
+let shownProfiles = null;
 
 async function refreshSession(id) {
   // `next` may long-poll for a PLC gateway; a dashboard asks it not to wait.
@@ -389,11 +386,14 @@ async function refreshSession(id) {
     integerX: true,
   });
 
-  const currentMotions = next && next.motions ? next.motions : null;
-  const bestMotions = result && result.motions ? result.motions : null;
-  drawProfiles(currentMotions, bestMotions);
+  // The profiles change only with the pending cycle and the best evaluation.
+  const profilesKey = `${status.state}:${next ? next.cycle : "-"}:${result ? result.evaluation : "-"}`;
+  if (profilesKey !== shownProfiles) {
+    drawProfiles(await getJson(`/v1/sessions/${id}/profiles`));
+    shownProfiles = profilesKey;
+  }
   const lastRow = history.length ? history[history.length - 1] : null;
-  const motionCount = (currentMotions || bestMotions || []).length;
+  const motionCount = ((next && next.motions) || (result && result.motions) || []).length;
   drawParameters(next ? next.parameters : lastRow && lastRow.parameters, result && result.parameters, motionCount);
 }
 

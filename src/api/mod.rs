@@ -192,6 +192,11 @@ pub fn endpoints() -> Vec<Endpoint> {
             sessions::result,
         ),
         endpoint(
+            Method::GET,
+            "/v1/sessions/{session_id}/profiles",
+            sessions::profiles,
+        ),
+        endpoint(
             Method::POST,
             "/v1/sessions/{session_id}/pause",
             sessions::pause,

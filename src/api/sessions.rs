@@ -4,7 +4,8 @@
 //! The gateway asks `GET /v1/sessions/{id}/next` for the cycle to run (204 once the session has
 //! ended; 409 while it is paused, after waiting up to `wait_s` for a resume), runs it, and posts
 //! what it measured to `POST /v1/sessions/{id}/cycles`. Dashboards read the session, its
-//! history and its result. The work is done by the session's job ([`crate::jobs`]).
+//! history, its result, and the velocity and torque profiles of its current and best cycles
+//! (`GET /v1/sessions/{id}/profiles`). The work is done by the session's job ([`crate::jobs`]).
 
 use std::collections::HashMap;
 use std::time::Duration;
@@ -18,11 +19,12 @@ use serde::{Deserialize, Deserializer, Serialize};
 use serde_json::Value;
 
 use super::{ApiError, AppState, Json, parse_id};
-use crate::jobs::{Control, JobError, NextCycle, SessionView};
+use crate::jobs::{Control, JobError, NextCycle, SessionProfiles, SessionView};
 use crate::model::SampledTrace;
 use crate::session::{
-    CycleRequest, HistoryRow, MeasuredDuty, Measurement, PenaltySpec, RecordOutcome, SessionKind,
-    SessionResult, SessionSpec, SessionStatus, StopReason, StopRule,
+    CycleRequest, DEFAULT_TRACE_SAMPLES, HistoryRow, MAX_TRACE_SAMPLES, MIN_TRACE_SAMPLES,
+    MeasuredDuty, Measurement, PenaltySpec, RecordOutcome, SessionKind, SessionResult, SessionSpec,
+    SessionStatus, StopReason, StopRule,
 };
 use crate::store::sessions::{self, SessionLifecycle, SessionRecord};
 
@@ -510,6 +512,34 @@ pub(super) async fn result(
         .clone()
         .ok_or(JobError::NoResult(session_id))?;
     Ok(Json(result))
+}
+
+pub(super) async fn profiles(
+    State(state): State<AppState>,
+    Path(session_id): Path<String>,
+    Query(query): Query<HashMap<String, String>>,
+) -> Result<Json<SessionProfiles>, ApiError> {
+    let session_id = parse_id("session", &session_id)?;
+    let mut samples = DEFAULT_TRACE_SAMPLES;
+    for (name, value) in &query {
+        match name.as_str() {
+            "samples" => {
+                samples = value
+                    .parse::<usize>()
+                    .ok()
+                    .filter(|n| (MIN_TRACE_SAMPLES..=MAX_TRACE_SAMPLES).contains(n))
+                    .ok_or_else(|| ApiError::Validation {
+                        field: "samples".to_owned(),
+                        detail: format!(
+                            "samples: {value:?} must be a whole number of samples per motion in \
+                             [{MIN_TRACE_SAMPLES}, {MAX_TRACE_SAMPLES}]"
+                        ),
+                    })?;
+            }
+            other => return Err(unknown_parameter(other, "samples")),
+        }
+    }
+    Ok(Json(state.sessions.profiles(session_id, samples).await?))
 }
 
 async fn control(

@@ -32,10 +32,13 @@ use tokio::sync::OnceCell;
 
 use actor::{Actor, Command, Handle, control_target, record_without_moving};
 pub use error::JobError;
-pub use view::{Progress, SessionView};
+pub use view::{Progress, SessionProfiles, SessionView};
 
 use crate::cell::{CellSpec, TaskSpec};
-use crate::session::{CellModel, CycleRequest, Engine, Measurement, RecordOutcome, SessionSpec};
+use crate::session::{
+    CellModel, CycleRequest, CycleTrace, Engine, Measurement, MotionRequest, RecordOutcome,
+    SessionSpec, trace_motions,
+};
 use crate::store::sessions::{self, SessionLifecycle, SessionRecord, StoredMeasurement};
 use crate::store::{Store, StoreError, cells, tasks};
 
@@ -285,6 +288,58 @@ impl Sessions {
             Found::Active(handle) => Ok(handle.view.borrow().clone()),
             Found::Ended(record) => self.ended_view(*record).await,
         }
+    }
+
+    /// Joint velocities and torques of the pending cycle and of the best cycle of the session
+    /// `session_id`, `samples` uniform instants per motion, through its frozen cell.
+    pub async fn profiles(
+        &self,
+        session_id: i64,
+        samples: usize,
+    ) -> Result<SessionProfiles, JobError> {
+        let view = self.view(session_id).await?;
+        let (cell, _) = {
+            let mut conn = self.inner.store.read().await?;
+            sessions::frozen(&mut conn, session_id)
+                .await?
+                .ok_or(JobError::SessionNotFound(session_id))?
+        };
+        let pending = view.pending.clone();
+        let best = view.progress.result.clone();
+        tokio::task::spawn_blocking(move || {
+            let invalid = |err: crate::session::SessionError| JobError::Invalid {
+                field: err.field().to_owned(),
+                detail: err.to_string(),
+            };
+            let model = CellModel::from_spec(&cell).map_err(|err| {
+                JobError::Internal(format!("session {session_id}: frozen cell refused: {err}"))
+            })?;
+            let trace = |evaluation, cycle, motions: &[MotionRequest]| {
+                Ok::<_, JobError>(CycleTrace {
+                    evaluation,
+                    cycle,
+                    motions: trace_motions(&model, motions, samples).map_err(invalid)?,
+                })
+            };
+            let current = pending
+                .as_ref()
+                .map(|request| trace(request.evaluation, Some(request.cycle), &request.motions))
+                .transpose()?;
+            let best = best
+                .as_ref()
+                .map(|result| trace(result.evaluation, None, &result.motions))
+                .transpose()?;
+            Ok(SessionProfiles {
+                session_id,
+                samples,
+                velocity_limit: model.limits().iter().map(|l| l.velocity).collect(),
+                torque_limit: model.limits().iter().map(|l| l.torque).collect(),
+                current,
+                best,
+            })
+        })
+        .await
+        .map_err(|err| JobError::Internal(format!("profile sampling failed: {err}")))?
     }
 
     /// The cycle the cell must run next. While the session is paused, waits up to `wait` for it

@@ -3,7 +3,7 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use crate::session::{
-    CycleRequest, Engine, HistoryRow, SessionResult, SessionState, SessionStatus,
+    CycleRequest, CycleTrace, Engine, HistoryRow, SessionResult, SessionState, SessionStatus,
 };
 use crate::store::sessions::{SessionLifecycle, SessionProgress, SessionRecord};
 
@@ -80,4 +80,22 @@ pub(crate) fn lifecycle(
         SessionState::Stopped => SessionLifecycle::Stopped,
         SessionState::Failed => SessionLifecycle::Failed,
     }
+}
+
+/// Joint velocity and torque profiles of a session's pending cycle and of its best cycle, for
+/// plots, with the joint limits to draw beside them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SessionProfiles {
+    /// Key of the session.
+    pub session_id: i64,
+    /// Uniform samples per motion (breakpoints of the laws come on top).
+    pub samples: usize,
+    /// Joint speed limit per axis [rad/s].
+    pub velocity_limit: Vec<f64>,
+    /// Joint torque limit per axis [N·m].
+    pub torque_limit: Vec<f64>,
+    /// The cycle the cell runs now; `None` once the session has ended.
+    pub current: Option<CycleTrace>,
+    /// The best cycle measured within the temperature limits; `None` before any.
+    pub best: Option<CycleTrace>,
 }

@@ -29,12 +29,16 @@
 //!
 //! The result is the fastest evaluation measured within the limits (every c̃_j ≤ 0), not the
 //! optimizer's merit minimum, which may overshoot within its tolerance.
+//!
+//! For plots, [`trace_motions`] samples the joint velocities and the torques of eq. (37) of a
+//! cycle's motions through the cell's dynamics.
 
 mod engine;
 mod error;
 mod measurement;
 mod plan;
 mod spec;
+mod trace;
 
 pub use engine::{
     CONSTRAINT_MARGIN, Engine, FEASIBILITY_TOLERANCE, HistoryRow, IMPROVEMENT_FLOOR,
@@ -51,4 +55,8 @@ pub use spec::{
     AUGMENTED_LAGRANGIAN_INITIAL_PENALTY, COURANT_INITIAL_PENALTY, EXPONENTIAL_INITIAL_PENALTY,
     MAX_CYCLES_LIMIT, MAX_CYCLES_PER_EVALUATION, MIN_SAMPLE_PERIOD_S, PenaltyKind, PenaltySpec,
     SessionKind, SessionSpec, StopRule,
+};
+pub use trace::{
+    CycleTrace, DEFAULT_TRACE_SAMPLES, MAX_TRACE_SAMPLES, MIN_TRACE_SAMPLES, MotionTrace,
+    trace_motions,
 };
