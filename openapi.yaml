@@ -977,7 +977,9 @@ components:
   schemas:
     Problem:
       type: object
-      description: RFC 9457 problem details.
+      description: |
+        RFC 9457 problem details. Extension members carry the values of the detail that a
+        client acts on.
       required: [type, title, status, detail]
       properties:
         type:
@@ -993,6 +995,20 @@ components:
         field:
           type: string
           description: Path of the offending value in the request body.
+        pending_cycle:
+          type: integer
+          description: |
+            409 on a measurement: the cycle the session waits for (absent once nothing is
+            pending, e.g. after a cancel).
+        state:
+          type: string
+          description: 409 from `next` while the session is paused - `paused`.
+        limit_bytes:
+          type: integer
+          description: 413, when the limit is known where the body was refused - the body limit [bytes].
+        smallest_budget:
+          type: number
+          description: 422 on an infeasible budget, when one exists - the smallest feasible budget [K·s].
     CellInput:
       type: object
       description: |

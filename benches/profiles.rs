@@ -1,5 +1,6 @@
 //! Profile generators: BANG-zero-BANG, analytic optimum, and the optimal spline at 16, 32 and 64
-//! knots, on one axis (eq. 8) and on the six-axis Puma 560 with gravity.
+//! knots, on one axis (eq. 8) and on the six-axis Puma 560 with gravity; and the sampling of a
+//! cycle's velocities and torques behind `GET /v1/sessions/{id}/profiles`.
 
 use std::hint::black_box;
 
@@ -11,6 +12,7 @@ use cycletune::model::{
 use cycletune::profile::{
     BangZeroBangLimits, SplineSettings, analytic_optimum, bang_zero_bang, optimal_spline,
 };
+use cycletune::session::{DEFAULT_TRACE_SAMPLES, Engine, SessionSpec, trace_motions};
 use nalgebra::{DMatrix, DVector};
 
 type Axis = ReducedPath<IndependentAxes, LinearPath>;
@@ -101,5 +103,26 @@ fn benches(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(profiles, benches);
+/// The nominal pick-and-place cycle of the Puma 560 (4 motions), sampled for the dashboard.
+fn traces(c: &mut Criterion) {
+    let cell = cycletune::demo::puma560_cell();
+    let engine = Engine::new(
+        cell.clone(),
+        &cycletune::demo::pick_and_place(),
+        SessionSpec::bang_zero_bang(),
+    )
+    .unwrap();
+    let motions = engine.pending().unwrap().motions.clone();
+    let mut group = c.benchmark_group("trace");
+    for samples in [DEFAULT_TRACE_SAMPLES, 501] {
+        group.bench_with_input(
+            BenchmarkId::new("Puma 560, 4 motions", samples),
+            &samples,
+            |b, &n| b.iter(|| trace_motions(black_box(&cell), &motions, n).unwrap()),
+        );
+    }
+    group.finish();
+}
+
+criterion_group!(profiles, benches, traces);
 criterion_main!(profiles);

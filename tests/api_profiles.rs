@@ -209,6 +209,22 @@ async fn infeasible_budgets_name_the_constraint_and_the_smallest_budget() {
         .parse()
         .unwrap();
     assert!(smallest > -1.0e6);
+    // The same value, unrounded, for clients: a budget just below it is refused.
+    let member = reply.json["smallest_budget"]
+        .as_f64()
+        .unwrap_or_else(|| panic!("no smallest_budget member: {}", reply.text));
+    assert!(
+        (member - smallest).abs() <= 1e-5 * smallest.abs().max(1.0),
+        "{member} vs {smallest}"
+    );
+    let smallest = member;
+    let below = with(
+        tight.clone(),
+        "/budget",
+        json!(smallest - 1e-3 * smallest.abs()),
+    );
+    let reply = server.json(Method::POST, "/v1/profiles", &below).await;
+    assert_problem(&reply, 422, Some("budget"));
     let above = with(
         tight.clone(),
         "/budget",

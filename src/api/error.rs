@@ -1,10 +1,14 @@
 //! Errors of the HTTP API as RFC 9457 problem details (`application/problem+json`):
 //! `{"type", "title", "status", "detail", "field"?}`, where `field` is the path of the offending
-//! value in the request body (`thermal.max_temperature_c[0]`, `motions[2].start[1]`).
+//! value in the request body (`thermal.max_temperature_c[0]`, `motions[2].start[1]`). Where the
+//! detail names a value a client acts on, an extension member carries it too (RFC 9457 §3.2):
+//! `pending_cycle` (409 on a measurement), `state` (409 from `next` while paused), `limit_bytes`
+//! (413), `smallest_budget` (422 on an infeasible budget).
 
 use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value};
 
 use crate::cell::SpecError;
 use crate::store::StoreError;
@@ -62,6 +66,13 @@ pub enum ApiError {
         /// What was being done, for the log.
         context: String,
     },
+    /// Another error whose problem body carries extension members for clients to read.
+    WithMembers {
+        /// The error.
+        error: Box<ApiError>,
+        /// Extension members of its problem body (`pending_cycle`, `smallest_budget`).
+        members: Map<String, Value>,
+    },
 }
 
 /// The body of an error response (RFC 9457).
@@ -79,6 +90,9 @@ pub struct Problem {
     /// Path of the offending field of the request body, when one is to blame.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub field: Option<String>,
+    /// Extension members: values of the detail that a client acts on (`pending_cycle`).
+    #[serde(flatten, default, skip_serializing_if = "Map::is_empty")]
+    pub members: Map<String, Value>,
 }
 
 impl ApiError {
@@ -93,6 +107,7 @@ impl ApiError {
             Self::Validation { .. } => StatusCode::UNPROCESSABLE_ENTITY,
             Self::Status { status, .. } => *status,
             Self::Internal { .. } => StatusCode::INTERNAL_SERVER_ERROR,
+            Self::WithMembers { error, .. } => error.status_code(),
         }
     }
 
@@ -107,7 +122,18 @@ impl ApiError {
             Self::Validation { .. } => "urn:cycletune:problem:validation",
             Self::Status { .. } => "about:blank",
             Self::Internal { .. } => "urn:cycletune:problem:internal",
+            Self::WithMembers { error, .. } => error.problem_type(),
         }
+    }
+
+    /// This error with the extension member `name` = `value` in its problem body.
+    pub fn with_member(self, name: &str, value: impl Into<Value>) -> Self {
+        let (error, mut members) = match self {
+            Self::WithMembers { error, members } => (error, members),
+            other => (Box::new(other), Map::new()),
+        };
+        members.insert(name.to_owned(), value.into());
+        Self::WithMembers { error, members }
     }
 
     /// A 404 for the resource `what` (`cell`) with the key `id` as given in the path.
@@ -126,6 +152,11 @@ impl ApiError {
 
     /// The problem body of the error.
     pub fn problem(&self) -> Problem {
+        if let Self::WithMembers { error, members } = self {
+            let mut problem = error.problem();
+            problem.members.extend(members.clone());
+            return problem;
+        }
         let status = self.status_code();
         let title = match self {
             Self::Validation { .. } => "Invalid request body",
@@ -153,6 +184,7 @@ impl ApiError {
                 "cycletune failed to handle the request; the details are in its log".to_owned(),
                 None,
             ),
+            Self::WithMembers { .. } => unreachable!("answered above"),
         };
         Problem {
             problem_type: self.problem_type().to_owned(),
@@ -160,13 +192,18 @@ impl ApiError {
             status: status.as_u16(),
             detail,
             field,
+            members: Map::new(),
         }
     }
 }
 
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
-        if let Self::Internal { context } = &self {
+        let mut inner = &self;
+        while let Self::WithMembers { error, .. } = inner {
+            inner = error;
+        }
+        if let Self::Internal { context } = inner {
             // Inside the request's trace span, so the log line carries method, path and id.
             tracing::error!(%context, "internal error");
         }
@@ -208,7 +245,8 @@ pub(crate) fn problem_for_bare_error(response: Response, limit_bytes: usize) -> 
     let error = match status {
         StatusCode::PAYLOAD_TOO_LARGE => ApiError::PayloadTooLarge {
             limit_bytes: Some(limit_bytes),
-        },
+        }
+        .with_member("limit_bytes", limit_bytes),
         StatusCode::NOT_FOUND => ApiError::NotFound {
             detail: "no route for this path".to_owned(),
         },
@@ -265,6 +303,24 @@ mod tests {
         let ok = problem_for_bare_error(StatusCode::NO_CONTENT.into_response(), 4096);
         assert_eq!(ok.status(), StatusCode::NO_CONTENT);
         assert!(ok.headers().get(header::CONTENT_TYPE).is_none());
+    }
+
+    #[test]
+    fn members_extend_the_problem_and_keep_its_status() {
+        let error = ApiError::Conflict {
+            detail: "cycle 3 is not the pending cycle".into(),
+            field: Some("cycle".into()),
+        }
+        .with_member("pending_cycle", 7)
+        .with_member("state", "running");
+        assert_eq!(error.status_code(), StatusCode::CONFLICT);
+        let body = serde_json::to_value(error.problem()).unwrap();
+        assert_eq!(body["pending_cycle"], 7);
+        assert_eq!(body["state"], "running");
+        assert_eq!(body["field"], "cycle");
+        assert_eq!(body["type"], "urn:cycletune:problem:conflict");
+        let plain = serde_json::to_value(ApiError::not_found("cell", 4).problem()).unwrap();
+        assert_eq!(plain.as_object().unwrap().len(), 4, "{plain}");
     }
 
     #[test]

@@ -245,13 +245,20 @@ impl From<ProfileError> for ApiError {
             }
             _ => {
                 let field = err.field().map(posted_field).unwrap_or_default();
-                ApiError::Validation {
+                let error = ApiError::Validation {
                     detail: if field.is_empty() {
                         err.to_string()
                     } else {
                         format!("{field}: {err}")
                     },
                     field,
+                };
+                match &err {
+                    ProfileError::Infeasible {
+                        smallest_budget: Some(smallest),
+                        ..
+                    } => error.with_member("smallest_budget", *smallest),
+                    _ => error,
                 }
             }
         }

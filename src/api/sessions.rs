@@ -191,7 +191,17 @@ impl From<JobError> for ApiError {
             JobError::SessionNotFound(id) => ApiError::not_found("session", id),
             JobError::CellNotFound(id) => ApiError::not_found("cell", id),
             JobError::Invalid { field, detail } => ApiError::Validation { field, detail },
-            JobError::Conflict { detail, field } => ApiError::Conflict { detail, field },
+            JobError::Conflict {
+                detail,
+                field,
+                pending_cycle,
+            } => {
+                let error = ApiError::Conflict { detail, field };
+                match pending_cycle {
+                    Some(cycle) => error.with_member("pending_cycle", cycle),
+                    None => error,
+                }
+            }
             JobError::NoResult(_) => ApiError::NotFound {
                 detail: err.to_string(),
             },
@@ -456,7 +466,8 @@ pub(super) async fn next(
                  POST /v1/sessions/{session_id}/resume"
             ),
             field: None,
-        }),
+        }
+        .with_member("state", SessionLifecycle::Paused.as_str())),
     }
 }
 

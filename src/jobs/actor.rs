@@ -292,6 +292,7 @@ pub(crate) fn control_target(
                 action.as_str()
             ),
             field: None,
+            pending_cycle: None,
         }),
     }
 }
@@ -312,6 +313,7 @@ pub(crate) fn record_without_moving(
                 engine.cycles_used()
             ),
             field: Some("cycle".to_owned()),
+            pending_cycle: None,
         });
     }
     // The engine answers a recorded cycle from its log and refuses any other once it has ended.

@@ -28,6 +28,8 @@ pub enum JobError {
         detail: String,
         /// The request field at the root of the conflict, if one is.
         field: Option<String>,
+        /// The cycle the session waits for, when the conflict is about a cycle number.
+        pending_cycle: Option<u64>,
     },
     /// The session has no result yet: no cycle was measured within the temperature limits.
     #[error(
@@ -46,12 +48,19 @@ pub enum JobError {
 impl JobError {
     /// The error of a measurement the engine refused.
     pub(crate) fn from_measurement(err: SessionError) -> Self {
+        let pending_cycle = match &err {
+            SessionError::WrongCycle { pending, .. } => Some(*pending),
+            // 0 once the session has ended: no cycle is pending.
+            SessionError::ConflictingRepost { pending, .. } => Some(*pending).filter(|p| *p > 0),
+            _ => None,
+        };
         match err {
             SessionError::WrongCycle { .. }
             | SessionError::ConflictingRepost { .. }
             | SessionError::Ended { .. } => Self::Conflict {
                 detail: err.to_string(),
                 field: Some("cycle".to_owned()),
+                pending_cycle,
             },
             other => Self::Invalid {
                 field: other.field().to_owned(),

@@ -253,6 +253,7 @@ impl Sessions {
                     active.state.as_str()
                 ),
                 field: None,
+                pending_cycle: None,
             });
         }
         let (cell_spec, task_spec) = (Arc::new(cell.spec), Arc::new(task.spec));
