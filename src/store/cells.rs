@@ -1,7 +1,9 @@
 //! Repository of robot cells (table `cell`).
 
+use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
 
+use super::rows::{self, timestamps};
 use super::{StoreError, from_column, to_column};
 use crate::cell::{CellSpec, RobotSpec, ThermalSpec};
 
@@ -18,30 +20,44 @@ pub struct CellRecord {
     pub updated_at: String,
 }
 
-fn record(row: &sqlx::sqlite::SqliteRow) -> Result<CellRecord, StoreError> {
+/// The columns of a [`CellRecord`], as a literal for `concat!`.
+macro_rules! columns {
+    () => {
+        "cell_id, name, robot, thermal, created_at, updated_at"
+    };
+}
+
+/// The record of `spec` stored as `cell_id`, with the timestamps of `row`.
+fn stored(cell_id: i64, spec: CellSpec, row: &SqliteRow) -> Result<CellRecord, StoreError> {
+    let (created_at, updated_at) = timestamps(row)?;
+    Ok(CellRecord {
+        cell_id,
+        spec,
+        created_at,
+        updated_at,
+    })
+}
+
+fn record(row: &SqliteRow) -> Result<CellRecord, StoreError> {
     let cell_id: i64 = row.try_get("cell_id")?;
     let robot: RobotSpec = from_column("cell", cell_id, "robot", row.try_get("robot")?)?;
     let thermal: ThermalSpec = from_column("cell", cell_id, "thermal", row.try_get("thermal")?)?;
-    Ok(CellRecord {
-        cell_id,
-        spec: CellSpec {
-            name: row.try_get("name")?,
-            robot,
-            thermal,
-        },
-        created_at: row.try_get("created_at")?,
-        updated_at: row.try_get("updated_at")?,
-    })
+    let spec = CellSpec {
+        name: row.try_get("name")?,
+        robot,
+        thermal,
+    };
+    stored(cell_id, spec, row)
 }
 
 /// Every cell, oldest first.
 pub async fn list(conn: &mut SqliteConnection) -> Result<Vec<CellRecord>, StoreError> {
-    let rows = sqlx::query(
-        "select cell_id, name, robot, thermal, created_at, updated_at from cell order by cell_id",
-    )
-    .fetch_all(&mut *conn)
-    .await?;
-    rows.iter().map(record).collect()
+    let query = sqlx::query(concat!(
+        "select ",
+        columns!(),
+        " from cell order by cell_id"
+    ));
+    rows::all(conn, query, record).await
 }
 
 /// The cell `cell_id`, if it exists.
@@ -49,13 +65,13 @@ pub async fn get(
     conn: &mut SqliteConnection,
     cell_id: i64,
 ) -> Result<Option<CellRecord>, StoreError> {
-    let row = sqlx::query(
-        "select cell_id, name, robot, thermal, created_at, updated_at from cell where cell_id = ?",
-    )
-    .bind(cell_id)
-    .fetch_optional(&mut *conn)
-    .await?;
-    row.as_ref().map(record).transpose()
+    let query = sqlx::query(concat!(
+        "select ",
+        columns!(),
+        " from cell where cell_id = ?"
+    ))
+    .bind(cell_id);
+    rows::optional(conn, query, record).await
 }
 
 /// Stores a new cell (validated by the caller) and returns it with its key.
@@ -63,21 +79,17 @@ pub async fn insert(
     conn: &mut SqliteConnection,
     spec: &CellSpec,
 ) -> Result<CellRecord, StoreError> {
-    let row = sqlx::query(
+    let query = sqlx::query(
         "insert into cell (name, robot, thermal) values (?, ?, ?) \
          returning cell_id, created_at, updated_at",
     )
     .bind(&spec.name)
     .bind(to_column(&spec.robot)?)
-    .bind(to_column(&spec.thermal)?)
-    .fetch_one(&mut *conn)
-    .await?;
-    Ok(CellRecord {
-        cell_id: row.try_get("cell_id")?,
-        spec: spec.clone(),
-        created_at: row.try_get("created_at")?,
-        updated_at: row.try_get("updated_at")?,
+    .bind(to_column(&spec.thermal)?);
+    rows::one(conn, query, |row| {
+        stored(row.try_get("cell_id")?, spec.clone(), row)
     })
+    .await
 }
 
 /// Replaces the cell `cell_id`; `None` if it does not exist.
@@ -86,7 +98,7 @@ pub async fn replace(
     cell_id: i64,
     spec: &CellSpec,
 ) -> Result<Option<CellRecord>, StoreError> {
-    let row = sqlx::query(
+    let query = sqlx::query(
         "update cell set name = ?, robot = ?, thermal = ?, \
          updated_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') \
          where cell_id = ? returning created_at, updated_at",
@@ -94,25 +106,12 @@ pub async fn replace(
     .bind(&spec.name)
     .bind(to_column(&spec.robot)?)
     .bind(to_column(&spec.thermal)?)
-    .bind(cell_id)
-    .fetch_optional(&mut *conn)
-    .await?;
-    row.map(|row| {
-        Ok(CellRecord {
-            cell_id,
-            spec: spec.clone(),
-            created_at: row.try_get("created_at")?,
-            updated_at: row.try_get("updated_at")?,
-        })
-    })
-    .transpose()
+    .bind(cell_id);
+    rows::optional(conn, query, |row| stored(cell_id, spec.clone(), row)).await
 }
 
 /// Deletes the cell `cell_id`; false if it did not exist. Fails while the cell has tasks.
 pub async fn delete(conn: &mut SqliteConnection, cell_id: i64) -> Result<bool, StoreError> {
-    let done = sqlx::query("delete from cell where cell_id = ?")
-        .bind(cell_id)
-        .execute(&mut *conn)
-        .await?;
-    Ok(done.rows_affected() > 0)
+    let query = sqlx::query("delete from cell where cell_id = ?").bind(cell_id);
+    rows::removed(conn, query).await
 }

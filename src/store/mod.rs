@@ -10,6 +10,7 @@
 
 pub mod cells;
 mod error;
+mod rows;
 pub mod sessions;
 pub mod tasks;
 

@@ -1,7 +1,9 @@
 //! Repository of cyclic tasks (table `task`), each belonging to one cell.
 
+use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
 
+use super::rows::{self, timestamps};
 use super::{StoreError, from_column, to_column};
 use crate::cell::TaskSpec;
 
@@ -20,18 +22,37 @@ pub struct TaskRecord {
     pub updated_at: String,
 }
 
-fn record(row: &sqlx::sqlite::SqliteRow) -> Result<TaskRecord, StoreError> {
-    let task_id: i64 = row.try_get("task_id")?;
+/// The columns of a [`TaskRecord`], as a literal for `concat!`.
+macro_rules! columns {
+    () => {
+        "task_id, cell_id, name, motions, created_at, updated_at"
+    };
+}
+
+/// The record of `spec` stored as `task_id` of `cell_id`, with the timestamps of `row`.
+fn stored(
+    task_id: i64,
+    cell_id: i64,
+    spec: TaskSpec,
+    row: &SqliteRow,
+) -> Result<TaskRecord, StoreError> {
+    let (created_at, updated_at) = timestamps(row)?;
     Ok(TaskRecord {
         task_id,
-        cell_id: row.try_get("cell_id")?,
-        spec: TaskSpec {
-            name: row.try_get("name")?,
-            motions: from_column("task", task_id, "motions", row.try_get("motions")?)?,
-        },
-        created_at: row.try_get("created_at")?,
-        updated_at: row.try_get("updated_at")?,
+        cell_id,
+        spec,
+        created_at,
+        updated_at,
     })
+}
+
+fn record(row: &SqliteRow) -> Result<TaskRecord, StoreError> {
+    let task_id: i64 = row.try_get("task_id")?;
+    let spec = TaskSpec {
+        name: row.try_get("name")?,
+        motions: from_column("task", task_id, "motions", row.try_get("motions")?)?,
+    };
+    stored(task_id, row.try_get("cell_id")?, spec, row)
 }
 
 /// The tasks of the cell `cell_id`, oldest first.
@@ -39,13 +60,13 @@ pub async fn list(
     conn: &mut SqliteConnection,
     cell_id: i64,
 ) -> Result<Vec<TaskRecord>, StoreError> {
-    let rows = sqlx::query(
-        "select task_id, cell_id, name, motions, created_at, updated_at from task where cell_id = ? order by task_id",
-    )
-        .bind(cell_id)
-        .fetch_all(&mut *conn)
-        .await?;
-    rows.iter().map(record).collect()
+    let query = sqlx::query(concat!(
+        "select ",
+        columns!(),
+        " from task where cell_id = ? order by task_id"
+    ))
+    .bind(cell_id);
+    rows::all(conn, query, record).await
 }
 
 /// The task `task_id` of the cell `cell_id`, if both exist and belong together.
@@ -54,14 +75,14 @@ pub async fn get(
     cell_id: i64,
     task_id: i64,
 ) -> Result<Option<TaskRecord>, StoreError> {
-    let row = sqlx::query(
-        "select task_id, cell_id, name, motions, created_at, updated_at from task where cell_id = ? and task_id = ?",
-    )
-        .bind(cell_id)
-        .bind(task_id)
-        .fetch_optional(&mut *conn)
-        .await?;
-    row.as_ref().map(record).transpose()
+    let query = sqlx::query(concat!(
+        "select ",
+        columns!(),
+        " from task where cell_id = ? and task_id = ?"
+    ))
+    .bind(cell_id)
+    .bind(task_id);
+    rows::optional(conn, query, record).await
 }
 
 /// Stores a new task of the cell `cell_id` (validated by the caller against that cell).
@@ -70,22 +91,17 @@ pub async fn insert(
     cell_id: i64,
     spec: &TaskSpec,
 ) -> Result<TaskRecord, StoreError> {
-    let row = sqlx::query(
+    let query = sqlx::query(
         "insert into task (cell_id, name, motions) values (?, ?, ?) \
          returning task_id, created_at, updated_at",
     )
     .bind(cell_id)
     .bind(&spec.name)
-    .bind(to_column(&spec.motions)?)
-    .fetch_one(&mut *conn)
-    .await?;
-    Ok(TaskRecord {
-        task_id: row.try_get("task_id")?,
-        cell_id,
-        spec: spec.clone(),
-        created_at: row.try_get("created_at")?,
-        updated_at: row.try_get("updated_at")?,
+    .bind(to_column(&spec.motions)?);
+    rows::one(conn, query, |row| {
+        stored(row.try_get("task_id")?, cell_id, spec.clone(), row)
     })
+    .await
 }
 
 /// Replaces the task `task_id` of the cell `cell_id`; `None` if there is no such task.
@@ -95,7 +111,7 @@ pub async fn replace(
     task_id: i64,
     spec: &TaskSpec,
 ) -> Result<Option<TaskRecord>, StoreError> {
-    let row = sqlx::query(
+    let query = sqlx::query(
         "update task set name = ?, motions = ?, \
          updated_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') \
          where cell_id = ? and task_id = ? returning created_at, updated_at",
@@ -103,19 +119,11 @@ pub async fn replace(
     .bind(&spec.name)
     .bind(to_column(&spec.motions)?)
     .bind(cell_id)
-    .bind(task_id)
-    .fetch_optional(&mut *conn)
-    .await?;
-    row.map(|row| {
-        Ok(TaskRecord {
-            task_id,
-            cell_id,
-            spec: spec.clone(),
-            created_at: row.try_get("created_at")?,
-            updated_at: row.try_get("updated_at")?,
-        })
+    .bind(task_id);
+    rows::optional(conn, query, |row| {
+        stored(task_id, cell_id, spec.clone(), row)
     })
-    .transpose()
+    .await
 }
 
 /// Deletes the task `task_id` of the cell `cell_id`; false if there was no such task.
@@ -124,10 +132,8 @@ pub async fn delete(
     cell_id: i64,
     task_id: i64,
 ) -> Result<bool, StoreError> {
-    let done = sqlx::query("delete from task where cell_id = ? and task_id = ?")
+    let query = sqlx::query("delete from task where cell_id = ? and task_id = ?")
         .bind(cell_id)
-        .bind(task_id)
-        .execute(&mut *conn)
-        .await?;
-    Ok(done.rows_affected() > 0)
+        .bind(task_id);
+    rows::removed(conn, query).await
 }
