@@ -9,6 +9,7 @@ use axum::http::{StatusCode, header};
 use axum::response::IntoResponse;
 use serde::de::IgnoredAny;
 use serde::{Deserialize, Deserializer, Serialize};
+use sqlx::SqliteConnection;
 
 use super::{ApiError, AppState, Json, parse_id};
 use crate::cell::{CellSpec, RobotSpec, ThermalSpec};
@@ -81,6 +82,25 @@ pub struct CellList {
     pub cells: Vec<CellBody>,
 }
 
+/// The cell `cell_id`, or 404 if there is none.
+pub(super) async fn existing(
+    conn: &mut SqliteConnection,
+    cell_id: i64,
+) -> Result<CellRecord, ApiError> {
+    cells::get(conn, cell_id)
+        .await?
+        .ok_or_else(|| ApiError::not_found("cell", cell_id))
+}
+
+/// 201 Created with `location` and `body`: the answer to a POST that stored a resource.
+pub(super) fn created(location: String, body: impl Serialize) -> impl IntoResponse {
+    (
+        StatusCode::CREATED,
+        [(header::LOCATION, location)],
+        Json(body),
+    )
+}
+
 pub(super) async fn list(State(state): State<AppState>) -> Result<Json<CellList>, ApiError> {
     let mut conn = state.store.read().await?;
     let cells = cells::list(&mut conn).await?;
@@ -98,11 +118,7 @@ pub(super) async fn create(
     let record = cells::insert(&mut tx, &spec).await?;
     tx.commit().await.map_err(crate::store::StoreError::from)?;
     let location = format!("/v1/cells/{}", record.cell_id);
-    Ok((
-        StatusCode::CREATED,
-        [(header::LOCATION, location)],
-        Json(CellBody::from(record)),
-    ))
+    Ok(created(location, CellBody::from(record)))
 }
 
 pub(super) async fn get(
@@ -111,10 +127,7 @@ pub(super) async fn get(
 ) -> Result<Json<CellBody>, ApiError> {
     let cell_id = parse_id("cell", &cell_id)?;
     let mut conn = state.store.read().await?;
-    let record = cells::get(&mut conn, cell_id)
-        .await?
-        .ok_or_else(|| ApiError::not_found("cell", cell_id))?;
-    Ok(Json(record.into()))
+    Ok(Json(existing(&mut conn, cell_id).await?.into()))
 }
 
 pub(super) async fn replace(
@@ -124,9 +137,7 @@ pub(super) async fn replace(
 ) -> Result<Json<CellBody>, ApiError> {
     let cell_id = parse_id("cell", &cell_id)?;
     let mut tx = state.store.write().await?;
-    if cells::get(&mut tx, cell_id).await?.is_none() {
-        return Err(ApiError::not_found("cell", cell_id));
-    }
+    existing(&mut tx, cell_id).await?;
     spec.validate()?;
     for task in tasks::list(&mut tx, cell_id).await? {
         let axes = task
@@ -170,9 +181,7 @@ pub(super) async fn delete(
 ) -> Result<StatusCode, ApiError> {
     let cell_id = parse_id("cell", &cell_id)?;
     let mut tx = state.store.write().await?;
-    if cells::get(&mut tx, cell_id).await?.is_none() {
-        return Err(ApiError::not_found("cell", cell_id));
-    }
+    existing(&mut tx, cell_id).await?;
     let remaining = tasks::list(&mut tx, cell_id).await?;
     if !remaining.is_empty() {
         let ids: Vec<String> = remaining.iter().map(|t| t.task_id.to_string()).collect();

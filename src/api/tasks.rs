@@ -3,15 +3,15 @@
 //! transaction that stores it.
 
 use axum::extract::{Path, State};
-use axum::http::{StatusCode, header};
+use axum::http::StatusCode;
 use axum::response::IntoResponse;
 use serde::de::IgnoredAny;
 use serde::{Deserialize, Deserializer, Serialize};
 
+use super::cells::{created, existing};
 use super::{ApiError, AppState, Json, parse_id};
 use crate::cell::{Motion, TaskSpec};
 use crate::store::StoreError;
-use crate::store::cells::{self, CellRecord};
 use crate::store::tasks::{self, TaskRecord};
 
 /// A task as the API returns it: its keys, what the user sent, and timestamps.
@@ -75,22 +75,13 @@ pub struct TaskList {
     pub tasks: Vec<TaskBody>,
 }
 
-async fn existing_cell(
-    conn: &mut sqlx::SqliteConnection,
-    cell_id: i64,
-) -> Result<CellRecord, ApiError> {
-    cells::get(conn, cell_id)
-        .await?
-        .ok_or_else(|| ApiError::not_found("cell", cell_id))
-}
-
 pub(super) async fn list(
     State(state): State<AppState>,
     Path(cell_id): Path<String>,
 ) -> Result<Json<TaskList>, ApiError> {
     let cell_id = parse_id("cell", &cell_id)?;
     let mut conn = state.store.read().await?;
-    existing_cell(&mut conn, cell_id).await?;
+    existing(&mut conn, cell_id).await?;
     let tasks = tasks::list(&mut conn, cell_id).await?;
     Ok(Json(TaskList {
         tasks: tasks.into_iter().map(TaskBody::from).collect(),
@@ -104,16 +95,12 @@ pub(super) async fn create(
 ) -> Result<impl IntoResponse, ApiError> {
     let cell_id = parse_id("cell", &cell_id)?;
     let mut tx = state.store.write().await?;
-    let cell = existing_cell(&mut tx, cell_id).await?;
+    let cell = existing(&mut tx, cell_id).await?;
     spec.validate(&cell.spec)?;
     let record = tasks::insert(&mut tx, cell_id, &spec).await?;
     tx.commit().await.map_err(StoreError::from)?;
     let location = format!("/v1/cells/{cell_id}/tasks/{}", record.task_id);
-    Ok((
-        StatusCode::CREATED,
-        [(header::LOCATION, location)],
-        Json(TaskBody::from(record)),
-    ))
+    Ok(created(location, TaskBody::from(record)))
 }
 
 pub(super) async fn get(
@@ -123,7 +110,7 @@ pub(super) async fn get(
     let cell_id = parse_id("cell", &cell_id)?;
     let task_id = parse_id("task", &task_id)?;
     let mut conn = state.store.read().await?;
-    existing_cell(&mut conn, cell_id).await?;
+    existing(&mut conn, cell_id).await?;
     let record = tasks::get(&mut conn, cell_id, task_id)
         .await?
         .ok_or_else(|| not_found(cell_id, task_id))?;
@@ -138,7 +125,7 @@ pub(super) async fn replace(
     let cell_id = parse_id("cell", &cell_id)?;
     let task_id = parse_id("task", &task_id)?;
     let mut tx = state.store.write().await?;
-    let cell = existing_cell(&mut tx, cell_id).await?;
+    let cell = existing(&mut tx, cell_id).await?;
     if tasks::get(&mut tx, cell_id, task_id).await?.is_none() {
         return Err(not_found(cell_id, task_id));
     }
@@ -157,7 +144,7 @@ pub(super) async fn delete(
     let cell_id = parse_id("cell", &cell_id)?;
     let task_id = parse_id("task", &task_id)?;
     let mut tx = state.store.write().await?;
-    existing_cell(&mut tx, cell_id).await?;
+    existing(&mut tx, cell_id).await?;
     // Sessions keep their task (foreign key, restrict): refuse with the sessions named.
     let sessions = crate::store::sessions::ids_of_task(&mut tx, cell_id, task_id).await?;
     if !sessions.is_empty() {
