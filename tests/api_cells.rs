@@ -3,7 +3,9 @@
 
 mod common;
 
-use common::{TestServer, assert_problem, cell_example, task_example, with, without};
+use common::{
+    TestServer, assert_detail_contains, assert_problem, cell_example, task_example, with, without,
+};
 use cycletune::api::Settings;
 use reqwest::Method;
 use serde_json::{Value, json};
@@ -72,127 +74,99 @@ async fn a_cell_is_created_read_listed_replaced_and_deleted() {
 /// Bad cells and the field each one must be reported on.
 fn invalid_cells() -> Vec<(&'static str, Value, &'static str)> {
     let cell = cell_example();
-    let axis = "/robot/axes/0";
+    let at = |pointer: &str, value: Value| with(cell.clone(), pointer, value);
     vec![
         (
             "zero inertia",
-            with(cell.clone(), &format!("{axis}/inertia"), json!(0.0)),
+            at("/robot/axes/0/inertia", json!(0.0)),
             "robot.axes[0].inertia",
         ),
         (
             "negative inertia",
-            with(cell.clone(), &format!("{axis}/inertia"), json!(-6.2)),
+            at("/robot/axes/0/inertia", json!(-6.2)),
             "robot.axes[0].inertia",
         ),
         (
             "huge inertia",
-            with(cell.clone(), &format!("{axis}/inertia"), json!(1e300)),
+            at("/robot/axes/0/inertia", json!(1e300)),
             "robot.axes[0].inertia",
         ),
         (
             "negative viscous friction",
-            with(cell.clone(), &format!("{axis}/viscous"), json!(-0.1)),
+            at("/robot/axes/0/viscous", json!(-0.1)),
             "robot.axes[0].viscous",
         ),
         (
             "negative Coulomb friction",
-            with(cell.clone(), &format!("{axis}/coulomb"), json!(-8.5)),
+            at("/robot/axes/0/coulomb", json!(-8.5)),
             "robot.axes[0].coulomb",
         ),
         (
             "zero velocity limit",
-            with(cell.clone(), &format!("{axis}/limits/velocity"), json!(0.0)),
+            at("/robot/axes/0/limits/velocity", json!(0.0)),
             "robot.axes[0].limits.velocity",
         ),
         (
             "negative acceleration limit",
-            with(
-                cell.clone(),
-                &format!("{axis}/limits/acceleration"),
-                json!(-18.0),
-            ),
+            at("/robot/axes/0/limits/acceleration", json!(-18.0)),
             "robot.axes[0].limits.acceleration",
         ),
         (
             "zero torque limit",
-            with(cell.clone(), &format!("{axis}/limits/torque"), json!(0.0)),
+            at("/robot/axes/0/limits/torque", json!(0.0)),
             "robot.axes[0].limits.torque",
         ),
         (
             "huge torque limit",
-            with(cell.clone(), &format!("{axis}/limits/torque"), json!(1e200)),
+            at("/robot/axes/0/limits/torque", json!(1e200)),
             "robot.axes[0].limits.torque",
         ),
         (
             "inverted position range",
-            with(
-                cell.clone(),
-                &format!("{axis}/limits/position_max"),
-                json!(-3.0),
-            ),
+            at("/robot/axes/0/limits/position_max", json!(-3.0)),
             "robot.axes[0].limits.position_max",
         ),
-        (
-            "no axes",
-            with(cell.clone(), "/robot/axes", json!([])),
-            "robot.axes",
-        ),
+        ("no axes", at("/robot/axes", json!([])), "robot.axes"),
         (
             "more rows in A than points",
-            with(
-                cell.clone(),
-                "/thermal/a",
-                json!([[0.003], [0.0006], [0.001]]),
-            ),
+            at("/thermal/a", json!([[0.003], [0.0006], [0.001]])),
             "thermal.a",
         ),
         (
             "a row of A per axis missing",
-            with(
-                cell.clone(),
-                "/thermal/a",
-                json!([[0.003, 0.001], [0.0006, 0.0]]),
-            ),
+            at("/thermal/a", json!([[0.003, 0.001], [0.0006, 0.0]])),
             "thermal.a[0]",
         ),
         (
             "a ragged row of B",
-            with(cell.clone(), "/thermal/b", json!([[0.12], []])),
+            at("/thermal/b", json!([[0.12], []])),
             "thermal.b[1]",
         ),
         (
             "one maximum temperature for two points",
-            with(cell.clone(), "/thermal/max_temperature_c", json!([100.0])),
+            at("/thermal/max_temperature_c", json!([100.0])),
             "thermal.max_temperature_c",
         ),
         (
             "empty thermal budget",
-            with(cell.clone(), "/thermal/max_temperature_c/1", json!(26.5)),
+            at("/thermal/max_temperature_c/1", json!(26.5)),
             "thermal.max_temperature_c[1]",
         ),
         (
             "huge thermal resistance",
-            with(cell.clone(), "/thermal/b/0/0", json!(-4e15)),
+            at("/thermal/b/0/0", json!(-4e15)),
             "thermal.b[0][0]",
         ),
         (
             "no thermal points",
-            with(
-                with(
-                    with(
-                        with(cell.clone(), "/thermal/a", json!([])),
-                        "/thermal/b",
-                        json!([]),
-                    ),
-                    "/thermal/gamma",
-                    json!([]),
-                ),
-                "/thermal/max_temperature_c",
-                json!([]),
-            ),
+            ["a", "b", "gamma", "max_temperature_c"]
+                .into_iter()
+                .fold(cell.clone(), |cell, member| {
+                    with(cell, &format!("/thermal/{member}"), json!([]))
+                }),
             "thermal.gamma",
         ),
-        ("blank name", with(cell.clone(), "/name", json!("")), "name"),
+        ("blank name", at("/name", json!("")), "name"),
         (
             "missing thermal model",
             without(cell.clone(), "/thermal"),
@@ -200,7 +174,7 @@ fn invalid_cells() -> Vec<(&'static str, Value, &'static str)> {
         ),
         (
             "unknown field",
-            with(cell.clone(), "/thermal/ambient_temperature", json!(25.0)),
+            at("/thermal/ambient_temperature", json!(25.0)),
             "thermal.ambient_temperature",
         ),
         ("a list instead of a cell", json!([cell.clone()]), ""),
@@ -247,14 +221,7 @@ async fn invalid_cells_are_422_naming_the_field_and_write_nothing() {
                 .1,
         )
         .await;
-    assert!(
-        budget.json["detail"]
-            .as_str()
-            .unwrap()
-            .contains("empty thermal budget"),
-        "{}",
-        budget.text
-    );
+    assert_detail_contains(&budget, "empty thermal budget");
     for (body, field) in [
         (overflowing("6.2", "6.2e999"), "robot.axes[0].inertia"),
         (overflowing("[4.0,1.5]", "[4.0,-1e999]"), "thermal.gamma[1]"),
@@ -264,9 +231,7 @@ async fn invalid_cells_are_422_naming_the_field_and_write_nothing() {
         ),
     ] {
         for (method, url) in [(Method::POST, "/v1/cells"), (Method::PUT, path.as_str())] {
-            let reply = server
-                .send(method, url, Some("application/json"), Some(body.clone()))
-                .await;
+            let reply = server.raw_json(method, url, body.clone()).await;
             assert_problem(&reply, 422, Some(field));
             assert_eq!(server.snapshot().await, before);
         }
@@ -298,34 +263,17 @@ async fn robot_type_errors_name_the_member() {
         ),
     ] {
         let reply = server
-            .send(
-                Method::POST,
-                "/v1/cells",
-                Some("application/json"),
-                Some(body(robot).into_bytes()),
-            )
+            .raw_json(Method::POST, "/v1/cells", body(robot))
             .await;
         assert_problem(&reply, 422, Some(field));
     }
     // `kind` later (keys sorted by a client library): the same exact path.
     let robot = format!(r#"{{"axes": [{axis}], "kind": "independent_axes"}}"#);
     let reply = server
-        .send(
-            Method::POST,
-            "/v1/cells",
-            Some("application/json"),
-            Some(body(robot).into_bytes()),
-        )
+        .raw_json(Method::POST, "/v1/cells", body(robot))
         .await;
     assert_problem(&reply, 422, Some("robot.axes[0].inertia"));
-    assert!(
-        reply.json["detail"]
-            .as_str()
-            .unwrap()
-            .contains("axes[0].inertia"),
-        "{}",
-        reply.text
-    );
+    assert_detail_contains(&reply, "axes[0].inertia");
     assert_eq!(server.snapshot().await, before);
     server.stop().await;
 }
@@ -428,11 +376,7 @@ async fn a_cell_with_tasks_keeps_its_axes_and_is_not_deleted() {
     two_axes["thermal"]["b"] = json!([[0.12, 0.02], [0.9, 0.0]]);
     let reply = server.json(Method::PUT, &path, &two_axes).await;
     assert_problem(&reply, 409, Some("robot.axes"));
-    assert!(
-        reply.json["detail"].as_str().unwrap().contains("axes"),
-        "{}",
-        reply.text
-    );
+    assert_detail_contains(&reply, "axes");
 
     // Narrowing the range below the task's ±2.26 rad would strand the task.
     let narrow = with(
@@ -442,14 +386,7 @@ async fn a_cell_with_tasks_keeps_its_axes_and_is_not_deleted() {
     );
     let reply = server.json(Method::PUT, &path, &narrow).await;
     assert_problem(&reply, 409, None);
-    assert!(
-        reply.json["detail"]
-            .as_str()
-            .unwrap()
-            .contains("motions[0].end[0]"),
-        "{}",
-        reply.text
-    );
+    assert_detail_contains(&reply, "motions[0].end[0]");
 
     let reply = server.delete(&path).await;
     assert_problem(&reply, 409, None);

@@ -277,33 +277,14 @@ async fn duplicate_stale_out_of_order_and_malformed_posts() {
     let out_of_order = server
         .json(Method::POST, &cycles, &mean_squares(2, 3.1))
         .await;
-    assert!(
-        out_of_order.json["detail"]
-            .as_str()
-            .unwrap()
-            .contains("waits for cycle 1"),
-        "{}",
-        out_of_order.text
-    );
+    assert_detail_contains(&out_of_order, "waits for cycle 1");
     // A number out of range of f64 (JSON has no NaN), malformed JSON, a wrong media type.
     let overflow = br#"{"status": "completed", "cycle": 1, "cycle_time_s": 1e999,
         "duty": {"kind": "mean_squares", "mean_sq_torque": [1.0], "mean_sq_velocity": [1.0]}}"#;
-    let reply = server
-        .send(
-            Method::POST,
-            &cycles,
-            Some("application/json"),
-            Some(overflow.to_vec()),
-        )
-        .await;
+    let reply = server.raw_json(Method::POST, &cycles, overflow).await;
     assert_problem(&reply, 422, None);
     let reply = server
-        .send(
-            Method::POST,
-            &cycles,
-            Some("application/json"),
-            Some(b"{\"cycle\": 1,".to_vec()),
-        )
+        .raw_json(Method::POST, &cycles, b"{\"cycle\": 1,")
         .await;
     assert_problem(&reply, 400, None);
     let body = serde_json::to_vec(&mean_squares(1, 3.1)).unwrap();
@@ -319,14 +300,7 @@ async fn duplicate_stale_out_of_order_and_malformed_posts() {
     assert_eq!(server.snapshot().await, before);
 
     // The pending cycle: stored, byte for byte.
-    let first = server
-        .send(
-            Method::POST,
-            &cycles,
-            Some("application/json"),
-            Some(body.clone()),
-        )
-        .await;
+    let first = server.raw_json(Method::POST, &cycles, body.clone()).await;
     assert_eq!(first.status, 200, "{}", first.text);
     assert_eq!(first.json["cycle"], 1);
     assert_eq!(first.json["next_cycle"], 2);
@@ -339,48 +313,24 @@ async fn duplicate_stale_out_of_order_and_malformed_posts() {
     assert_ne!(after_first, before);
 
     // Duplicate: the same outcome, nothing stored; the same values spelled differently too.
-    let again = server
-        .send(
-            Method::POST,
-            &cycles,
-            Some("application/json"),
-            Some(body.clone()),
-        )
-        .await;
+    let again = server.raw_json(Method::POST, &cycles, body.clone()).await;
     assert_eq!((again.status, &again.text), (200, &first.text));
     let respelled = br#"{ "cycle": 1, "status": "completed", "cycle_time_s": 3.10,
         "duty": {"mean_sq_velocity": [3.1], "kind": "mean_squares", "mean_sq_torque": [4.2e2]} }"#;
-    let again = server
-        .send(
-            Method::POST,
-            &cycles,
-            Some("application/json"),
-            Some(respelled.to_vec()),
-        )
-        .await;
+    let again = server.raw_json(Method::POST, &cycles, respelled).await;
     assert_eq!((again.status, &again.text), (200, &first.text));
     // Stale with another body: refused, naming the pending cycle.
     let conflict = server
         .json(Method::POST, &cycles, &mean_squares(1, 3.2))
         .await;
     assert_problem(&conflict, 409, Some("cycle"));
-    assert!(
-        conflict.json["detail"]
-            .as_str()
-            .unwrap()
-            .contains("cycle 2")
-    );
+    assert_detail_contains(&conflict, "cycle 2");
     // Ahead of the pending cycle 2.
     let ahead = server
         .json(Method::POST, &cycles, &mean_squares(3, 3.1))
         .await;
     assert_problem(&ahead, 409, Some("cycle"));
-    assert!(
-        ahead.json["detail"]
-            .as_str()
-            .unwrap()
-            .contains("waits for cycle 2")
-    );
+    assert_detail_contains(&ahead, "waits for cycle 2");
     // An aborted cycle is a valid measurement of the pending cycle.
     let pending = server.get(&format!("/v1/sessions/{id}/next")).await;
     assert_eq!(pending.json["cycle"], 2);
@@ -436,12 +386,7 @@ async fn starting_sessions_one_active_per_cell_and_invalid_starts() {
     let before = server.snapshot().await;
     let second = server.json(Method::POST, &path, &start(task_id)).await;
     assert_problem(&second, 409, None);
-    assert!(
-        second.json["detail"]
-            .as_str()
-            .unwrap()
-            .contains(&format!("session {id}"))
-    );
+    assert_detail_contains(&second, &format!("session {id}"));
     for (body, field) in [
         (
             with(start(task_id), "/stop", json!({"max_cycles": 1})),

@@ -455,3 +455,24 @@ pub async fn start_session(
         .await;
     (cell_id, task_id, session["session_id"].as_i64().unwrap())
 }
+
+impl TestServer {
+    /// `method` `path` with `body`, raw bytes sent as they are, declared as application/json.
+    pub async fn raw_json(&self, method: Method, path: &str, body: impl Into<Vec<u8>>) -> Reply {
+        self.send(method, path, Some("application/json"), Some(body.into()))
+            .await
+    }
+}
+
+/// Asserts that the `detail` of a problem+json reply contains `part`.
+#[track_caller]
+pub fn assert_detail_contains(reply: &Reply, part: &str) {
+    let detail = reply.json["detail"]
+        .as_str()
+        .unwrap_or_else(|| panic!("no detail in {}", reply.text));
+    assert!(
+        detail.contains(part),
+        "{part:?} not in the detail; body {}",
+        reply.text
+    );
+}
