@@ -533,6 +533,15 @@ async fn pause_resume_cancel_and_sessions_keep_their_task() {
         let server = &server;
         async move { server.send(Method::POST, &path, None, None).await }
     };
+    // Another session of the same task on the same cell.
+    let start_again = || {
+        let path = format!("/v1/cells/{cell_id}/sessions");
+        let server = &server;
+        async move {
+            let body = json!({"task_id": task_id, "generator": {"kind": "bang_zero_bang"}});
+            server.json(Method::POST, &path, &body).await
+        }
+    };
 
     // Pause: no cycle is handed out, the pending one's measurement is still taken.
     let paused = post("pause").await;
@@ -551,14 +560,7 @@ async fn pause_resume_cancel_and_sessions_keep_their_task() {
     let listed = server.get("/v1/sessions?state=paused").await;
     assert_eq!(listed.json["sessions"][0]["cycles_used"], 1);
     // A paused session is still the cell's active one.
-    let second = server
-        .json(
-            Method::POST,
-            &format!("/v1/cells/{cell_id}/sessions"),
-            &json!({"task_id": task_id, "generator": {"kind": "bang_zero_bang"}}),
-        )
-        .await;
-    assert_problem(&second, 409, None);
+    assert_problem(&start_again().await, 409, None);
     // A long poll waits for the resume and then hands out the pending cycle.
     let waiting = {
         let client = server.client.clone();
@@ -646,13 +648,7 @@ async fn pause_resume_cancel_and_sessions_keep_their_task() {
     assert_eq!(history.json["history"][0]["cycles"], json!([1]));
 
     // The cell is free for a new session.
-    let again = server
-        .json(
-            Method::POST,
-            &format!("/v1/cells/{cell_id}/sessions"),
-            &json!({"task_id": task_id, "generator": {"kind": "bang_zero_bang"}}),
-        )
-        .await;
+    let again = start_again().await;
     assert_eq!(again.status, 201, "{}", again.text);
     let fresh = again.json["session_id"].as_i64().unwrap();
     assert_problem(

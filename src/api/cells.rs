@@ -3,6 +3,9 @@
 //! A cell is replaced as a whole (PUT); the replacement must still fit every task of the cell
 //! (same axis count, positions inside the new ranges), else 409 naming the task. A cell that
 //! still has tasks cannot be deleted (409): delete its tasks first.
+//!
+//! The task handlers share two pieces from here: the look-up of a cell that answers 404 when
+//! there is none ([`existing`]), and the 201 Created answer with its Location ([`created`]).
 
 use axum::extract::{Path, State};
 use axum::http::{StatusCode, header};
