@@ -45,43 +45,60 @@ impl ModelError {
     }
 }
 
-/// Checks that `value` is finite and strictly positive.
-pub(crate) fn positive(field: impl Into<String>, value: f64) -> Result<(), ModelError> {
-    if value.is_finite() && value > 0.0 {
+/// The checks below, for the other core modules: they reach them through [`ModelError`] and
+/// turn a rejection into their own error type, so that every module words them alike.
+impl ModelError {
+    /// Checks that `value` is finite and strictly positive.
+    pub(crate) fn check_positive(field: impl Into<String>, value: f64) -> Result<(), Self> {
+        positive(field, value)
+    }
+
+    /// Checks that `value` is finite.
+    pub(crate) fn check_finite(field: impl Into<String>, value: f64) -> Result<(), Self> {
+        finite(field, value)
+    }
+
+    /// Checks that an array has the expected number of entries.
+    pub(crate) fn check_shape(
+        field: impl Into<String>,
+        expected: usize,
+        actual: usize,
+    ) -> Result<(), Self> {
+        shape(field, expected, actual)
+    }
+}
+
+/// Rejects `value` as out of range unless `holds`; finiteness is part of every requirement.
+fn require(
+    field: impl Into<String>,
+    value: f64,
+    holds: bool,
+    requirement: &'static str,
+) -> Result<(), ModelError> {
+    if value.is_finite() && holds {
         Ok(())
     } else {
         Err(ModelError::OutOfRange {
             field: field.into(),
             value,
-            requirement: "must be finite and > 0",
+            requirement,
         })
     }
+}
+
+/// Checks that `value` is finite and strictly positive.
+pub(crate) fn positive(field: impl Into<String>, value: f64) -> Result<(), ModelError> {
+    require(field, value, value > 0.0, "must be finite and > 0")
 }
 
 /// Checks that `value` is finite and not negative.
 pub(crate) fn non_negative(field: impl Into<String>, value: f64) -> Result<(), ModelError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(ModelError::OutOfRange {
-            field: field.into(),
-            value,
-            requirement: "must be finite and >= 0",
-        })
-    }
+    require(field, value, value >= 0.0, "must be finite and >= 0")
 }
 
 /// Checks that `value` is finite.
 pub(crate) fn finite(field: impl Into<String>, value: f64) -> Result<(), ModelError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(ModelError::OutOfRange {
-            field: field.into(),
-            value,
-            requirement: "must be finite",
-        })
-    }
+    require(field, value, true, "must be finite")
 }
 
 /// Checks that an array has the expected number of entries.

@@ -62,32 +62,42 @@ impl ProfileError {
             Self::Verification { .. } => None,
         }
     }
+
+    /// A rejection by the checks shared with the model, reported as a fault of the request
+    /// itself, where `From<ModelError>` would wrap it as a rejected model: the same field, value
+    /// and requirement; an array of the wrong size becomes `Invalid`.
+    fn from_check(err: ModelError) -> Self {
+        match err {
+            ModelError::OutOfRange {
+                field,
+                value,
+                requirement,
+            } => Self::OutOfRange {
+                field,
+                value,
+                requirement,
+            },
+            ModelError::Shape {
+                field,
+                expected,
+                actual,
+            } => Self::Invalid {
+                field,
+                reason: format!("has {actual} entries, expected {expected}"),
+            },
+            ModelError::Invalid { field, reason } => Self::Invalid { field, reason },
+        }
+    }
 }
 
 /// Checks that `value` is finite and strictly positive.
 pub(crate) fn positive(field: impl Into<String>, value: f64) -> Result<(), ProfileError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(ProfileError::OutOfRange {
-            field: field.into(),
-            value,
-            requirement: "must be finite and > 0",
-        })
-    }
+    ModelError::check_positive(field, value).map_err(ProfileError::from_check)
 }
 
 /// Checks that `value` is finite.
 pub(crate) fn finite(field: impl Into<String>, value: f64) -> Result<(), ProfileError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(ProfileError::OutOfRange {
-            field: field.into(),
-            value,
-            requirement: "must be finite",
-        })
-    }
+    ModelError::check_finite(field, value).map_err(ProfileError::from_check)
 }
 
 /// Checks that an array has the expected number of entries.
@@ -96,12 +106,34 @@ pub(crate) fn shape(
     expected: usize,
     actual: usize,
 ) -> Result<(), ProfileError> {
-    if expected == actual {
-        Ok(())
-    } else {
-        Err(ProfileError::Invalid {
-            field: field.into(),
-            reason: format!("has {actual} entries, expected {expected}"),
-        })
+    ModelError::check_shape(field, expected, actual).map_err(ProfileError::from_check)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shared_checks_are_reported_as_request_faults() {
+        let err = positive("limits.velocity[1]", 0.0).unwrap_err();
+        assert!(matches!(err, ProfileError::OutOfRange { .. }), "{err:?}");
+        assert_eq!(
+            err.to_string(),
+            "limits.velocity[1] 0 must be finite and > 0"
+        );
+        assert_eq!(err.field(), Some("limits.velocity[1]"));
+
+        let err = finite("budget", f64::NAN).unwrap_err();
+        assert_eq!(err.to_string(), "budget NaN must be finite");
+        assert_eq!(err.field(), Some("budget"));
+
+        let err = shape("thermal.axes", 2, 3).unwrap_err();
+        assert!(matches!(err, ProfileError::Invalid { .. }), "{err:?}");
+        assert_eq!(err.to_string(), "thermal.axes: has 3 entries, expected 2");
+        assert_eq!(err.field(), Some("thermal.axes"));
+
+        assert_eq!(positive("duration", 1.5), Ok(()));
+        assert_eq!(finite("rate", -2.0), Ok(()));
+        assert_eq!(shape("limits", 1, 1), Ok(()));
     }
 }
