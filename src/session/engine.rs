@@ -204,15 +204,6 @@ pub struct RecordOutcome {
     pub next_cycle: Option<u64>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Phase {
-    Nominal,
-    Start,
-    Retreat,
-    Optimize,
-    Ended,
-}
-
 /// The pending cycle and what it is for.
 struct Pending {
     request: CycleRequest,
@@ -242,7 +233,7 @@ pub struct Engine {
     motions: Vec<PreparedMotion>,
     spec: SessionSpec,
     parameters: Parameters,
-    phase: Phase,
+    phase: SessionPhase,
     state: SessionState,
     stop_reason: Option<StopReason>,
     optimizer: Option<ConstrainedOptimizer>,
@@ -354,7 +345,7 @@ impl Engine {
             motions,
             spec,
             parameters,
-            phase: Phase::Nominal,
+            phase: SessionPhase::Nominal,
             state: SessionState::Running,
             stop_reason: None,
             optimizer: None,
@@ -519,6 +510,7 @@ impl Engine {
         let last = self.last_complete.map(|i| &self.history[i]);
         let best = self.best.map(|i| &self.history[i]);
         let nominal = self.nominal_time;
+        let best_time = best.and_then(|r| r.cycle_time_s);
         let (multipliers, penalties, outer_iteration, trust_radius) = match &self.optimizer {
             Some(o) => (
                 if self.spec.penalty.method == super::spec::PenaltyKind::AugmentedLagrangian {
@@ -535,13 +527,7 @@ impl Engine {
         SessionStatus {
             state: self.state,
             stop_reason: self.stop_reason,
-            phase: match self.phase {
-                Phase::Nominal => SessionPhase::Nominal,
-                Phase::Start => SessionPhase::Start,
-                Phase::Retreat => SessionPhase::Retreat,
-                Phase::Optimize => SessionPhase::Optimize,
-                Phase::Ended => SessionPhase::Ended,
-            },
+            phase: self.phase,
             cycles_used: self.cycles_used(),
             evaluations: self.history.len(),
             pending_cycle: self.pending().map(|p| p.cycle),
@@ -553,11 +539,8 @@ impl Engine {
                 .map(|r| r.feasible),
             retreats: self.retreats,
             current_cycle_time_s: last.and_then(|r| r.cycle_time_s),
-            best_cycle_time_s: best.and_then(|r| r.cycle_time_s),
-            gain: match (best.and_then(|r| r.cycle_time_s), nominal) {
-                (Some(b), Some(n)) => Some(1.0 - b / n),
-                _ => None,
-            },
+            best_cycle_time_s: best_time,
+            gain: best_time.zip(nominal).map(|(b, n)| gain(b, n)),
             constraints: last.map(|r| r.constraints.clone()).unwrap_or_default(),
             predicted_temperature_c: last
                 .map(|r| r.predicted_temperature_c.clone())
@@ -565,7 +548,7 @@ impl Engine {
             best_predicted_temperature_c: best
                 .map(|r| r.predicted_temperature_c.clone())
                 .unwrap_or_default(),
-            max_temperature_c: self.cell.thermal().max_c().iter().copied().collect(),
+            max_temperature_c: self.max_temperatures(),
             multipliers,
             penalties,
             outer_iteration,
@@ -587,12 +570,17 @@ impl Engine {
             parameters: row.parameters.clone(),
             cycle_time_s: cycle_time,
             nominal_cycle_time_s: nominal,
-            gain: 1.0 - cycle_time / nominal,
+            gain: gain(cycle_time, nominal),
             predicted_temperature_c: row.predicted_temperature_c.clone(),
-            max_temperature_c: self.cell.thermal().max_c().iter().copied().collect(),
+            max_temperature_c: self.max_temperatures(),
             constraints: row.constraints.clone(),
             motions: self.best_motions.clone(),
         })
+    }
+
+    /// Maximum authorized temperature per point [°C].
+    fn max_temperatures(&self) -> Vec<f64> {
+        self.cell.thermal().max_c().iter().copied().collect()
     }
 
     fn push_row(
@@ -651,7 +639,7 @@ impl Engine {
     fn advance(&mut self, pending: Pending, measured: Option<&CycleEvaluation>, complete: bool) {
         let row = pending.request.evaluation;
         match self.phase {
-            Phase::Optimize => {
+            SessionPhase::Optimize => {
                 self.last_request = Some(pending.request.clone());
                 let seq = pending
                     .optimizer_seq
@@ -676,7 +664,7 @@ impl Engine {
                     self.next_from_optimizer();
                 }
             }
-            Phase::Nominal | Phase::Start | Phase::Retreat => {
+            SessionPhase::Nominal | SessionPhase::Start | SessionPhase::Retreat => {
                 if measured.is_none() {
                     if self.aborted_in_a_row >= MAX_ABORTED_IN_A_ROW {
                         self.end(SessionState::Failed, StopReason::TooManyAbortedCycles);
@@ -689,18 +677,18 @@ impl Engine {
                     self.repeat(pending.request);
                     return;
                 }
-                if self.phase == Phase::Nominal {
+                if self.phase == SessionPhase::Nominal {
                     self.nominal_time = self.history[row].cycle_time_s;
                 }
                 let feasible = self.history[row].feasible;
                 let point = match (self.phase, &self.spec.generator) {
-                    (Phase::Nominal, SessionKind::Spline { .. }) => None,
+                    (SessionPhase::Nominal, SessionKind::Spline { .. }) => None,
                     _ => Some(self.history[row].parameters.clone()),
                 };
                 match point {
                     Some(x) if feasible => self.start_optimizer(row, x),
                     Some(x) => {
-                        if self.phase == Phase::Nominal {
+                        if self.phase == SessionPhase::Nominal {
                             self.message = Some(format!(
                                 "the nominal settings are measured over the temperature limit \
                                  (predicted {}); retreating to slower settings before optimizing",
@@ -728,7 +716,7 @@ impl Engine {
                     }
                 }
             }
-            Phase::Ended => {}
+            SessionPhase::Ended => {}
         }
     }
 
@@ -772,30 +760,40 @@ impl Engine {
     /// Proposes a start or retreat point (its first cycle).
     fn propose_start(&mut self, purpose: CyclePurpose, point: Vec<f64>) {
         self.phase = if purpose == CyclePurpose::Retreat {
-            Phase::Retreat
+            SessionPhase::Retreat
         } else {
-            Phase::Start
+            SessionPhase::Start
         };
         let row = self.push_row(purpose, point.clone(), None);
-        match self.plan(&point) {
+        if !self.propose(row, None) {
+            self.retreat(&point);
+        }
+    }
+
+    /// Makes the first cycle of the new history row `row` pending, with the motions of its
+    /// parameters; when they cannot be generated, marks the row failed and returns false.
+    fn propose(&mut self, row: usize, optimizer_seq: Option<u64>) -> bool {
+        let entry = &self.history[row];
+        match self.plan(&entry.parameters) {
             Ok(motions) => {
                 self.pending = Some(Pending {
                     request: CycleRequest {
                         cycle: self.next_cycle(),
                         evaluation: row,
                         sample: 0,
-                        purpose,
-                        parameters: point,
+                        purpose: entry.purpose,
+                        parameters: entry.parameters.clone(),
                         predicted_cycle_time_s: predicted_cycle_time(&motions),
                         motions,
                     },
-                    optimizer_seq: None,
+                    optimizer_seq,
                 });
+                true
             }
             Err(reason) => {
                 self.history[row].failed = true;
                 self.history[row].generation_error = Some(reason);
-                self.retreat(&point);
+                false
             }
         }
     }
@@ -851,7 +849,7 @@ impl Engine {
         }
         self.history[row].outer_iteration = Some(0);
         self.optimizer = Some(optimizer);
-        self.phase = Phase::Optimize;
+        self.phase = SessionPhase::Optimize;
         self.next_from_optimizer();
     }
 
@@ -922,34 +920,15 @@ impl Engine {
                         });
                         return;
                     }
-                    let row =
-                        self.push_row(CyclePurpose::Optimize, query.point.clone(), Some(outer));
-                    match self.plan(&query.point) {
-                        Ok(motions) => {
-                            self.pending = Some(Pending {
-                                request: CycleRequest {
-                                    cycle: self.next_cycle(),
-                                    evaluation: row,
-                                    sample: 0,
-                                    purpose: CyclePurpose::Optimize,
-                                    parameters: query.point,
-                                    predicted_cycle_time_s: predicted_cycle_time(&motions),
-                                    motions,
-                                },
-                                optimizer_seq: Some(query.seq),
-                            });
-                            return;
-                        }
-                        Err(reason) => {
-                            self.history[row].failed = true;
-                            self.history[row].generation_error = Some(reason);
-                            self.optimizer
-                                .as_mut()
-                                .expect("optimize phase")
-                                .tell_failed(query.seq)
-                                .expect("the pending sequence is told");
-                        }
+                    let row = self.push_row(CyclePurpose::Optimize, query.point, Some(outer));
+                    if self.propose(row, Some(query.seq)) {
+                        return;
                     }
+                    self.optimizer
+                        .as_mut()
+                        .expect("optimize phase")
+                        .tell_failed(query.seq)
+                        .expect("the pending sequence is told");
                 }
                 ConstrainedAsk::Done(outcome) => {
                     let (state, reason) = match outcome.status {
@@ -984,7 +963,7 @@ impl Engine {
     fn end(&mut self, state: SessionState, reason: StopReason) {
         self.state = state;
         self.stop_reason = Some(reason);
-        self.phase = Phase::Ended;
+        self.phase = SessionPhase::Ended;
         self.pending = None;
     }
 
@@ -1013,6 +992,11 @@ impl Engine {
                 .collect(),
         }
     }
+}
+
+/// Gain of a cycle over the nominal one, 1 − cycle_time/nominal [-].
+fn gain(cycle_time: f64, nominal: f64) -> f64 {
+    1.0 - cycle_time / nominal
 }
 
 fn describe_temperatures(predicted: &[f64], max: &[f64]) -> String {
