@@ -21,7 +21,7 @@ use super::{ApiError, AppState, Json, parse_id};
 use crate::cell::{CellSpec, SpecError, Strict, ThermalSpec};
 use crate::model::{
     CalibrationRun, CycleDuty, IdentificationOptions, ModelError, Quadrature, SampledTrace,
-    ThermalFit, ThermalModelSpec, ThermalPrediction, identify_thermal_model,
+    ThermalFit, ThermalPrediction, identify_thermal_model,
 };
 use crate::store::cells;
 
@@ -192,16 +192,7 @@ fn fit_for(
             cell.thermal.ambient_temperature_c,
             &cell.thermal.max_temperature_c,
         )
-        .map(|model| {
-            let spec = ThermalModelSpec::from(&model);
-            ThermalSpec {
-                a: spec.a,
-                b: spec.b,
-                gamma: spec.gamma,
-                ambient_temperature_c: spec.ambient_temperature_c,
-                max_temperature_c: spec.max_temperature_c,
-            }
-        })
+        .map(|model| ThermalSpec::from(&model))
         .map_err(|err| format!("the fitted model is not usable on this cell: {err}"));
     Ok((fit, model))
 }

@@ -143,24 +143,14 @@ impl CellSpec {
 }
 
 /// Thermal model of eq. (1) as users write it: matrices are lists of rows, one row per
-/// representative point and one column per axis.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ThermalSpec {
-    /// Thermal resistances to Joule losses A, points × axes [K/(N·m)²].
-    pub a: Vec<Vec<f64>>,
-    /// Thermal resistances to friction losses B, points × axes [K/(rad/s)²].
-    pub b: Vec<Vec<f64>>,
-    /// Constant rise γ per point [K].
-    pub gamma: Vec<f64>,
-    /// Ambient temperature T_amb [°C].
-    pub ambient_temperature_c: f64,
-    /// Maximum authorized temperature T_max per point [°C].
-    pub max_temperature_c: Vec<f64>,
-}
+/// representative point and one column per axis. It is the model's own serde form, so that a
+/// cell's thermal member and the model's JSON are one format.
+pub use crate::model::ThermalModelSpec as ThermalSpec;
 
 impl ThermalSpec {
-    /// The validated thermal model for a robot of `axes` axes; errors name fields under `thermal`.
+    /// The validated thermal model for a robot of `axes` axes; errors name fields under
+    /// `thermal`, as a cell's validation reports them (where [`ThermalSpec::build`] names them
+    /// from the spec's root).
     pub fn model(&self, axes: usize) -> Result<ThermalModel, SpecError> {
         let a = matrix("a", &self.a, axes)?;
         let b = matrix("b", &self.b, axes)?;
@@ -332,6 +322,21 @@ pub(crate) mod tests {
         let err = cell.validate().unwrap_err();
         assert_eq!(err.field(), "thermal.max_temperature_c[0]");
         assert!(err.to_string().contains("empty thermal budget"), "{err}");
+    }
+
+    #[test]
+    fn thermal_member_keeps_its_wire_format() {
+        // The members and their order in a cell's JSON (openapi.yaml); unknown members refused.
+        let json = serde_json::to_string(&two_axis_cell().thermal).unwrap();
+        assert_eq!(
+            json,
+            r#"{"a":[[0.0012,0.0001]],"b":[[0.4,0.05]],"gamma":[4.0],"ambient_temperature_c":25.0,"max_temperature_c":[90.0]}"#
+        );
+        let back: ThermalSpec = serde_json::from_str(&json).unwrap();
+        assert_eq!(back, two_axis_cell().thermal);
+        let extra = json.replacen('{', r#"{"c":[[1.0]],"#, 1);
+        let err = serde_json::from_str::<ThermalSpec>(&extra).unwrap_err();
+        assert!(err.to_string().contains("unknown field `c`"), "{err}");
     }
 
     #[test]

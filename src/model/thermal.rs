@@ -141,12 +141,15 @@ impl ThermalModel {
     }
 }
 
-/// Serde-friendly form of a [`ThermalModel`], with plain nested arrays (rows are points).
+/// Serde-friendly form of a [`ThermalModel`], with plain nested arrays (rows are points);
+/// unknown members are rejected. Cells carry it as [`crate::cell::ThermalSpec`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ThermalModelSpec {
-    /// A, one row per point, one column per axis [K/(N·m)²].
+    /// Thermal resistances to Joule losses A, one row per point, one column per axis [K/(N·m)²].
     pub a: Vec<Vec<f64>>,
-    /// B, one row per point, one column per axis [K/(rad/s)²].
+    /// Thermal resistances to friction losses B, one row per point, one column per axis
+    /// [K/(rad/s)²].
     pub b: Vec<Vec<f64>>,
     /// Constant rise γ per point [K].
     pub gamma: Vec<f64>,
