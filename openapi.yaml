@@ -826,6 +826,36 @@ paths:
           $ref: "#/components/responses/NotFound"
         "422":
           $ref: "#/components/responses/Invalid"
+  /v1/sessions/{session_id}/events:
+    parameters:
+      - $ref: "#/components/parameters/SessionId"
+    get:
+      tags: [sessions]
+      operationId: sessionEvents
+      summary: Follow a session as server-sent events
+      description: |
+        A `text/event-stream` that opens with the session as `GET /v1/sessions/{session_id}`
+        returns it, and sends it again after every change: each accepted measurement, each
+        pause, resume or cancel. Events are named `session`; their `id` is
+        `{cycles_used}:{state}`; their `data` is the Session as JSON. Changes in quick succession
+        may come as one event with the latest state. The stream ends after the event of an ended
+        session (converged, stopped, failed or cancelled); an ended session sends that one event.
+        A comment is sent every 15 s while nothing happens, and a shutdown of the service ends
+        every stream (clients reconnect). Dashboards refresh on each event instead of polling.
+      responses:
+        "200":
+          description: The event stream.
+          content:
+            text/event-stream:
+              schema:
+                type: string
+              example: |
+                event: session
+                id: 3:running
+                data: {"session_id":1,"cell_id":1,"task_id":1,"state":"running",...}
+
+        "404":
+          $ref: "#/components/responses/NotFound"
   /v1/sessions/{session_id}/pause:
     parameters:
       - $ref: "#/components/parameters/SessionId"

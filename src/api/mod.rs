@@ -18,6 +18,7 @@ mod profiles;
 mod thermal;
 
 use std::future::Future;
+use std::sync::Arc;
 use std::time::Duration;
 
 use axum::Router;
@@ -83,6 +84,9 @@ pub struct AppState {
     pub settings: Settings,
     /// The optimization sessions and their jobs.
     pub sessions: Sessions,
+    /// Turns true when the server starts shutting down, so that event streams end and let the
+    /// graceful shutdown finish.
+    shutdown: Arc<tokio::sync::watch::Sender<bool>>,
 }
 
 impl AppState {
@@ -93,6 +97,16 @@ impl AppState {
             store,
             settings,
             sessions,
+            shutdown: Arc::new(tokio::sync::watch::Sender::new(false)),
+        }
+    }
+
+    /// Resolves once the server has started shutting down.
+    pub(crate) fn shutting_down(&self) -> impl Future<Output = ()> + Send + 'static {
+        let mut flag = self.shutdown.subscribe();
+        async move {
+            // An error means the state is gone, which is a shutdown too.
+            let _ = flag.wait_for(|down| *down).await;
         }
     }
 }
@@ -197,6 +211,11 @@ pub fn endpoints() -> Vec<Endpoint> {
             sessions::profiles,
         ),
         endpoint(
+            Method::GET,
+            "/v1/sessions/{session_id}/events",
+            sessions::events,
+        ),
+        endpoint(
             Method::POST,
             "/v1/sessions/{session_id}/pause",
             sessions::pause,
@@ -270,8 +289,12 @@ pub async fn serve(
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> std::io::Result<()> {
     state.sessions.recover_in_background();
+    let flag = state.shutdown.clone();
     axum::serve(listener, router(state))
-        .with_graceful_shutdown(shutdown)
+        .with_graceful_shutdown(async move {
+            shutdown.await;
+            flag.send_replace(true);
+        })
         .await
 }
 

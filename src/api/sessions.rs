@@ -8,18 +8,21 @@
 //! (`GET /v1/sessions/{id}/profiles`). The work is done by the session's job ([`crate::jobs`]).
 
 use std::collections::HashMap;
+use std::convert::Infallible;
+use std::sync::Arc;
 use std::time::Duration;
 
 use axum::body::{Body, Bytes};
 use axum::extract::{FromRequest, Path, Query, Request, State};
 use axum::http::{HeaderMap, StatusCode, header};
+use axum::response::sse::{Event, KeepAlive, Sse};
 use axum::response::{IntoResponse, Response};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Deserializer, Serialize};
 use serde_json::Value;
 
 use super::{ApiError, AppState, Json, parse_id};
-use crate::jobs::{Control, JobError, NextCycle, SessionProfiles, SessionView};
+use crate::jobs::{Control, JobError, NextCycle, SessionFeed, SessionProfiles, SessionView};
 use crate::model::SampledTrace;
 use crate::session::{
     CycleRequest, DEFAULT_TRACE_SAMPLES, HistoryRow, MAX_TRACE_SAMPLES, MIN_TRACE_SAMPLES,
@@ -551,6 +554,67 @@ pub(super) async fn profiles(
         }
     }
     Ok(Json(state.sessions.profiles(session_id, samples).await?))
+}
+
+/// Keep-alive comments of an event stream, so that proxies keep an idle stream open.
+pub const EVENTS_KEEP_ALIVE: Duration = Duration::from_secs(15);
+
+/// Where an event stream is.
+enum EventsState {
+    /// Nothing sent yet.
+    Start(SessionFeed),
+    /// The current view was sent; the next event comes with the next change.
+    Following(tokio::sync::watch::Receiver<Arc<SessionView>>),
+    /// The session has ended and its last view was sent.
+    Done,
+}
+
+/// One `session` event: the session as `GET /v1/sessions/{id}` returns it.
+fn session_event(view: &SessionView) -> Event {
+    let body = SessionBody::from(view);
+    Event::default()
+        .event("session")
+        .id(format!(
+            "{}:{}",
+            body.progress.cycles_used,
+            body.state.as_str()
+        ))
+        .data(serde_json::to_string(&body).unwrap_or_default())
+}
+
+pub(super) async fn events(
+    State(state): State<AppState>,
+    Path(session_id): Path<String>,
+) -> Result<Response, ApiError> {
+    let session_id = parse_id("session", &session_id)?;
+    let feed = state.sessions.feed(session_id).await?;
+    let shutdown = state.shutting_down();
+    let stream = futures_util::stream::unfold(EventsState::Start(feed), |events| async move {
+        let (view, receiver) = match events {
+            EventsState::Done => return None,
+            EventsState::Start(SessionFeed::Ended(view)) => (view, None),
+            EventsState::Start(SessionFeed::Live(mut receiver)) => {
+                let view = receiver.borrow_and_update().clone();
+                (view, Some(receiver))
+            }
+            EventsState::Following(mut receiver) => {
+                // A closed channel: the session's job stopped, so this stream ends too; the
+                // client reconnects and follows the session again.
+                receiver.changed().await.ok()?;
+                let view = receiver.borrow_and_update().clone();
+                (view, Some(receiver))
+            }
+        };
+        let next = match receiver {
+            Some(receiver) if view.record.state.is_active() => EventsState::Following(receiver),
+            _ => EventsState::Done,
+        };
+        Some((Ok::<_, Infallible>(session_event(&view)), next))
+    });
+    let stream = futures_util::stream::StreamExt::take_until(stream, shutdown);
+    Ok(Sse::new(stream)
+        .keep_alive(KeepAlive::new().interval(EVENTS_KEEP_ALIVE))
+        .into_response())
 }
 
 async fn control(

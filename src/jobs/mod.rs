@@ -204,6 +204,15 @@ enum Found {
     Ended(Box<SessionRecord>),
 }
 
+/// What a follower of a session gets: a live view while the session is active, or its final view.
+pub enum SessionFeed {
+    /// The view of an active session, updated on every measurement and operator command; it
+    /// closes when the session's job stops.
+    Live(tokio::sync::watch::Receiver<Arc<SessionView>>),
+    /// The view of an ended session, which no longer changes.
+    Ended(Arc<SessionView>),
+}
+
 /// Why a slot stays empty.
 enum Miss {
     Ended(Box<SessionRecord>),
@@ -288,6 +297,14 @@ impl Sessions {
         match self.find(session_id).await? {
             Found::Active(handle) => Ok(handle.view.borrow().clone()),
             Found::Ended(record) => self.ended_view(*record).await,
+        }
+    }
+
+    /// The session `session_id` as it is now and, while it is active, every later change of it.
+    pub async fn feed(&self, session_id: i64) -> Result<SessionFeed, JobError> {
+        match self.find(session_id).await? {
+            Found::Active(handle) => Ok(SessionFeed::Live(handle.view)),
+            Found::Ended(record) => Ok(SessionFeed::Ended(self.ended_view(*record).await?)),
         }
     }
 

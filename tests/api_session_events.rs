@@ -1,0 +1,166 @@
+//! `GET /v1/sessions/{id}/events`: server-sent events that follow a session. The stream opens
+//! with the session as it is, sends it again after every change (a measurement, an operator
+//! command), and ends after the session has ended; it outlives the request timeout, and a
+//! shutdown of the server ends it instead of waiting for it.
+
+mod common;
+
+use std::time::Duration;
+
+use common::*;
+use cycletune::api::Settings;
+use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
+use reqwest::Method;
+use serde_json::{Value, json};
+
+/// Longest wait for one event before the test fails instead of hanging; events follow posts
+/// within milliseconds.
+const EVENT_WAIT: Duration = Duration::from_secs(30);
+
+/// An open event stream and the text received but not yet read as events.
+struct Events {
+    response: reqwest::Response,
+    buffer: String,
+}
+
+impl Events {
+    async fn open(server: &TestServer, session_id: i64) -> Self {
+        let response = server
+            .client
+            .get(format!("{}/v1/sessions/{session_id}/events", server.base))
+            .header("accept", "text/event-stream")
+            .send()
+            .await
+            .expect("the server answers");
+        assert_eq!(response.status(), 200);
+        let media = response.headers()["content-type"].to_str().unwrap();
+        assert!(media.starts_with("text/event-stream"), "{media}");
+        Self {
+            response,
+            buffer: String::new(),
+        }
+    }
+
+    /// The next event as (name, id, data as JSON); `None` once the stream has ended.
+    async fn next(&mut self) -> Option<(String, String, Value)> {
+        loop {
+            if let Some(end) = self.buffer.find("\n\n") {
+                let block: String = self.buffer.drain(..end + 2).collect();
+                let (mut name, mut id, mut data) = (String::new(), String::new(), String::new());
+                for line in block.lines() {
+                    if let Some(value) = line.strip_prefix("event:") {
+                        name = value.trim().to_owned();
+                    } else if let Some(value) = line.strip_prefix("id:") {
+                        id = value.trim().to_owned();
+                    } else if let Some(value) = line.strip_prefix("data:") {
+                        data.push_str(value.trim_start());
+                    }
+                }
+                // Keep-alive comments carry no data.
+                if data.is_empty() {
+                    continue;
+                }
+                return Some((name, id, serde_json::from_str(&data).expect("JSON data")));
+            }
+            let chunk = tokio::time::timeout(EVENT_WAIT, self.response.chunk())
+                .await
+                .expect("an event or the end of the stream in time")
+                .expect("the stream reads");
+            match chunk {
+                Some(bytes) => self.buffer.push_str(std::str::from_utf8(&bytes).unwrap()),
+                None => return None,
+            }
+        }
+    }
+}
+
+fn simulated(cell: &Value) -> SimulatedCell {
+    SimulatedCell::new(
+        &cell_model(cell),
+        Perturbation::default(),
+        SimOutput::MeanSquares {
+            sample_period_s: 0.004,
+        },
+        9,
+    )
+    .unwrap()
+}
+
+async fn session(server: &TestServer) -> (Value, i64) {
+    let cell = pick_and_place_cell();
+    let start = json!({"generator": {"kind": "bang_zero_bang"}});
+    let (_, _, session_id) = start_session(server, &cell, &pick_and_place_task(), &start).await;
+    (cell, session_id)
+}
+
+#[tokio::test]
+async fn the_stream_follows_measurements_and_commands_until_the_end() {
+    let server = TestServer::start().await;
+    let (cell, session_id) = session(&server).await;
+    let mut events = Events::open(&server, session_id).await;
+    let (name, id, first) = events.next().await.expect("the current state");
+    assert_eq!(name, "session");
+    assert_eq!(id, "0:running");
+    assert_eq!(
+        first,
+        server.get(&format!("/v1/sessions/{session_id}")).await.json
+    );
+
+    let mut sim = simulated(&cell);
+    for cycle in 1..=3u64 {
+        drive_gateway(&server.client, &server.base, session_id, &mut sim, 1).await;
+        let (_, id, body) = events.next().await.expect("an event per measurement");
+        assert_eq!(body["progress"]["cycles_used"], cycle, "{body}");
+        assert_eq!(id, format!("{cycle}:running"));
+        assert_eq!(
+            body,
+            server.get(&format!("/v1/sessions/{session_id}")).await.json
+        );
+    }
+    let pause = format!("/v1/sessions/{session_id}/pause");
+    server.json(Method::POST, &pause, &json!({})).await;
+    let (_, _, body) = events.next().await.expect("an event for the pause");
+    assert_eq!(body["state"], "paused");
+    let cancel = format!("/v1/sessions/{session_id}/cancel");
+    server.json(Method::POST, &cancel, &json!({})).await;
+    let (_, id, body) = events.next().await.expect("an event for the cancel");
+    assert_eq!(body["state"], "cancelled");
+    assert_eq!(id, "3:cancelled");
+    assert!(
+        events.next().await.is_none(),
+        "the stream ends with the session"
+    );
+
+    // An ended session: its final state, then the end.
+    let mut events = Events::open(&server, session_id).await;
+    let (_, _, body) = events.next().await.expect("the final state");
+    assert_eq!(body["state"], "cancelled");
+    assert!(events.next().await.is_none());
+
+    let reply = server.get("/v1/sessions/77/events").await;
+    assert_problem(&reply, 404, None);
+}
+
+#[tokio::test]
+async fn the_stream_outlives_the_request_timeout_and_ends_at_shutdown() {
+    let server = TestServer::start_with(Settings {
+        request_timeout: Duration::from_secs(1),
+        ..Settings::default()
+    })
+    .await;
+    let (cell, session_id) = session(&server).await;
+    let mut events = Events::open(&server, session_id).await;
+    events.next().await.expect("the current state");
+    // Longer than the request timeout: the stream is still open and still follows.
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    let mut sim = simulated(&cell);
+    drive_gateway(&server.client, &server.base, session_id, &mut sim, 1).await;
+    let (_, _, body) = events.next().await.expect("an event after the timeout");
+    assert_eq!(body["progress"]["cycles_used"], 1);
+
+    // A graceful shutdown ends the open stream rather than waiting for the session to end.
+    tokio::time::timeout(EVENT_WAIT, server.stop())
+        .await
+        .expect("the server stops with a stream open");
+    assert!(events.next().await.is_none(), "the stream ended");
+}
