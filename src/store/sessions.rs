@@ -8,9 +8,10 @@
 //! listings need no replay.
 
 use serde::{Deserialize, Serialize};
+use sqlx::sqlite::SqliteRow;
 use sqlx::{Row, SqliteConnection};
 
-use super::{StoreError, from_column, to_column};
+use super::{StoreError, from_column, rows, to_column};
 use crate::cell::{CellSpec, TaskSpec};
 use crate::session::{SessionSpec, StopReason};
 
@@ -129,7 +130,7 @@ macro_rules! columns {
     };
 }
 
-fn record(row: &sqlx::sqlite::SqliteRow) -> Result<SessionRecord, StoreError> {
+fn record(row: &SqliteRow) -> Result<SessionRecord, StoreError> {
     let session_id: i64 = row.try_get("session_id")?;
     let corrupt = |reason: String| StoreError::Corrupt {
         table: "session",
@@ -163,6 +164,11 @@ fn record(row: &sqlx::sqlite::SqliteRow) -> Result<SessionRecord, StoreError> {
     })
 }
 
+/// The `session_id` column of `row`.
+fn session_id(row: &SqliteRow) -> Result<i64, StoreError> {
+    Ok(row.try_get("session_id")?)
+}
+
 fn stop_reason_column(reason: Option<StopReason>) -> Result<Option<String>, StoreError> {
     reason
         .map(|reason| match serde_json::to_value(reason) {
@@ -184,7 +190,7 @@ pub async fn insert(
     cell: &CellSpec,
     task: &TaskSpec,
 ) -> Result<SessionRecord, StoreError> {
-    let row = sqlx::query(concat!(
+    let query = sqlx::query(concat!(
         "insert into session (cell_id, task_id, spec, cell_snapshot, task_snapshot) \
          values (?, ?, ?, ?, ?) returning ",
         columns!()
@@ -193,10 +199,8 @@ pub async fn insert(
     .bind(task_id)
     .bind(to_column(spec)?)
     .bind(to_column(cell)?)
-    .bind(to_column(task)?)
-    .fetch_one(&mut *conn)
-    .await?;
-    record(&row)
+    .bind(to_column(task)?);
+    rows::one(conn, query, record).await
 }
 
 /// The session `session_id`, if it exists.
@@ -204,15 +208,13 @@ pub async fn get(
     conn: &mut SqliteConnection,
     session_id: i64,
 ) -> Result<Option<SessionRecord>, StoreError> {
-    let row = sqlx::query(concat!(
+    let query = sqlx::query(concat!(
         "select ",
         columns!(),
         " from session where session_id = ?"
     ))
-    .bind(session_id)
-    .fetch_optional(&mut *conn)
-    .await?;
-    row.as_ref().map(record).transpose()
+    .bind(session_id);
+    rows::optional(conn, query, record).await
 }
 
 /// Sessions, oldest first, of the cell `cell_id` and in the state `state` when given.
@@ -221,30 +223,24 @@ pub async fn list(
     cell_id: Option<i64>,
     state: Option<SessionLifecycle>,
 ) -> Result<Vec<SessionRecord>, StoreError> {
-    let rows = sqlx::query(concat!(
+    let query = sqlx::query(concat!(
         "select ",
         columns!(),
         " from session where (?1 is null or cell_id = ?1) and (?2 is null or state = ?2) \
          order by session_id"
     ))
     .bind(cell_id)
-    .bind(state.map(SessionLifecycle::as_str))
-    .fetch_all(&mut *conn)
-    .await?;
-    rows.iter().map(record).collect()
+    .bind(state.map(SessionLifecycle::as_str));
+    rows::all(conn, query, record).await
 }
 
 /// Keys of the running and paused sessions, oldest first: those to recover at start-up.
 pub async fn active_ids(conn: &mut SqliteConnection) -> Result<Vec<i64>, StoreError> {
-    let rows = sqlx::query(
+    let query = sqlx::query(
         "select session_id from session where state in ('running', 'paused') \
          order by session_id",
-    )
-    .fetch_all(&mut *conn)
-    .await?;
-    rows.iter()
-        .map(|row| row.try_get("session_id").map_err(StoreError::from))
-        .collect()
+    );
+    rows::all(conn, query, session_id).await
 }
 
 /// The running or paused session of the cell `cell_id`, if it has one.
@@ -252,15 +248,13 @@ pub async fn active_on_cell(
     conn: &mut SqliteConnection,
     cell_id: i64,
 ) -> Result<Option<SessionRecord>, StoreError> {
-    let row = sqlx::query(concat!(
+    let query = sqlx::query(concat!(
         "select ",
         columns!(),
         " from session where cell_id = ? and state in ('running', 'paused')"
     ))
-    .bind(cell_id)
-    .fetch_optional(&mut *conn)
-    .await?;
-    row.as_ref().map(record).transpose()
+    .bind(cell_id);
+    rows::optional(conn, query, record).await
 }
 
 /// Keys of the sessions of the task `task_id` of the cell `cell_id`, oldest first.
@@ -269,16 +263,12 @@ pub async fn ids_of_task(
     cell_id: i64,
     task_id: i64,
 ) -> Result<Vec<i64>, StoreError> {
-    let rows = sqlx::query(
+    let query = sqlx::query(
         "select session_id from session where cell_id = ? and task_id = ? order by session_id",
     )
     .bind(cell_id)
-    .bind(task_id)
-    .fetch_all(&mut *conn)
-    .await?;
-    rows.iter()
-        .map(|row| row.try_get("session_id").map_err(StoreError::from))
-        .collect()
+    .bind(task_id);
+    rows::all(conn, query, session_id).await
 }
 
 /// The cell and the task of the session `session_id` as they were at its start.
@@ -286,11 +276,10 @@ pub async fn frozen(
     conn: &mut SqliteConnection,
     session_id: i64,
 ) -> Result<Option<(CellSpec, TaskSpec)>, StoreError> {
-    let row = sqlx::query("select cell_snapshot, task_snapshot from session where session_id = ?")
-        .bind(session_id)
-        .fetch_optional(&mut *conn)
-        .await?;
-    row.map(|row| {
+    let query =
+        sqlx::query("select cell_snapshot, task_snapshot from session where session_id = ?")
+            .bind(session_id);
+    rows::optional(conn, query, |row| {
         Ok((
             from_column(
                 "session",
@@ -306,7 +295,7 @@ pub async fn frozen(
             )?,
         ))
     })
-    .transpose()
+    .await
 }
 
 /// The status, history and result of an ended session as stored at its end, as JSON.
@@ -314,14 +303,13 @@ pub async fn final_view(
     conn: &mut SqliteConnection,
     session_id: i64,
 ) -> Result<Option<String>, StoreError> {
-    let row = sqlx::query("select final_view from session where session_id = ?")
-        .bind(session_id)
-        .fetch_optional(&mut *conn)
-        .await?;
-    Ok(match row {
-        Some(row) => row.try_get("final_view")?,
-        None => None,
+    let query = sqlx::query("select final_view from session where session_id = ?").bind(session_id);
+    // No session and a session not ended (null column) both answer `None`.
+    let view = rows::optional(conn, query, |row| {
+        Ok(row.try_get::<Option<String>, _>("final_view")?)
     })
+    .await?;
+    Ok(view.flatten())
 }
 
 /// The measurements of the session `session_id`, in cycle order.
@@ -329,26 +317,23 @@ pub async fn measurements(
     conn: &mut SqliteConnection,
     session_id: i64,
 ) -> Result<Vec<StoredMeasurement>, StoreError> {
-    let rows = sqlx::query(
+    let query = sqlx::query(
         "select cycle, body, created_at from measurement where session_id = ? order by cycle",
     )
-    .bind(session_id)
-    .fetch_all(&mut *conn)
-    .await?;
-    rows.iter()
-        .map(|row| {
-            let cycle: i64 = row.try_get("cycle")?;
-            Ok(StoredMeasurement {
-                cycle: u64::try_from(cycle).map_err(|_| StoreError::Corrupt {
-                    table: "measurement",
-                    id: session_id,
-                    reason: format!("cycle {cycle} < 0"),
-                })?,
-                body: row.try_get("body")?,
-                created_at: row.try_get("created_at")?,
-            })
+    .bind(session_id);
+    rows::all(conn, query, |row| {
+        let cycle: i64 = row.try_get("cycle")?;
+        Ok(StoredMeasurement {
+            cycle: u64::try_from(cycle).map_err(|_| StoreError::Corrupt {
+                table: "measurement",
+                id: session_id,
+                reason: format!("cycle {cycle} < 0"),
+            })?,
+            body: row.try_get("body")?,
+            created_at: row.try_get("created_at")?,
         })
-        .collect()
+    })
+    .await
 }
 
 /// Stores the measurement of cycle `cycle` of the session `session_id`, with its body as posted.
@@ -382,7 +367,7 @@ pub async fn update(
             progress.cycles_used
         ))
     })?;
-    let row = sqlx::query(
+    let query = sqlx::query(
         "update session set state = ?, stop_reason = ?, cycles_used = ?, \
          nominal_cycle_time_s = ?, best_cycle_time_s = ?, final_view = ?, \
          updated_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') \
@@ -394,9 +379,6 @@ pub async fn update(
     .bind(progress.nominal_cycle_time_s)
     .bind(progress.best_cycle_time_s)
     .bind(progress.final_view.as_deref())
-    .bind(session_id)
-    .fetch_optional(&mut *conn)
-    .await?;
-    row.map(|row| row.try_get("updated_at").map_err(StoreError::from))
-        .transpose()
+    .bind(session_id);
+    rows::optional(conn, query, |row| Ok(row.try_get("updated_at")?)).await
 }
