@@ -17,6 +17,7 @@ use axum::extract::rejection::QueryRejection;
 use axum::extract::{Path, Query, State};
 use serde::{Deserialize, Serialize};
 
+use super::cells::existing;
 use super::{ApiError, AppState, Json, parse_id};
 use crate::cell::{CellSpec, SpecError, Strict, ThermalSpec};
 use crate::model::{
@@ -207,9 +208,7 @@ pub(super) async fn identify(
     let apply = apply_query(query)?;
     if !apply {
         let mut conn = state.store.read().await?;
-        let cell = cells::get(&mut conn, cell_id)
-            .await?
-            .ok_or_else(|| ApiError::not_found("cell", cell_id))?;
+        let cell = existing(&mut conn, cell_id).await?;
         drop(conn);
         let (fit, model) = fit_for(&cell.spec, &request)?;
         return Ok(Json(IdentificationBody {
@@ -221,9 +220,7 @@ pub(super) async fn identify(
         }));
     }
     let mut tx = state.store.write().await?;
-    let cell = cells::get(&mut tx, cell_id)
-        .await?
-        .ok_or_else(|| ApiError::not_found("cell", cell_id))?;
+    let cell = existing(&mut tx, cell_id).await?;
     let (fit, model) = fit_for(&cell.spec, &request)?;
     let thermal = model.map_err(|detail| invalid("runs", format!("{detail}; nothing stored")))?;
     let spec = CellSpec {
@@ -252,9 +249,7 @@ pub(super) async fn predict(
 ) -> Result<Json<PredictionBody>, ApiError> {
     let cell_id = parse_id("cell", &cell_id)?;
     let mut conn = state.store.read().await?;
-    let cell = cells::get(&mut conn, cell_id)
-        .await?
-        .ok_or_else(|| ApiError::not_found("cell", cell_id))?;
+    let cell = existing(&mut conn, cell_id).await?;
     drop(conn);
     let axes = cell.spec.axis_count();
     let thermal = cell.spec.thermal.model(axes)?;
