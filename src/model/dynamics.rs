@@ -216,7 +216,7 @@ pub struct JointLimits {
 }
 
 impl JointLimits {
-    /// Checks the limits of axis `axis`, naming fields under `prefix` (`axes[2]`).
+    /// Checks the limits of one axis, naming fields under `prefix` (`axes[2]`).
     pub fn validate(&self, prefix: &str) -> Result<(), ModelError> {
         finite(format!("{prefix}.position_min"), self.position_min)?;
         finite(format!("{prefix}.position_max"), self.position_max)?;
