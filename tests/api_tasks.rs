@@ -209,14 +209,7 @@ async fn invalid_tasks_are_422_naming_the_field_and_write_nothing() {
     let text = serde_json::to_string(&task_example()).unwrap();
     let overflow = text.replacen("0.5", "5e999", 1).into_bytes();
     for (method, url) in [(Method::POST, tasks.as_str()), (Method::PUT, path.as_str())] {
-        let reply = server
-            .send(
-                method,
-                url,
-                Some("application/json"),
-                Some(overflow.clone()),
-            )
-            .await;
+        let reply = server.raw_json(method, url, overflow.clone()).await;
         assert_problem(&reply, 422, Some("motions[0].dwell_s"));
     }
     assert_eq!(server.snapshot().await, before);
