@@ -2,10 +2,9 @@
 //! loopback: the cells page loads, its script runs to completion, and it lists the registered
 //! cell. Screenshots of a control-room and a phone-sized window are saved under `target/`.
 //!
-//! The session page runs against a session driven over HTTP by a simulated PLC gateway (GET
-//! next, simulate the cycle, POST cycles): the page shows the cell, its cycle-time plot has one
-//! data point per measured evaluation, and more after more cycles are posted; the velocity and
-//! torque plots of every motion draw every sample of `GET /v1/sessions/{id}/profiles`.
+//! The session page, which follows its session's server-sent events (a stream that keeps
+//! `--dump-dom`'s virtual time from running out), is tested live through chromedriver in
+//! `dashboard_live.rs`.
 //!
 //! Skips with a message when no chromium is installed, except in CI (`CI=true`), where
 //! `.ci/run` installs it and a missing browser is a failure. `CYCLETUNE_CHROMIUM` overrides
@@ -216,112 +215,6 @@ fn simulated(cell: &Value) -> SimulatedCell {
     .expect("a simulated cell")
 }
 
-/// Evaluations with a measured cycle time, from the session's history route.
-async fn measured_evaluations(server: &TestServer, session_id: i64) -> usize {
-    let history = server
-        .get(&format!("/v1/sessions/{session_id}/history"))
-        .await;
-    assert_eq!(history.status, 200, "{}", history.text);
-    history.json["history"]
-        .as_array()
-        .expect("history rows")
-        .iter()
-        .filter(|row| row["cycle_time_s"].is_number())
-        .count()
-}
-
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_session_page_plots_more_evaluations_as_cycles_are_measured() {
-    let Some(browser) = browser_or_skip() else {
-        return;
-    };
-    let server = TestServer::start().await;
-    let cell = with(common::pick_and_place_cell(), "/name", json!(CELL_NAME));
-    let (_, _, session_id) = common::start_session(
-        &server,
-        &cell,
-        &common::pick_and_place_task(),
-        &session_start(),
-    )
-    .await;
-    let mut sim = simulated(&cell);
-    let turns = common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 6).await;
-    assert_eq!(turns.len(), 6);
-    let first = measured_evaluations(&server, session_id).await;
-    assert!(first >= 3, "six cycles measure several evaluations");
-
-    let url = format!("{}/sessions/{session_id}", server.base);
-    let dom = dump_dom(&browser, &url).await;
-    assert!(dom.contains(CELL_NAME), "the page names the cell: {dom}");
-    assert!(dom.contains("Updated "), "the first poll completed: {dom}");
-    assert_eq!(
-        plotted(&dom, "cycle-plot"),
-        first,
-        "one cycle-time point per measured evaluation"
-    );
-    assert!(
-        plotted(&dom, "temperature-plot") >= first,
-        "temperatures plotted"
-    );
-    assert!(
-        dom.contains("class=\"limit\""),
-        "the temperature limit is drawn"
-    );
-    // The torque and velocity plots of each motion draw every sample the service computed
-    // through the cell's dynamics, for the current and for the best cycle.
-    let profiles = server
-        .get(&format!("/v1/sessions/{session_id}/profiles"))
-        .await;
-    assert_eq!(profiles.status, 200, "{}", profiles.text);
-    assert!(
-        !profiles.json["best"].is_null(),
-        "a feasible cycle is measured"
-    );
-    let motions = profiles.json["current"]["motions"]
-        .as_array()
-        .unwrap()
-        .len();
-    assert_eq!(motions, 4);
-    for motion in 0..motions {
-        let samples: usize = ["current", "best"]
-            .iter()
-            .map(|cycle| {
-                let trace = &profiles.json[cycle]["motions"][motion];
-                trace["time_s"].as_array().unwrap().len()
-                    * trace["torque"].as_array().unwrap().len()
-            })
-            .sum();
-        for kind in ["torque", "velocity"] {
-            assert_eq!(
-                plotted(&dom, &format!("{kind}-plot-{}", motion + 1)),
-                samples,
-                "{kind} of motion {motion}: every sample of both cycles"
-            );
-        }
-    }
-
-    common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 10).await;
-    let later = measured_evaluations(&server, session_id).await;
-    assert!(later > first);
-    let dom = dump_dom(&browser, &url).await;
-    assert_eq!(plotted(&dom, "cycle-plot"), later, "more evaluations shown");
-
-    screenshot(&browser, &url, "dashboard-screenshot.png", "1280,1600").await;
-    screenshot(&browser, &url, "dashboard-screenshot-phone.png", "390,1600").await;
-    let index = format!("{}/", server.base);
-    let cells = dump_dom(&browser, &index).await;
-    assert!(
-        cells.contains(&format!("href=\"/sessions/{session_id}\"")),
-        "{cells}"
-    );
-    assert!(
-        !cells.contains("near the limit"),
-        "38 % of headroom left is not near"
-    );
-    screenshot(&browser, &index, "dashboard-fleet.png", "1280,500").await;
-    server.stop().await;
-}
-
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_point_near_its_limit_is_marked_in_words_not_only_in_colour() {
     let Some(browser) = browser_or_skip() else {
@@ -369,18 +262,4 @@ async fn a_point_near_its_limit_is_marked_in_words_not_only_in_colour() {
     );
     screenshot(&browser, &index, "dashboard-near-limit.png", "1280,500").await;
     server.stop().await;
-}
-
-/// The `data-points` count the script wrote on the plot with HTML id `id`.
-fn plotted(dom: &str, id: &str) -> usize {
-    let start = dom
-        .find(&format!("id=\"{id}\""))
-        .unwrap_or_else(|| panic!("no plot {id}: {dom}"));
-    let tag_end = start + dom[start..].find('>').expect("a closed tag");
-    let tag = &dom[start..tag_end];
-    let value = tag
-        .split("data-points=\"")
-        .nth(1)
-        .unwrap_or_else(|| panic!("plot {id} has no data-points: {tag}"));
-    value[..value.find('"').unwrap()].parse().expect("a count")
 }

@@ -1,8 +1,10 @@
-// cycletune dashboard: polls the JSON routes of this service (same origin only) and draws
-// tables and inline SVG plots. No library, no external request.
+// cycletune dashboard: reads the JSON routes of this service (same origin only) and draws
+// tables and inline SVG plots; the cells page polls, a session page follows the session's
+// server-sent events. No library, no external request.
 "use strict";
 
 const POLL_MS = 1500;
+const FALLBACK_POLL_MS = 15000; // session page: events say when to refresh, this is a safety net
 const NEAR_LIMIT = 0.05; // share of a point's temperature headroom under which it is "near"
 const SVG_NS = "http://www.w3.org/2000/svg";
 
@@ -412,11 +414,49 @@ function poll(refresh) {
   tick();
 }
 
+// A session page follows the session's server-sent events and refreshes on each one; a slow
+// poll covers a stream that a proxy cut. Refreshes never overlap: a change during one runs the
+// next right after it.
+function follow(id, refresh) {
+  if (!window.EventSource) {
+    poll(refresh);
+    return;
+  }
+  let running = false;
+  let again = false;
+  const run = async () => {
+    if (running) {
+      again = true;
+      return;
+    }
+    running = true;
+    try {
+      await refresh();
+      setUpdated(`Updated ${new Date().toLocaleTimeString()}; live`);
+    } catch (error) {
+      setUpdated(`Update failed (${error.message}); retrying`);
+    }
+    running = false;
+    if (again) {
+      again = false;
+      run();
+    }
+  };
+  const source = new EventSource(`/v1/sessions/${id}/events`);
+  source.addEventListener("session", (event) => {
+    const body = JSON.parse(event.data);
+    // An ended session changes no more; closing stops the browser from reconnecting.
+    if (body.state !== "running" && body.state !== "paused") source.close();
+    run();
+  });
+  setInterval(run, FALLBACK_POLL_MS);
+}
+
 document.addEventListener("DOMContentLoaded", () => {
   const page = document.body.dataset.page;
   if (page === "cells") poll(refreshCells);
   if (page === "session") {
-    const id = decodeURIComponent(location.pathname.split("/").filter(Boolean).pop() || "");
-    poll(() => refreshSession(encodeURIComponent(id)));
+    const id = encodeURIComponent(decodeURIComponent(location.pathname.split("/").filter(Boolean).pop() || ""));
+    follow(id, () => refreshSession(id));
   }
 });
