@@ -150,6 +150,10 @@ fn quick_demo_shows_the_acceptance_items_and_writes_its_files() {
             svg.matches(r#"class="limit""#).count(),
             scenario.sessions.len()
         );
+        // Both panels label the evaluation axis from 0, with the same ticks.
+        let ticks = svg.matches(r#"class="tick""#).count();
+        assert!(ticks >= 4 && ticks % 2 == 0, "{ticks} ticks");
+        assert!(svg.contains(r#"text-anchor="middle">0</text>"#));
     }
 }
 

@@ -13,6 +13,22 @@ const MARGIN_RIGHT: f64 = 190.0;
 const MARGIN_TOP: f64 = 40.0;
 const PANEL_GAP: f64 = 50.0;
 const COLOURS: [&str; 5] = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"];
+/// Most labelled ticks along the evaluation axis.
+const MAX_X_TICKS: usize = 8;
+
+/// Spacing of the evaluation ticks: the smallest 1, 2 or 5 × 10^k that puts at most
+/// [`MAX_X_TICKS`] intervals on `span` evaluations.
+fn tick_step(span: usize) -> usize {
+    let mut decade = 1;
+    loop {
+        for factor in [1, 2, 5] {
+            if span <= MAX_X_TICKS * factor * decade {
+                return factor * decade;
+            }
+        }
+        decade *= 10;
+    }
+}
 
 struct Panel {
     top: f64,
@@ -102,6 +118,19 @@ pub fn write_svg(title: &str, sessions: &[SessionOutcome]) -> String {
             );
         }
     }
+    let step = tick_step(evaluations - 1);
+    for evaluation in (0..evaluations).step_by(step) {
+        for panel in [&time_panel, &temp_panel] {
+            let bottom = panel.top + PANEL_HEIGHT;
+            let _ = writeln!(
+                svg,
+                r##"<line class="tick" x1="{x:.2}" x2="{x:.2}" y1="{bottom}" y2="{:.1}" stroke="#444"/><text x="{x:.2}" y="{:.1}" text-anchor="middle">{evaluation}</text>"##,
+                bottom + 4.0,
+                bottom + 15.0,
+                x = x(evaluation)
+            );
+        }
+    }
     let _ = writeln!(
         svg,
         r#"<text x="{}" y="{:.1}" text-anchor="middle">evaluation (one measured cycle each)</text>"#,
@@ -168,4 +197,27 @@ fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_are_round_and_few() {
+        for (span, step) in [
+            (1, 1),
+            (8, 1),
+            (9, 2),
+            (16, 2),
+            (17, 5),
+            (40, 5),
+            (41, 10),
+            (84, 20),
+            (600, 100),
+        ] {
+            assert_eq!(tick_step(span), step, "span {span}");
+            assert!(span.div_ceil(step) <= MAX_X_TICKS);
+        }
+    }
 }
