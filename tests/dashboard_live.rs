@@ -6,7 +6,8 @@
 //! The page is loaded once and never reloaded: it shows the cell, its cycle-time plot has one
 //! data point per measured evaluation, its velocity and torque plots draw every sample of
 //! `GET /v1/sessions/{id}/profiles`, and after more cycles are posted the same page shows more
-//! evaluations, told by the session's server-sent events. The browser's console stays empty.
+//! evaluations, told by the session's server-sent events; the cells page links the session.
+//! The browser's console stays empty.
 //! Screenshots of a control-room and a phone-sized window are saved under `target/`.
 //!
 //! Skips with a message when chromedriver is not installed, except in CI (`CI=true`), where
@@ -376,6 +377,23 @@ async fn the_session_page_follows_the_session_live() {
         })
         .await;
     browser.screenshot("dashboard-screenshot-phone.png").await;
+
+    // The fleet page links the session, whose points keep 37 % of their headroom: not near.
+    browser.resize(1280, 500).await;
+    browser.open(&format!("{}/", server.base)).await;
+    let link = format!("/sessions/{session_id}");
+    browser
+        .wait_for(
+            "the session's link",
+            &format!("return document.querySelector('a[href=\"{link}\"]') !== null;"),
+            |v| *v == json!(true),
+        )
+        .await;
+    let near = browser
+        .eval("return document.body.innerHTML.includes('near the limit');")
+        .await;
+    assert_eq!(near, json!(false), "37 % of headroom left is not near");
+    browser.screenshot("dashboard-fleet.png").await;
     let console = browser.console().await;
     assert!(console.is_empty(), "console entries: {console:#?}");
     browser.close().await;
