@@ -646,6 +646,24 @@ paths:
                 $ref: "#/components/schemas/SessionList"
         "422":
           $ref: "#/components/responses/Invalid"
+  /v1/fleet:
+    get:
+      tags: [sessions]
+      operationId: fleet
+      summary: Every cell with its latest session, for fleet dashboards
+      description: |
+        One row per cell, in key order: its key, its name and its latest session as
+        `GET /v1/sessions/{session_id}` returns it (the active one when the cell has one), or
+        null before its first session. One request serves a whole fleet's overview.
+      responses:
+        "200":
+          description: The fleet.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Fleet"
+        "422":
+          $ref: "#/components/responses/Invalid"
   /v1/sessions/{session_id}:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -1789,6 +1807,25 @@ components:
     StopReason:
       type: string
       enum: [converged, max_cycles, outer_iterations_exhausted, penalty_too_weak, infeasible_start, too_many_aborted_cycles, optimizer_failed, no_improvement]
+    Fleet:
+      type: object
+      required: [cells]
+      properties:
+        cells:
+          type: array
+          items:
+            type: object
+            required: [cell_id, name, session]
+            properties:
+              cell_id:
+                type: integer
+              name:
+                type: string
+              session:
+                description: The cell's latest session; null before any.
+                oneOf:
+                  - $ref: "#/components/schemas/Session"
+                  - type: "null"
     Session:
       type: object
       required: [session_id, cell_id, task_id, state, stop_reason, spec, progress, created_at, updated_at]

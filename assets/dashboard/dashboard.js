@@ -90,20 +90,18 @@ function setUpdated(text) {
 
 // ---- cells page -------------------------------------------------------------------------
 
-async function cellRow(cell) {
-  const cellId = cell.cell_id ?? cell.id;
-  const sessions = listOf(await getJson(`/v1/sessions?cell=${encodeURIComponent(cellId)}`));
-  const latest = sessions.reduce((best, item) => (!best || sessionId(item) > sessionId(best) ? item : best), null);
-  const status = latest ? statusOf(await getJson(`/v1/sessions/${sessionId(latest)}`)) : null;
-  const row = el("tr", { "data-cell": cellId });
-  row.append(el("th", { scope: "row" }, cell.name ?? `cell ${cellId}`));
+// One row of the cells page from one entry of GET /v1/fleet.
+function cellRow(cell) {
+  const status = statusOf(cell.session);
+  const row = el("tr", { "data-cell": cell.cell_id });
+  row.append(el("th", { scope: "row" }, cell.name ?? `cell ${cell.cell_id}`));
   if (!status) {
     row.append(el("td", {}, "—"), stateCell(null));
     for (let i = 0; i < 4; i += 1) row.append(el("td", { class: "num" }, "—"));
     row.append(el("td", {}, "—"));
     return row;
   }
-  const id = sessionId(latest);
+  const id = sessionId(status);
   row.append(
     el("td", {}, el("a", { href: `/sessions/${id}` }, `session ${id}`)),
     stateCell(status.state),
@@ -117,8 +115,8 @@ async function cellRow(cell) {
 }
 
 async function refreshCells() {
-  const cells = listOf(await getJson("/v1/cells"));
-  const rows = await Promise.all(cells.map(cellRow));
+  const fleet = await getJson("/v1/fleet");
+  const rows = (fleet ? fleet.cells : []).map(cellRow);
   const body = document.getElementById("cells-body");
   if (!rows.length) rows.push(el("tr", {}, el("td", { colspan: 8 }, "No cell registered yet.")));
   body.replaceChildren(...rows);

@@ -10,6 +10,7 @@
 mod cells;
 pub mod dashboard;
 mod error;
+mod fleet;
 mod json;
 mod sessions;
 mod tasks;
@@ -38,6 +39,7 @@ use crate::store::Store;
 
 pub use cells::{CellBody, CellList};
 pub use error::{ApiError, PROBLEM_JSON, Problem};
+pub use fleet::{FleetBody, FleetCell};
 pub use json::{Json, parse};
 pub use sessions::{HistoryBody, LONG_POLL_MARGIN, SessionBody, SessionList, SessionSummary};
 pub use tasks::{TaskBody, TaskList};
@@ -184,6 +186,7 @@ pub fn endpoints() -> Vec<Endpoint> {
             sessions::start,
         ),
         endpoint(Method::GET, "/v1/sessions", sessions::list),
+        endpoint(Method::GET, "/v1/fleet", fleet::fleet),
         endpoint(Method::GET, "/v1/sessions/{session_id}", sessions::get),
         endpoint(
             Method::GET,

@@ -648,7 +648,7 @@ pub(super) async fn cancel(
     control(state, session_id, Control::Cancel).await
 }
 
-fn unknown_parameter(name: &str, known: &str) -> ApiError {
+pub(super) fn unknown_parameter(name: &str, known: &str) -> ApiError {
     ApiError::Validation {
         field: name.to_owned(),
         detail: format!("{name}: unknown query parameter; this route takes {known}"),
