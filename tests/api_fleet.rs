@@ -45,15 +45,7 @@ async fn every_cell_comes_with_its_latest_session() {
         &start,
     )
     .await;
-    let mut sim = cycletune::sim::SimulatedCell::new(
-        &cell_model(&pick_and_place_cell()),
-        cycletune::sim::Perturbation::default(),
-        cycletune::sim::SimOutput::MeanSquares {
-            sample_period_s: 0.004,
-        },
-        2,
-    )
-    .unwrap();
+    let mut sim = exact_sim(&pick_and_place_cell(), 2);
     drive_gateway(&server.client, &server.base, third, &mut sim, 2).await;
 
     let before = server.snapshot().await;

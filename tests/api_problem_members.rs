@@ -8,25 +8,14 @@ mod common;
 use common::*;
 use cycletune::api::Settings;
 use cycletune::session::CycleRequest;
-use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
 use reqwest::Method;
 use serde_json::{Value, json};
 
 #[tokio::test]
 async fn refused_measurements_name_the_pending_cycle() {
     let server = TestServer::start().await;
-    let cell = pick_and_place_cell();
-    let start = json!({"generator": {"kind": "bang_zero_bang"}});
-    let (_, _, session_id) = start_session(&server, &cell, &pick_and_place_task(), &start).await;
-    let mut sim = SimulatedCell::new(
-        &cell_model(&cell),
-        Perturbation::default(),
-        SimOutput::MeanSquares {
-            sample_period_s: 0.004,
-        },
-        3,
-    )
-    .unwrap();
+    let (cell, session_id) = pick_and_place_session(&server).await;
+    let mut sim = exact_sim(&cell, 3);
     let next = server.get(&format!("/v1/sessions/{session_id}/next")).await;
     let request: CycleRequest = serde_json::from_str(&next.text).unwrap();
     let measured = serde_json::to_value(sim.run(&request).unwrap()).unwrap();

@@ -9,7 +9,6 @@ use std::time::Duration;
 
 use common::*;
 use cycletune::api::Settings;
-use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
 use reqwest::Method;
 use serde_json::{Value, json};
 
@@ -74,29 +73,10 @@ impl Events {
     }
 }
 
-fn simulated(cell: &Value) -> SimulatedCell {
-    SimulatedCell::new(
-        &cell_model(cell),
-        Perturbation::default(),
-        SimOutput::MeanSquares {
-            sample_period_s: 0.004,
-        },
-        9,
-    )
-    .unwrap()
-}
-
-async fn session(server: &TestServer) -> (Value, i64) {
-    let cell = pick_and_place_cell();
-    let start = json!({"generator": {"kind": "bang_zero_bang"}});
-    let (_, _, session_id) = start_session(server, &cell, &pick_and_place_task(), &start).await;
-    (cell, session_id)
-}
-
 #[tokio::test]
 async fn the_stream_follows_measurements_and_commands_until_the_end() {
     let server = TestServer::start().await;
-    let (cell, session_id) = session(&server).await;
+    let (cell, session_id) = pick_and_place_session(&server).await;
     let mut events = Events::open(&server, session_id).await;
     let (name, id, first) = events.next().await.expect("the current state");
     assert_eq!(name, "session");
@@ -106,7 +86,7 @@ async fn the_stream_follows_measurements_and_commands_until_the_end() {
         server.get(&format!("/v1/sessions/{session_id}")).await.json
     );
 
-    let mut sim = simulated(&cell);
+    let mut sim = exact_sim(&cell, 9);
     for cycle in 1..=3u64 {
         drive_gateway(&server.client, &server.base, session_id, &mut sim, 1).await;
         let (_, id, body) = events.next().await.expect("an event per measurement");
@@ -148,12 +128,12 @@ async fn the_stream_outlives_the_request_timeout_and_ends_at_shutdown() {
         ..Settings::default()
     })
     .await;
-    let (cell, session_id) = session(&server).await;
+    let (cell, session_id) = pick_and_place_session(&server).await;
     let mut events = Events::open(&server, session_id).await;
     events.next().await.expect("the current state");
     // Longer than the request timeout: the stream is still open and still follows.
     tokio::time::sleep(Duration::from_millis(1500)).await;
-    let mut sim = simulated(&cell);
+    let mut sim = exact_sim(&cell, 9);
     drive_gateway(&server.client, &server.base, session_id, &mut sim, 1).await;
     let (_, _, body) = events.next().await.expect("an event after the timeout");
     assert_eq!(body["progress"]["cycles_used"], 1);

@@ -13,7 +13,6 @@ mod common;
 
 use common::*;
 use cycletune::model::RobotDynamics;
-use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
 use nalgebra::DVector;
 use reqwest::Method;
 use serde_json::{Value, json};
@@ -70,18 +69,10 @@ fn close(actual: f64, expected: f64, scale: f64, what: &str) {
     );
 }
 
-/// A server with a BANG-zero-BANG session of the pick-and-place task on its cell (as JSON).
-async fn pick_and_place_session() -> (TestServer, Value, i64) {
-    let server = TestServer::start().await;
-    let (cell, task) = (pick_and_place_cell(), pick_and_place_task());
-    let start = json!({"generator": {"kind": "bang_zero_bang"}});
-    let (_, _, session_id) = start_session(&server, &cell, &task, &start).await;
-    (server, cell, session_id)
-}
-
 #[tokio::test]
 async fn bang_zero_bang_torques_are_those_of_eq_8() {
-    let (server, cell, session_id) = pick_and_place_session().await;
+    let server = TestServer::start().await;
+    let (cell, session_id) = pick_and_place_session(&server).await;
     let next = server.get(&format!("/v1/sessions/{session_id}/next")).await;
     assert_eq!(next.status, 200, "{}", next.text);
 
@@ -249,16 +240,9 @@ async fn puma_torques_are_the_full_inverse_dynamics() {
 
 #[tokio::test]
 async fn the_best_cycle_is_the_result_and_outlives_the_session() {
-    let (server, cell, session_id) = pick_and_place_session().await;
-    let mut gateway = SimulatedCell::new(
-        &cell_model(&cell),
-        Perturbation::default(),
-        SimOutput::MeanSquares {
-            sample_period_s: 0.004,
-        },
-        5,
-    )
-    .unwrap();
+    let server = TestServer::start().await;
+    let (cell, session_id) = pick_and_place_session(&server).await;
+    let mut gateway = exact_sim(&cell, 5);
     let turns = drive_gateway(&server.client, &server.base, session_id, &mut gateway, 20).await;
     assert_eq!(turns.len(), 20);
 
@@ -307,7 +291,8 @@ async fn the_best_cycle_is_the_result_and_outlives_the_session() {
 
 #[tokio::test]
 async fn bad_queries_are_refused_naming_samples() {
-    let (server, _, session_id) = pick_and_place_session().await;
+    let server = TestServer::start().await;
+    let (_, session_id) = pick_and_place_session(&server).await;
     let before = server.snapshot().await;
     for value in ["0", "1", "2002", "abc", "-3", "2.5", "1e3", ""] {
         let reply = server

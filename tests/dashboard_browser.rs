@@ -18,8 +18,7 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use common::{TestServer, cell_example, with};
-use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
-use serde_json::{Value, json};
+use serde_json::json;
 
 /// Longest a browser run may take before it is killed and the test fails.
 const BROWSER_TIMEOUT: Duration = Duration::from_secs(60);
@@ -129,13 +128,6 @@ fn browser_or_skip() -> Option<PathBuf> {
     found
 }
 
-fn target_dir() -> PathBuf {
-    Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .parent()
-        .expect("target directory")
-        .to_path_buf()
-}
-
 async fn dump_dom(browser: &Path, url: &str) -> String {
     let (browser, url) = (browser.to_path_buf(), url.to_owned());
     tokio::task::spawn_blocking(move || {
@@ -150,7 +142,7 @@ async fn dump_dom(browser: &Path, url: &str) -> String {
 }
 
 async fn screenshot(browser: &Path, url: &str, file: &str, size: &str) {
-    let path = target_dir().join(file);
+    let path = common::target_dir().join(file);
     let _ = std::fs::remove_file(&path);
     let args = vec![
         format!("--screenshot={}", path.display()),
@@ -191,30 +183,6 @@ async fn the_cells_page_lists_the_cell_in_a_real_browser() {
     server.stop().await;
 }
 
-/// A session start: BANG-zero-BANG settings of each motion, augmented Lagrangian.
-fn session_start() -> Value {
-    json!({
-        "generator": {"kind": "bang_zero_bang", "min_scale": 0.1, "max_scale": 1.5},
-        "penalty": {"method": "augmented_lagrangian"},
-        "stop": {"max_cycles": 200, "rho_end": 0.01, "cycle_time_noise_s": 0.002},
-        "cycles_per_evaluation": 1,
-        "sample_period_s": 0.004
-    })
-}
-
-/// A noise-free simulated cell for `cell` (JSON), posting mean squares.
-fn simulated(cell: &Value) -> SimulatedCell {
-    SimulatedCell::new(
-        &common::cell_model(cell),
-        Perturbation::default(),
-        SimOutput::MeanSquares {
-            sample_period_s: 0.004,
-        },
-        1,
-    )
-    .expect("a simulated cell")
-}
-
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_point_near_its_limit_is_marked_in_words_not_only_in_colour() {
     let Some(browser) = browser_or_skip() else {
@@ -232,10 +200,10 @@ async fn a_point_near_its_limit_is_marked_in_words_not_only_in_colour() {
         &server,
         &cell,
         &common::pick_and_place_task(),
-        &session_start(),
+        &common::augmented_lagrangian_start(),
     )
     .await;
-    let mut sim = simulated(&cell);
+    let mut sim = common::exact_sim(&cell, 1);
     common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 1).await;
     let status = server.get(&format!("/v1/sessions/{session_id}")).await;
     let margins: Vec<f64> = status.json["progress"]["constraints"]

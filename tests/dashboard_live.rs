@@ -22,7 +22,6 @@ use std::time::{Duration, Instant};
 
 use base64::Engine as _;
 use common::{TestServer, with};
-use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
 use serde_json::{Value, json};
 
 /// Longest wait for the driver, for a page to show what is expected, or for one command.
@@ -199,7 +198,7 @@ impl Browser<'_> {
             .decode(encoded.as_str().expect("base64 text"))
             .expect("base64 PNG");
         assert!(png.starts_with(b"\x89PNG"), "{file} is a PNG");
-        let path = target_dir().join(file);
+        let path = common::target_dir().join(file);
         std::fs::write(&path, png).expect("write the screenshot");
         eprintln!("screenshot: {}", path.display());
     }
@@ -216,13 +215,6 @@ impl Browser<'_> {
     async fn close(self) {
         self.command("DELETE", "", None).await;
     }
-}
-
-fn target_dir() -> PathBuf {
-    Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .parent()
-        .expect("target directory")
-        .to_path_buf()
 }
 
 /// The driver, or `None` (the test skips) when it is missing outside CI.
@@ -270,24 +262,10 @@ async fn the_session_page_follows_the_session_live() {
     };
     let server = TestServer::start().await;
     let cell = with(common::pick_and_place_cell(), "/name", json!(CELL_NAME));
-    let start = json!({
-        "generator": {"kind": "bang_zero_bang", "min_scale": 0.1, "max_scale": 1.5},
-        "penalty": {"method": "augmented_lagrangian"},
-        "stop": {"max_cycles": 200, "rho_end": 0.01, "cycle_time_noise_s": 0.002},
-        "cycles_per_evaluation": 1,
-        "sample_period_s": 0.004
-    });
+    let start = common::augmented_lagrangian_start();
     let (_, _, session_id) =
         common::start_session(&server, &cell, &common::pick_and_place_task(), &start).await;
-    let mut sim = SimulatedCell::new(
-        &common::cell_model(&cell),
-        Perturbation::default(),
-        SimOutput::MeanSquares {
-            sample_period_s: 0.004,
-        },
-        1,
-    )
-    .expect("a simulated cell");
+    let mut sim = common::exact_sim(&cell, 1);
     let turns = common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 6).await;
     assert_eq!(turns.len(), 6);
     let first = measured_evaluations(&server, session_id).await;

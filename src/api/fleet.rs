@@ -36,16 +36,14 @@ pub(super) async fn fleet(
     if let Some(name) = query.keys().next() {
         return Err(unknown_parameter(name, "no query parameter"));
     }
-    let (cells, records) = {
+    let (cells, latest) = {
         let mut conn = state.store.read().await?;
         (
             cells::list(&mut conn).await?,
-            sessions::list(&mut conn, None, None).await?,
+            sessions::latest_per_cell(&mut conn).await?,
         )
     };
-    // Sessions come in key order, so the last one seen per cell is its latest; a cell runs one
-    // active session at a time and it is always its latest.
-    let latest: HashMap<i64, i64> = records
+    let latest: HashMap<i64, i64> = latest
         .iter()
         .map(|record| (record.cell_id, record.session_id))
         .collect();

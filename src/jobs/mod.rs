@@ -517,12 +517,26 @@ impl Sessions {
         let slot = self.inner.slot(session_id);
         let loaded = slot
             .get_or_try_init(|| async {
+                // An ended session is answered from its row: its frozen cell and its
+                // measurement log are read only to replay an active one.
+                let record = {
+                    let mut conn = self
+                        .inner
+                        .store
+                        .read()
+                        .await
+                        .map_err(|err| Miss::Error(err.into()))?;
+                    sessions::get(&mut conn, session_id)
+                        .await
+                        .map_err(|err| Miss::Error(err.into()))?
+                        .ok_or(Miss::Error(JobError::SessionNotFound(session_id)))?
+                };
+                if !record.state.is_active() {
+                    return Err(Miss::Ended(Box::new(record)));
+                }
                 let stored = load_parts(&self.inner.store, session_id)
                     .await
                     .map_err(Miss::Error)?;
-                if !stored.record.state.is_active() {
-                    return Err(Miss::Ended(Box::new(stored.record)));
-                }
                 let record = stored.record.clone();
                 let engine = tokio::task::spawn_blocking(move || replay(&stored))
                     .await

@@ -234,6 +234,20 @@ pub async fn list(
     rows::all(conn, query, record).await
 }
 
+/// The latest session of every cell that has one, in cell order: its active session when it
+/// has one (a cell runs one at a time, and it is always its latest).
+pub async fn latest_per_cell(
+    conn: &mut SqliteConnection,
+) -> Result<Vec<SessionRecord>, StoreError> {
+    let query = sqlx::query(concat!(
+        "select ",
+        columns!(),
+        " from session where session_id in (select max(session_id) from session group by cell_id) \
+         order by cell_id"
+    ));
+    rows::all(conn, query, record).await
+}
+
 /// Keys of the running and paused sessions, oldest first: those to recover at start-up.
 pub async fn active_ids(conn: &mut SqliteConnection) -> Result<Vec<i64>, StoreError> {
     let query = sqlx::query(

@@ -476,3 +476,46 @@ pub fn assert_detail_contains(reply: &Reply, part: &str) {
         reply.text
     );
 }
+
+/// A noise-free simulated cell for `cell` (JSON) whose gateway posts mean squares sampled every
+/// 4 ms.
+pub fn exact_sim(cell: &Value, seed: u64) -> cycletune::sim::SimulatedCell {
+    cycletune::sim::SimulatedCell::new(
+        &cell_model(cell),
+        cycletune::sim::Perturbation::default(),
+        cycletune::sim::SimOutput::MeanSquares {
+            sample_period_s: 0.004,
+        },
+        seed,
+    )
+    .expect("a simulated cell")
+}
+
+/// A BANG-zero-BANG session, default settings, of [`pick_and_place_task`] on
+/// [`pick_and_place_cell`]: the cell as JSON and the session's key.
+pub async fn pick_and_place_session(server: &TestServer) -> (Value, i64) {
+    let cell = pick_and_place_cell();
+    let start = serde_json::json!({"generator": {"kind": "bang_zero_bang"}});
+    let (_, _, session_id) = start_session(server, &cell, &pick_and_place_task(), &start).await;
+    (cell, session_id)
+}
+
+/// A session start with every setting given: BANG-zero-BANG scales in [0.1, 1.5], augmented
+/// Lagrangian, at most 200 cycles, one cycle per evaluation (without `task_id`).
+pub fn augmented_lagrangian_start() -> Value {
+    serde_json::json!({
+        "generator": {"kind": "bang_zero_bang", "min_scale": 0.1, "max_scale": 1.5},
+        "penalty": {"method": "augmented_lagrangian"},
+        "stop": {"max_cycles": 200, "rho_end": 0.01, "cycle_time_noise_s": 0.002},
+        "cycles_per_evaluation": 1,
+        "sample_period_s": 0.004
+    })
+}
+
+/// The build's `target/` directory, where tests leave screenshots for people to look at.
+pub fn target_dir() -> PathBuf {
+    Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .parent()
+        .expect("target directory")
+        .to_path_buf()
+}
