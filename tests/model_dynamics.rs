@@ -28,16 +28,16 @@ fn seed() -> u64 {
         .unwrap_or(0x5eed_cafe)
 }
 
-/// SplitMix64 (Steele, Lea, Flood 2014): small, seeded, good enough for test inputs.
-struct Rng(u64);
+/// Seeded test inputs from cycletune's own SplitMix64 (Steele, Lea, Flood 2014).
+struct Rng(cycletune::sim::SplitMix64);
 
 impl Rng {
+    fn new(seed: u64) -> Self {
+        Self(cycletune::sim::SplitMix64::new(seed))
+    }
+
     fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     fn uniform(&mut self, low: f64, high: f64) -> f64 {
@@ -151,7 +151,7 @@ fn relative_error(got: &DVector<f64>, expected: &DVector<f64>) -> f64 {
 
 #[test]
 fn two_link_planar_arm_matches_lagrangian_closed_form_in_both_dh_conventions() {
-    let mut rng = Rng(seed());
+    let mut rng = Rng::new(seed());
     for convention in [DhConvention::Standard, DhConvention::Modified] {
         let arm = planar_arm(convention);
         for _ in 0..cases() {
@@ -296,13 +296,13 @@ fn energy_balance_of_the_puma560_with_payload_and_rotors() {
         },
     };
     let arm = puma560().with_payload(Some(payload)).unwrap();
-    let mut rng = Rng(seed() ^ 1);
+    let mut rng = Rng::new(seed() ^ 1);
     check_energy_balance(&arm, &mut rng, "puma560 + 6 kg");
 }
 
 #[test]
 fn energy_balance_of_random_modified_dh_arms() {
-    let mut rng = Rng(seed() ^ 2);
+    let mut rng = Rng::new(seed() ^ 2);
     for _ in 0..3 {
         let links = (0..5)
             .map(|_| {
@@ -423,7 +423,7 @@ fn rnea_matches_lagrange_equations_from_the_jacobian_mass_matrix() {
         puma560().with_payload(Some(payload)).unwrap(),
         SerialArm::from_urdf(URDF_ARM, &options).unwrap(),
     ];
-    let mut rng = Rng(seed() ^ 6);
+    let mut rng = Rng::new(seed() ^ 6);
     for arm in &arms {
         let n = arm.axes();
         for _ in 0..cases().div_ceil(2) {
@@ -466,7 +466,7 @@ fn energy_balance_of_a_urdf_chain_with_fixed_links() {
     assert_eq!(arm.axes(), 4);
     assert_eq!(arm.friction().viscous[0], 2.0);
     assert_eq!(arm.friction().coulomb[0], 4.0);
-    let mut rng = Rng(seed() ^ 3);
+    let mut rng = Rng::new(seed() ^ 3);
     check_energy_balance(&arm, &mut rng, "urdf");
 }
 
@@ -500,7 +500,7 @@ fn urdf_planar_arm_matches_the_closed_form() {
         ..UrdfOptions::default()
     };
     let arm = SerialArm::from_urdf(&urdf, &options).unwrap();
-    let mut rng = Rng(seed() ^ 4);
+    let mut rng = Rng::new(seed() ^ 4);
     for _ in 0..cases() {
         let q = rng.vector(2, -3.0, 3.0);
         let qd = rng.vector(2, -3.0, 3.0);
@@ -516,7 +516,7 @@ fn urdf_planar_arm_matches_the_closed_form() {
 
 #[test]
 fn reduced_path_torque_equals_full_inverse_dynamics_on_the_puma560() {
-    let mut rng = Rng(seed() ^ 5);
+    let mut rng = Rng::new(seed() ^ 5);
     let payload = RigidBody {
         mass: 6.0,
         center_of_mass: [0.0, 0.0, 0.1],

@@ -10,16 +10,16 @@ use cycletune::model::{
 };
 use nalgebra::{DMatrix, DVector};
 
-/// SplitMix64 (Steele, Lea, Flood 2014) with Box–Muller normals: small and seeded.
-struct Rng(u64);
+/// Seeded test inputs from cycletune's own SplitMix64, with Box–Muller normals.
+struct Rng(cycletune::sim::SplitMix64);
 
 impl Rng {
+    fn new(seed: u64) -> Self {
+        Self(cycletune::sim::SplitMix64::new(seed))
+    }
+
     fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     fn uniform(&mut self, low: f64, high: f64) -> f64 {
@@ -120,7 +120,7 @@ fn student_quantiles_match_published_tables() {
 
 #[test]
 fn recovers_known_parameters_from_noisy_runs() {
-    let mut rng = Rng(11);
+    let mut rng = Rng::new(11);
     let runs = synthetic_runs(&mut rng, 100, 0.3, &TRUTH);
     let fit = identify_thermal_model(&runs, &IdentificationOptions::default()).unwrap();
     assert_eq!(fit.degrees_of_freedom, 95);
@@ -174,7 +174,7 @@ fn intervals_cover_the_truth_at_the_nominal_rate() {
     let table = truth_table(&TRUTH);
     let mut covered = vec![0u64; table.len()];
     for seed in 0..seeds {
-        let mut rng = Rng(1000 + seed);
+        let mut rng = Rng::new(1000 + seed);
         let runs = synthetic_runs(&mut rng, 8, 0.5, &TRUTH);
         let fit = identify_thermal_model(&runs, &IdentificationOptions::default()).unwrap();
         for (c, (name, value)) in table.iter().enumerate() {
@@ -205,7 +205,7 @@ fn warnings_flag_exactly_the_intervals_that_contain_zero() {
         b: [[0.5, 0.1], [0.0, 0.4]],
         ..TRUTH
     };
-    let mut rng = Rng(21);
+    let mut rng = Rng::new(21);
     let runs = synthetic_runs(&mut rng, 30, 0.5, &truth);
     let fit = identify_thermal_model(&runs, &IdentificationOptions::default()).unwrap();
     let flagged: Vec<&str> = fit.warnings.iter().map(|w| w.parameter.as_str()).collect();
@@ -230,7 +230,7 @@ fn non_negative_fit_satisfies_the_kkt_conditions() {
     };
     let mut checked = 0;
     for seed in 0..40 {
-        let mut rng = Rng(500 + seed);
+        let mut rng = Rng::new(500 + seed);
         let runs = synthetic_runs(&mut rng, 20, 0.5, &truth);
         let free = identify_thermal_model(&runs, &IdentificationOptions::default()).unwrap();
         let options = IdentificationOptions {
@@ -291,7 +291,7 @@ fn non_negative_fit_satisfies_the_kkt_conditions() {
 
 #[test]
 fn too_few_or_dependent_runs_say_how_many_are_needed() {
-    let mut rng = Rng(31);
+    let mut rng = Rng::new(31);
     let runs = synthetic_runs(&mut rng, 5, 0.1, &TRUTH);
     let err = identify_thermal_model(&runs, &IdentificationOptions::default()).unwrap_err();
     assert_eq!(err.field(), "runs");

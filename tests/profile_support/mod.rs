@@ -56,8 +56,8 @@ pub fn thermal(a: &[f64], b: &[f64], headroom: f64) -> ThermalModel {
     .unwrap()
 }
 
-/// Deterministic generator (SplitMix64), seeded from `CYCLETUNE_PROPTEST_SEED` or `default`.
-pub struct Rng(u64);
+/// cycletune's SplitMix64, seeded from `CYCLETUNE_PROPTEST_SEED` or `default`.
+pub struct Rng(cycletune::sim::SplitMix64);
 
 impl Rng {
     pub fn from_env(default: u64) -> Self {
@@ -65,15 +65,11 @@ impl Rng {
             .ok()
             .and_then(|s| s.parse().ok())
             .unwrap_or(default);
-        Self(seed)
+        Self(cycletune::sim::SplitMix64::new(seed))
     }
 
     pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     /// Uniform in [low, high).
