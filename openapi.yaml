@@ -15,12 +15,24 @@ info:
     `status`, `detail` and, when one value of the request body is to blame, `field`: its path
     in the body (`robot.axes[0].inertia`, `thermal.max_temperature_c[1]`, `motions[1].start[0]`).
     A request that fails writes nothing.
+
+    Access: every route but the public ones (health, contract, dashboard pages, login) needs a
+    bearer token (`Authorization: Bearer ctk_…`, or the dashboard's cookie) with a role:
+    `viewer` reads, `gateway` drives the sessions of its one cell (`next`, `cycles`) and reads
+    that cell, `engineer` changes cells, tasks and sessions, `admin` also manages tokens and
+    reads the audit trail. Without a token: 401; a role or cell that does not fit: 403; too
+    many writes: 429 with `Retry-After`. A service listening on a loopback address in the
+    default `--auth auto` mode lets requests without a token in as an engineer (not admin), when
+    their `Host` names a loopback host. Writes from a browser page of another origin are 403.
   license:
     name: Apache-2.0
     identifier: Apache-2.0
 servers:
   - url: http://127.0.0.1:8080
     description: A local `cycletune serve`
+security:
+  - bearerToken: []
+  - dashboardCookie: []
 tags:
   - name: cells
     description: Robot cells with their dynamic and thermal models.
@@ -36,11 +48,14 @@ tags:
     description: Stateless profile generation along a path.
   - name: dashboard
     description: Web pages for operators, served by the service itself.
+  - name: access
+    description: Tokens, the dashboard's login and the audit trail.
 paths:
   /healthz:
     get:
       tags: [service]
       operationId: health
+      security: []
       summary: Liveness and database reachability
       responses:
         "200":
@@ -60,6 +75,7 @@ paths:
     get:
       tags: [dashboard]
       operationId: dashboardCells
+      security: []
       summary: Dashboard page listing every cell and its latest session
       responses:
         "200":
@@ -79,6 +95,7 @@ paths:
     get:
       tags: [dashboard]
       operationId: dashboardSession
+      security: []
       summary: Dashboard page of one session, with convergence and profile plots
       responses:
         "200":
@@ -87,10 +104,28 @@ paths:
             text/html:
               schema:
                 type: string
+  /login:
+    get:
+      tags: [dashboard]
+      operationId: dashboardLogin
+      security: []
+      summary: Dashboard login page
+      description: |
+        A form for a viewer, engineer or admin token; its script posts it to `/v1/login`, which
+        keeps it in an `HttpOnly`, `SameSite=Strict` cookie, and goes back to the page the
+        visitor came from (`?next=/sessions/3`).
+      responses:
+        "200":
+          description: An HTML page.
+          content:
+            text/html:
+              schema:
+                type: string
   /dashboard/dashboard.css:
     get:
       tags: [dashboard]
       operationId: dashboardStylesheet
+      security: []
       summary: Stylesheet of the dashboard pages
       responses:
         "200":
@@ -103,6 +138,7 @@ paths:
     get:
       tags: [dashboard]
       operationId: dashboardScript
+      security: []
       summary: Script of the dashboard pages
       responses:
         "200":
@@ -115,6 +151,7 @@ paths:
     get:
       tags: [service]
       operationId: openapi
+      security: []
       summary: This contract
       responses:
         "200":
@@ -123,6 +160,233 @@ paths:
             application/yaml:
               schema:
                 type: string
+  /v1/tokens:
+    get:
+      tags: [access]
+      operationId: listTokens
+      summary: Every token, revoked ones included, never their secrets (admin)
+      responses:
+        "200":
+          description: The tokens, oldest first.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/TokenList"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+    post:
+      tags: [access]
+      operationId: createToken
+      summary: Create a token and show its secret, this once (admin)
+      description: |
+        Roles: `admin` (everything, and tokens and the audit trail), `engineer` (cells, tasks,
+        thermal identification, sessions), `gateway` (bound to `cell_id`: `next` and `cycles` of
+        that cell's sessions, and reading that cell), `viewer` (reading). The secret is stored
+        only as its SHA-256 and is not shown again. Names are unique among unrevoked tokens.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/TokenInput"
+            example:
+              name: control-room
+              role: viewer
+              expires_in_s: 7776000
+      responses:
+        "201":
+          description: The token and its secret; `Location` gives its URL.
+          headers:
+            Location:
+              schema:
+                type: string
+              example: /v1/tokens/4
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/CreatedToken"
+        "400":
+          $ref: "#/components/responses/MalformedJson"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "409":
+          $ref: "#/components/responses/Conflict"
+        "413":
+          $ref: "#/components/responses/PayloadTooLarge"
+        "415":
+          $ref: "#/components/responses/UnsupportedMediaType"
+        "422":
+          $ref: "#/components/responses/Invalid"
+        "429":
+          $ref: "#/components/responses/RateLimited"
+  /v1/tokens/{token_id}:
+    parameters:
+      - name: token_id
+        in: path
+        required: true
+        description: Key of the token.
+        schema:
+          type: integer
+          format: int64
+          minimum: 1
+    delete:
+      tags: [access]
+      operationId: revokeToken
+      summary: Revoke a token; it stops working at the next request (admin)
+      description: The token's row stays, so that the audit trail keeps naming it. Revoking a revoked token changes nothing.
+      responses:
+        "200":
+          description: The token, with `revoked_at`.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Token"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "404":
+          $ref: "#/components/responses/NotFound"
+        "429":
+          $ref: "#/components/responses/RateLimited"
+  /v1/login:
+    post:
+      tags: [access]
+      operationId: login
+      security: []
+      summary: Keep a token in the dashboard's cookie
+      description: |
+        Checks the token and answers with `Set-Cookie: cycletune_token=…; Path=/; HttpOnly;
+        SameSite=Strict` (and `Secure` behind a TLS proxy that sends `X-Forwarded-Proto:
+        https`). Gateway tokens do not log in (403). Writes authenticated by the cookie need an
+        `Origin` header of this service.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/LoginInput"
+            example:
+              token: ctk_fPq2Wl0b1tM7cVxQ9sZk3yHn8RgJdA5eUoLiT4vB6wC
+      responses:
+        "200":
+          description: The caller; the cookie is set.
+          headers:
+            Set-Cookie:
+              schema:
+                type: string
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Me"
+        "400":
+          $ref: "#/components/responses/MalformedJson"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "415":
+          $ref: "#/components/responses/UnsupportedMediaType"
+        "422":
+          $ref: "#/components/responses/Invalid"
+  /v1/logout:
+    post:
+      tags: [access]
+      operationId: logout
+      security: []
+      summary: Remove the dashboard's cookie
+      responses:
+        "204":
+          description: The cookie is removed (`Max-Age=0`).
+        "403":
+          $ref: "#/components/responses/Forbidden"
+  /v1/me:
+    get:
+      tags: [access]
+      operationId: me
+      summary: Who the caller is
+      responses:
+        "200":
+          description: The token's name, role and cell, or `anonymous` on loopback.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Me"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+  /v1/audit:
+    get:
+      tags: [access]
+      operationId: audit
+      summary: The audit trail of writes, newest first (admin)
+      description: |
+        One event per successful change (cells, tasks, applied identifications, session starts,
+        pauses, resumes and cancels, tokens), naming the token that made it. Measurements are
+        not repeated here: the session's history names the gateway of each
+        (`GET /v1/sessions/{session_id}/history`, `measurements`).
+      parameters:
+        - name: actor
+          in: query
+          description: Only events of this token name (`anonymous` for loopback without a token).
+          schema:
+            type: string
+        - name: method
+          in: query
+          description: Only this HTTP method.
+          schema:
+            type: string
+            enum: [POST, PUT, DELETE]
+        - name: path
+          in: query
+          description: Only paths that start with this (`/v1/cells/3/`).
+          schema:
+            type: string
+        - name: since
+          in: query
+          description: Only events at or after this time (RFC 3339).
+          schema:
+            type: string
+            format: date-time
+        - name: until
+          in: query
+          description: Only events before this time (RFC 3339).
+          schema:
+            type: string
+            format: date-time
+        - name: before
+          in: query
+          description: Only events older than this `audit_event_id` (the last of a page).
+          schema:
+            type: integer
+            format: int64
+            minimum: 1
+        - name: limit
+          in: query
+          description: At most this many events.
+          schema:
+            type: integer
+            minimum: 1
+            maximum: 1000
+            default: 100
+      responses:
+        "200":
+          description: The events.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/AuditList"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "422":
+          $ref: "#/components/responses/Invalid"
   /v1/cells:
     get:
       tags: [cells]
@@ -135,6 +399,10 @@ paths:
             application/json:
               schema:
                 $ref: "#/components/schemas/CellList"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
     post:
       tags: [cells]
       operationId: createCell
@@ -189,6 +457,12 @@ paths:
           $ref: "#/components/responses/UnsupportedMediaType"
         "422":
           $ref: "#/components/responses/Invalid"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
   /v1/cells/{cell_id}:
     parameters:
       - $ref: "#/components/parameters/CellId"
@@ -205,6 +479,10 @@ paths:
                 $ref: "#/components/schemas/Cell"
         "404":
           $ref: "#/components/responses/NotFound"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
     put:
       tags: [cells]
       operationId: replaceCell
@@ -258,6 +536,12 @@ paths:
           $ref: "#/components/responses/UnsupportedMediaType"
         "422":
           $ref: "#/components/responses/Invalid"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
     delete:
       tags: [cells]
       operationId: deleteCell
@@ -270,6 +554,12 @@ paths:
           $ref: "#/components/responses/NotFound"
         "409":
           $ref: "#/components/responses/Conflict"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
   /v1/cells/{cell_id}/tasks:
     parameters:
       - $ref: "#/components/parameters/CellId"
@@ -286,6 +576,10 @@ paths:
                 $ref: "#/components/schemas/TaskList"
         "404":
           $ref: "#/components/responses/NotFound"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
     post:
       tags: [tasks]
       operationId: createTask
@@ -340,6 +634,12 @@ paths:
           $ref: "#/components/responses/UnsupportedMediaType"
         "422":
           $ref: "#/components/responses/Invalid"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
   /v1/cells/{cell_id}/tasks/{task_id}:
     parameters:
       - $ref: "#/components/parameters/CellId"
@@ -357,6 +657,10 @@ paths:
                 $ref: "#/components/schemas/Task"
         "404":
           $ref: "#/components/responses/NotFound"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
     put:
       tags: [tasks]
       operationId: replaceTask
@@ -402,6 +706,12 @@ paths:
           $ref: "#/components/responses/UnsupportedMediaType"
         "422":
           $ref: "#/components/responses/Invalid"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
     delete:
       tags: [tasks]
       operationId: deleteTask
@@ -411,6 +721,12 @@ paths:
           description: The task is deleted.
         "404":
           $ref: "#/components/responses/NotFound"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
   # Thermal identification and prediction (issue 3), profiles (issue 4).
   /v1/cells/{cell_id}/thermal-identification:
     parameters:
@@ -471,6 +787,12 @@ paths:
           $ref: "#/components/responses/UnsupportedMediaType"
         "422":
           $ref: "#/components/responses/Invalid"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
   /v1/cells/{cell_id}/thermal-prediction:
     parameters:
       - $ref: "#/components/parameters/CellId"
@@ -511,6 +833,12 @@ paths:
           $ref: "#/components/responses/UnsupportedMediaType"
         "422":
           $ref: "#/components/responses/Invalid"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
   /v1/profiles:
     post:
       tags: [profiles]
@@ -558,6 +886,12 @@ paths:
           $ref: "#/components/responses/UnsupportedMediaType"
         "422":
           $ref: "#/components/responses/Invalid"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
   # Optimization sessions (issue 6).
   /v1/cells/{cell_id}/sessions:
     parameters:
@@ -617,6 +951,12 @@ paths:
           $ref: "#/components/responses/UnsupportedMediaType"
         "422":
           $ref: "#/components/responses/Invalid"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
   /v1/sessions:
     get:
       tags: [sessions]
@@ -646,6 +986,10 @@ paths:
                 $ref: "#/components/schemas/SessionList"
         "422":
           $ref: "#/components/responses/Invalid"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
   /v1/fleet:
     get:
       tags: [sessions]
@@ -664,6 +1008,10 @@ paths:
                 $ref: "#/components/schemas/Fleet"
         "422":
           $ref: "#/components/responses/Invalid"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
   /v1/sessions/{session_id}:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -683,6 +1031,10 @@ paths:
                 $ref: "#/components/schemas/Session"
         "404":
           $ref: "#/components/responses/NotFound"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
   /v1/sessions/{session_id}/next:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -720,6 +1072,10 @@ paths:
           $ref: "#/components/responses/Conflict"
         "422":
           $ref: "#/components/responses/Invalid"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
   /v1/sessions/{session_id}/cycles:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -773,6 +1129,12 @@ paths:
           $ref: "#/components/responses/UnsupportedMediaType"
         "422":
           $ref: "#/components/responses/Invalid"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
   /v1/sessions/{session_id}/history:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -789,6 +1151,10 @@ paths:
                 $ref: "#/components/schemas/SessionHistory"
         "404":
           $ref: "#/components/responses/NotFound"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
   /v1/sessions/{session_id}/result:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -809,6 +1175,10 @@ paths:
                 $ref: "#/components/schemas/SessionResult"
         "404":
           $ref: "#/components/responses/NotFound"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
   /v1/sessions/{session_id}/profiles:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -844,6 +1214,10 @@ paths:
           $ref: "#/components/responses/NotFound"
         "422":
           $ref: "#/components/responses/Invalid"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
   /v1/sessions/{session_id}/events:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -871,6 +1245,10 @@ paths:
                 event: session
                 id: 3:running
                 data: {"session_id":1,"cell_id":1,"task_id":1,"state":"running",...}
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
 
         "404":
           $ref: "#/components/responses/NotFound"
@@ -893,6 +1271,12 @@ paths:
           $ref: "#/components/responses/NotFound"
         "409":
           $ref: "#/components/responses/Conflict"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
   /v1/sessions/{session_id}/resume:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -912,6 +1296,12 @@ paths:
           $ref: "#/components/responses/NotFound"
         "409":
           $ref: "#/components/responses/Conflict"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
   /v1/sessions/{session_id}/cancel:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -934,6 +1324,12 @@ paths:
           $ref: "#/components/responses/NotFound"
         "409":
           $ref: "#/components/responses/Conflict"
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "429":
+          $ref: "#/components/responses/RateLimited"
 components:
   parameters:
     CellId:
@@ -963,7 +1359,63 @@ components:
         type: integer
         format: int64
         minimum: 1
+  securitySchemes:
+    bearerToken:
+      type: http
+      scheme: bearer
+      description: A token created by `cycletune token create` or `POST /v1/tokens` (`ctk_…`).
+    dashboardCookie:
+      type: apiKey
+      in: cookie
+      name: cycletune_token
+      description: The same token, kept by the dashboard's login (`POST /v1/login`).
   responses:
+    Unauthenticated:
+      description: |
+        No token where one is needed, or an unknown, revoked or expired one (never echoed).
+      headers:
+        WWW-Authenticate:
+          schema:
+            type: string
+          example: Bearer realm="cycletune"
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+          example:
+            type: urn:cycletune:problem:unauthenticated
+            title: Unauthorized
+            status: 401
+            detail: "this route needs a token: send `Authorization: Bearer <token>`"
+    Forbidden:
+      description: |
+        The token's role may not do this, a gateway token names another cell, or a browser
+        write comes from another origin.
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+          example:
+            type: urn:cycletune:problem:forbidden
+            title: Forbidden
+            status: 403
+            detail: the gateway token "plc-line-2" drives cell 3 only
+    RateLimited:
+      description: The token made more writes than its rate (`--write-rate`, `--write-burst`).
+      headers:
+        Retry-After:
+          description: Seconds until the next write is accepted.
+          schema:
+            type: integer
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+          example:
+            type: urn:cycletune:problem:rate-limited
+            title: Too Many Requests
+            status: 429
+            detail: "the token \"plc-line-2\" made more than 20 writes per second; retry in 1 s"
     MalformedJson:
       description: The body is not valid JSON.
       content:
@@ -1023,6 +1475,142 @@ components:
           schema:
             $ref: "#/components/schemas/Problem"
   schemas:
+    Role:
+      type: string
+      enum: [admin, engineer, gateway, viewer]
+    Token:
+      type: object
+      required: [token_id, name, role, cell_id, created_by, created_at, expires_at, revoked_at]
+      properties:
+        token_id:
+          type: integer
+          format: int64
+        name:
+          type: string
+        role:
+          $ref: "#/components/schemas/Role"
+        cell_id:
+          type: [integer, "null"]
+          format: int64
+          description: The cell of a gateway token.
+        created_by:
+          type: string
+          description: Name of the token that created it, or `cli`.
+        created_at:
+          type: string
+          format: date-time
+        expires_at:
+          type: [string, "null"]
+          format: date-time
+        revoked_at:
+          type: [string, "null"]
+          format: date-time
+    TokenInput:
+      type: object
+      additionalProperties: false
+      required: [name, role]
+      properties:
+        name:
+          type: string
+          pattern: "^[A-Za-z0-9._@-]{1,64}$"
+        role:
+          $ref: "#/components/schemas/Role"
+        cell_id:
+          type: integer
+          format: int64
+          minimum: 1
+          description: Required for a gateway token, refused for the other roles.
+        expires_in_s:
+          type: integer
+          minimum: 1
+          maximum: 316224000
+          description: Lifetime from now [s]; a token without one never expires.
+    CreatedToken:
+      type: object
+      required: [token, secret]
+      properties:
+        token:
+          $ref: "#/components/schemas/Token"
+        secret:
+          type: string
+          pattern: "^ctk_[A-Za-z0-9_-]{43}$"
+          description: "Send as `Authorization: Bearer <secret>`; shown this once."
+    TokenList:
+      type: object
+      required: [tokens]
+      properties:
+        tokens:
+          type: array
+          items:
+            $ref: "#/components/schemas/Token"
+    LoginInput:
+      type: object
+      additionalProperties: false
+      required: [token]
+      properties:
+        token:
+          type: string
+    Me:
+      type: object
+      required: [name, role, cell_id, token_id]
+      properties:
+        name:
+          type: string
+          description: Name of the token, or `anonymous` (loopback without a token).
+        role:
+          $ref: "#/components/schemas/Role"
+        cell_id:
+          type: [integer, "null"]
+          format: int64
+        token_id:
+          type: [integer, "null"]
+          format: int64
+    AuditEvent:
+      type: object
+      required: [audit_event_id, actor, token_id, role, method, path, status, request_id, created_at]
+      properties:
+        audit_event_id:
+          type: integer
+          format: int64
+        actor:
+          type: string
+        token_id:
+          type: [integer, "null"]
+          format: int64
+        role:
+          $ref: "#/components/schemas/Role"
+        method:
+          type: string
+        path:
+          type: string
+        status:
+          type: integer
+        request_id:
+          type: [string, "null"]
+          description: The `x-request-id` of the request, as in the log.
+        created_at:
+          type: string
+          format: date-time
+    AuditList:
+      type: object
+      required: [events]
+      properties:
+        events:
+          type: array
+          items:
+            $ref: "#/components/schemas/AuditEvent"
+    MeasurementOrigin:
+      type: object
+      required: [cycle, posted_by, received_at]
+      properties:
+        cycle:
+          type: integer
+        posted_by:
+          type: [string, "null"]
+          description: Name of the token that posted it (`anonymous` on loopback without one).
+        received_at:
+          type: string
+          format: date-time
     Problem:
       type: object
       description: |
@@ -2343,7 +2931,7 @@ components:
             type: number
     SessionHistory:
       type: object
-      required: [session_id, history]
+      required: [session_id, history, measurements]
       properties:
         session_id:
           type: integer
@@ -2352,6 +2940,11 @@ components:
           type: array
           items:
             $ref: "#/components/schemas/HistoryRow"
+        measurements:
+          type: array
+          description: Who posted each measured cycle, and when, in cycle order.
+          items:
+            $ref: "#/components/schemas/MeasurementOrigin"
     HistoryRow:
       type: object
       required: [evaluation, purpose, parameters, cycles, constraints, predicted_temperature_c, feasible, failed]

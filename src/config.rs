@@ -8,8 +8,12 @@ use std::time::Duration;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use crate::api::{DEFAULT_BODY_LIMIT_BYTES, DEFAULT_REQUEST_TIMEOUT, Settings};
+use crate::api::auth::{DEFAULT_WRITE_BURST, DEFAULT_WRITE_RATE_PER_S};
+use crate::api::{
+    AuthMode, AuthSettings, DEFAULT_BODY_LIMIT_BYTES, DEFAULT_REQUEST_TIMEOUT, Settings,
+};
 use crate::sim::Perturbation;
+use crate::store::tokens::Role;
 
 /// Log filter used when `RUST_LOG` is not set.
 pub const DEFAULT_LOG_FILTER: &str = "cycletune=info,tower_http=info";
@@ -41,6 +45,80 @@ pub enum Command {
     Sim(SimArgs),
     /// Run the applications of §6.1 on simulated cells and write a report, CSV and SVG.
     Demo(DemoArgs),
+    /// Create, list and revoke access tokens in the database (works while the service is
+    /// stopped, to create the first admin token).
+    Token(TokenArgs),
+}
+
+/// Options of `cycletune token`.
+#[derive(Debug, Args)]
+pub struct TokenArgs {
+    /// SQLite database file, created if missing.
+    #[arg(
+        long,
+        env = "CYCLETUNE_DATABASE",
+        default_value = "cycletune.db",
+        global = true
+    )]
+    pub database: PathBuf,
+    /// What to do with tokens.
+    #[command(subcommand)]
+    pub command: TokenCommand,
+}
+
+/// Subcommands of `cycletune token`.
+#[derive(Debug, Subcommand)]
+pub enum TokenCommand {
+    /// Create a token and print its secret, which is shown this once.
+    Create {
+        /// Who holds it (`plc-line-2`), as the audit trail names them.
+        #[arg(long)]
+        name: String,
+        /// What it may do.
+        #[arg(long, value_parser = parse_role)]
+        role: Role,
+        /// The cell a gateway token drives.
+        #[arg(long)]
+        cell: Option<i64>,
+        /// Lifetime: seconds, or a number with s, m, h or d (`90d`); never expires if absent.
+        #[arg(long, value_parser = parse_lifetime)]
+        expires_in: Option<u64>,
+    },
+    /// List every token (never their secrets).
+    List,
+    /// Revoke a token, by key or by name; it stops working at the next request.
+    Revoke {
+        /// Key (`3`) or name (`plc-line-2`) of the token.
+        token: String,
+    },
+}
+
+fn parse_role(text: &str) -> Result<Role, String> {
+    Role::parse(text).ok_or_else(|| {
+        let names: Vec<&str> = Role::ALL.iter().map(|role| role.as_str()).collect();
+        format!("{text:?} is not one of {}", names.join(", "))
+    })
+}
+
+/// Seconds of a lifetime given as `3600`, `90s`, `30m`, `12h` or `90d`.
+pub fn parse_lifetime(text: &str) -> Result<u64, String> {
+    let (number, unit) = match text.char_indices().last() {
+        Some((at, unit)) if unit.is_ascii_alphabetic() => (&text[..at], unit),
+        _ => (text, 's'),
+    };
+    let factor = match unit {
+        's' => 1,
+        'm' => 60,
+        'h' => 3600,
+        'd' => 86_400,
+        _ => return Err(format!("{text:?}: the unit must be s, m, h or d")),
+    };
+    number
+        .parse::<u64>()
+        .ok()
+        .and_then(|count| count.checked_mul(factor))
+        .filter(|seconds| *seconds > 0)
+        .ok_or_else(|| format!("{text:?} is not a positive lifetime (3600, 90s, 30m, 12h, 90d)"))
 }
 
 /// Options of `cycletune sim`.
@@ -56,6 +134,9 @@ pub struct SimArgs {
     /// Key of the session to run.
     #[arg(long)]
     pub session: i64,
+    /// Token to send as `Authorization: Bearer` (a gateway token of the session's cell).
+    #[arg(long, env = "CYCLETUNE_TOKEN", hide_env_values = true)]
+    pub token: Option<String>,
     /// Seed of the simulated cell's randomness.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -127,14 +208,37 @@ pub struct ServeArgs {
         default_value_t = DEFAULT_REQUEST_TIMEOUT.as_secs()
     )]
     pub request_timeout: u64,
+    /// When a token is needed: `auto` (everywhere but on a loopback address) or `required`.
+    #[arg(long, env = "CYCLETUNE_AUTH", value_enum, default_value_t = AuthMode::Auto)]
+    pub auth: AuthMode,
+    /// Origins whose pages may call the API (CORS), comma-separated; none by default.
+    #[arg(long, env = "CYCLETUNE_CORS_ORIGINS", value_delimiter = ',')]
+    pub cors_origin: Vec<String>,
+    /// Writes per second and token before a 429; 0 for no limit.
+    #[arg(long, env = "CYCLETUNE_WRITE_RATE", default_value_t = DEFAULT_WRITE_RATE_PER_S)]
+    pub write_rate: u32,
+    /// Writes a token may make at once.
+    #[arg(long, env = "CYCLETUNE_WRITE_BURST", default_value_t = DEFAULT_WRITE_BURST)]
+    pub write_burst: u32,
 }
 
 impl ServeArgs {
-    /// The request limits these options describe.
+    /// The request limits and access settings these options describe.
     pub fn settings(&self) -> Settings {
         Settings {
             body_limit_bytes: self.body_limit,
             request_timeout: Duration::from_secs(self.request_timeout),
+            auth: AuthSettings {
+                mode: self.auth,
+                cors_origins: self
+                    .cors_origin
+                    .iter()
+                    .map(|origin| origin.trim().trim_end_matches('/').to_owned())
+                    .filter(|origin| !origin.is_empty())
+                    .collect(),
+                write_rate_per_s: self.write_rate,
+                write_burst: self.write_burst,
+            },
         }
     }
 }
@@ -174,6 +278,18 @@ mod tests {
     use super::*;
 
     #[test]
+    fn lifetimes_read_with_their_units() {
+        assert_eq!(parse_lifetime("3600"), Ok(3600));
+        assert_eq!(parse_lifetime("90s"), Ok(90));
+        assert_eq!(parse_lifetime("30m"), Ok(1800));
+        assert_eq!(parse_lifetime("12h"), Ok(43_200));
+        assert_eq!(parse_lifetime("90d"), Ok(7_776_000));
+        for bad in ["", "0", "d", "-5m", "3w", "1.5h", "99999999999999999999d"] {
+            assert!(parse_lifetime(bad).is_err(), "{bad:?}");
+        }
+    }
+
+    #[test]
     fn serve_defaults_match_the_readme() {
         let cli = Cli::try_parse_from(["cycletune", "serve"]).unwrap();
         let Command::Serve(args) = cli.command else {
@@ -185,6 +301,9 @@ mod tests {
         }
         if std::env::var_os("CYCLETUNE_DATABASE").is_none() {
             assert_eq!(args.database, PathBuf::from("cycletune.db"));
+        }
+        if std::env::var_os("CYCLETUNE_AUTH").is_none() {
+            assert_eq!(args.auth, AuthMode::Auto);
         }
         assert_eq!(
             Cli::try_parse_from(["cycletune", "serve", "--log-format", "json"])

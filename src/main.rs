@@ -5,11 +5,11 @@ use std::process::ExitCode;
 use clap::Parser;
 use cycletune::api::{self, AppState};
 use cycletune::config::{
-    Cli, Command, DEFAULT_LOG_FILTER, DemoArgs, QUIET_LOG_FILTER, ServeArgs, SimArgs,
-    init_tracing_with,
+    Cli, Command, DEFAULT_LOG_FILTER, DemoArgs, QUIET_LOG_FILTER, ServeArgs, SimArgs, TokenArgs,
+    TokenCommand, init_tracing_with,
 };
 use cycletune::demo::{DemoOptions, format_report, run_demo};
-use cycletune::gateway::{Progress, run_simulated_gateway};
+use cycletune::gateway::{Progress, Server, run_simulated_gateway};
 use cycletune::store::Store;
 
 #[tokio::main]
@@ -17,13 +17,14 @@ async fn main() -> ExitCode {
     let cli = Cli::parse();
     let default_filter = match cli.command {
         Command::Serve(_) => DEFAULT_LOG_FILTER,
-        Command::Sim(_) | Command::Demo(_) => QUIET_LOG_FILTER,
+        Command::Sim(_) | Command::Demo(_) | Command::Token(_) => QUIET_LOG_FILTER,
     };
     init_tracing_with(cli.log_format, default_filter);
     let outcome = match cli.command {
         Command::Serve(args) => serve(args).await,
         Command::Sim(args) => sim(args).await,
         Command::Demo(args) => demo(args).await,
+        Command::Token(args) => token(args).await,
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
@@ -36,21 +37,130 @@ async fn main() -> ExitCode {
 }
 
 async fn serve(args: ServeArgs) -> Result<(), String> {
-    let store = Store::open(&args.database)
-        .await
-        .map_err(|err| err.to_string())?;
+    // The port first: a service that cannot listen leaves no database file behind.
     let listener = tokio::net::TcpListener::bind(&args.listen)
         .await
         .map_err(|err| format!("cannot listen on {}: {err}", args.listen))?;
     let address = listener.local_addr().map_err(|err| err.to_string())?;
-    tracing::info!(%address, database = %args.database.display(), "cycletune listening");
-    let state = AppState::new(store.clone(), args.settings());
+    let store = Store::open(&args.database)
+        .await
+        .map_err(|err| err.to_string())?;
+    let state =
+        AppState::new(store.clone(), args.settings()).listening_on(address.ip().is_loopback());
+    let access = if state.anonymous_loopback() {
+        "tokens optional on loopback"
+    } else {
+        "every request needs a token"
+    };
+    tracing::info!(%address, database = %args.database.display(), access, "cycletune listening");
     api::serve(listener, state, api::shutdown_signal())
         .await
-        .map_err(|err| format!("server error: {err}"))?;
+        .map_err(|err| format!("cannot serve on {address}: {err}"))?;
     store.close().await;
     tracing::info!("stopped");
     Ok(())
+}
+
+async fn token(args: TokenArgs) -> Result<(), String> {
+    use cycletune::store::tokens::{self, NewToken};
+    let store = Store::open(&args.database)
+        .await
+        .map_err(|err| err.to_string())?;
+    let mut tx = store.write().await.map_err(|err| err.to_string())?;
+    let outcome = match args.command {
+        TokenCommand::Create {
+            name,
+            role,
+            cell,
+            expires_in,
+        } => {
+            let new = NewToken {
+                name,
+                role,
+                cell_id: cell,
+                expires_in_s: expires_in,
+            };
+            new.validate().map_err(|err| err.detail)?;
+            if let Some(cell_id) = cell
+                && cycletune::store::cells::get(&mut tx, cell_id)
+                    .await
+                    .map_err(|err| err.to_string())?
+                    .is_none()
+            {
+                return Err(format!(
+                    "there is no cell {cell_id} in {}",
+                    args.database.display()
+                ));
+            }
+            let (token, secret) = tokens::create(&mut tx, &new, "cli")
+                .await
+                .map_err(|err| err.to_string())?
+                .ok_or_else(|| format!("a valid token is already named {:?}", new.name))?;
+            eprintln!(
+                "created token {} {:?} ({}{}); its secret is shown this once:",
+                token.token_id,
+                token.name,
+                token.role,
+                token
+                    .cell_id
+                    .map(|cell| format!(", cell {cell}"))
+                    .unwrap_or_default()
+            );
+            println!("{secret}");
+            Ok(())
+        }
+        TokenCommand::List => {
+            let all = tokens::list(&mut tx).await.map_err(|err| err.to_string())?;
+            println!("{}", format_tokens(&all));
+            Ok(())
+        }
+        TokenCommand::Revoke { token } => {
+            let found = match token.parse::<i64>() {
+                Ok(token_id) => tokens::get(&mut tx, token_id).await,
+                Err(_) => tokens::find_unrevoked(&mut tx, &token).await,
+            }
+            .map_err(|err| err.to_string())?
+            .ok_or_else(|| format!("no token {token:?}"))?;
+            let revoked = tokens::revoke(&mut tx, found.token_id)
+                .await
+                .map_err(|err| err.to_string())?
+                .ok_or_else(|| format!("no token {token:?}"))?;
+            println!(
+                "revoked token {} {:?} at {}",
+                revoked.token_id,
+                revoked.name,
+                revoked.revoked_at.unwrap_or_default()
+            );
+            Ok(())
+        }
+    };
+    tx.commit().await.map_err(|err| err.to_string())?;
+    store.close().await;
+    outcome
+}
+
+/// The tokens as a table: key, name, role, cell, created, expires, revoked.
+fn format_tokens(all: &[cycletune::store::tokens::TokenRecord]) -> String {
+    let mut text = format!(
+        "{:>5}  {:<24} {:<8} {:>5}  {:<24} {:<24} {}",
+        "id", "name", "role", "cell", "created", "expires", "revoked"
+    );
+    for token in all {
+        text.push_str(&format!(
+            "\n{:>5}  {:<24} {:<8} {:>5}  {:<24} {:<24} {}",
+            token.token_id,
+            token.name,
+            token.role.as_str(),
+            token
+                .cell_id
+                .map(|cell| cell.to_string())
+                .unwrap_or_else(|| "-".into()),
+            token.created_at,
+            token.expires_at.as_deref().unwrap_or("never"),
+            token.revoked_at.as_deref().unwrap_or("-"),
+        ));
+    }
+    text
 }
 
 async fn demo(args: DemoArgs) -> Result<(), String> {
@@ -72,7 +182,7 @@ async fn sim(args: SimArgs) -> Result<(), String> {
     let runtime = tokio::runtime::Handle::current();
     let run = tokio::task::spawn_blocking(move || {
         run_simulated_gateway(
-            &args.server,
+            &Server::new(&args.server, args.token.clone()),
             args.session,
             args.perturbation(),
             args.seed,

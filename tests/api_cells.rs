@@ -433,7 +433,9 @@ async fn a_streamed_body_over_the_limit_is_413() {
     let chunk = format!("{{\"name\": \"{}\"}}", "z".repeat(8000));
     let request = format!(
         "POST /v1/cells HTTP/1.1\r\nhost: localhost\r\ncontent-type: application/json\r\n\
-         transfer-encoding: chunked\r\nconnection: close\r\n\r\n{:x}\r\n{chunk}\r\n0\r\n\r\n",
+         authorization: Bearer {}\r\ntransfer-encoding: chunked\r\nconnection: close\r\n\r\n\
+         {:x}\r\n{chunk}\r\n0\r\n\r\n",
+        server.tokens.engineer,
         chunk.len()
     );
     stream.write_all(request.as_bytes()).await.unwrap();

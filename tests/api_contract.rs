@@ -1,5 +1,6 @@
-//! The contract `openapi.yaml` against the router: same routes, and every request-body example
-//! works on a fresh server when posted in the order of the spec.
+//! The contract `openapi.yaml` against the router: same routes, every request-body example
+//! works on a fresh server when posted in the order of the spec, and every route declares its
+//! security and the 401, 403 and 429 answers the access checks give.
 
 mod common;
 
@@ -58,6 +59,7 @@ async fn request_examples_work_in_spec_order() {
     let spec = spec();
     let mut ids: Vec<(String, String)> = Vec::new();
     let mut posted = 0;
+    let mut secret: Option<String> = None;
     // In the order of the document (a JSON object forgets it): cells, tasks, then sessions.
     let document: serde_yaml_ng::Value =
         serde_yaml_ng::from_str(cycletune::api::OPENAPI_YAML).unwrap();
@@ -85,13 +87,30 @@ async fn request_examples_work_in_spec_order() {
                 "no earlier response gave a value for {url}"
             );
             let method = Method::from_bytes(method.to_uppercase().as_bytes()).unwrap();
-            let reply = server.json(method.clone(), &url, example).await;
+            // The login takes the secret of the token the example before it created.
+            let mut example = example.clone();
+            if let (Some(slot), Some(secret)) = (example.get_mut("token"), &secret) {
+                *slot = Value::from(secret.clone());
+            }
+            // As an admin, who may post every example (tokens included).
+            let reply = server
+                .send_as(
+                    Some(&server.tokens.admin),
+                    method.clone(),
+                    &url,
+                    Some(&example),
+                    &[],
+                )
+                .await;
             assert!(
                 (200..300).contains(&reply.status),
                 "{method} {url} with the spec's example: {} {}",
                 reply.status,
                 reply.text
             );
+            if let Some(created) = reply.json.get("secret").and_then(Value::as_str) {
+                secret = Some(created.to_owned());
+            }
             // Keys of created resources fill the path parameters of later paths.
             for key in ["cell_id", "task_id", "session_id"] {
                 if let Some(id) = reply.json.get(key).and_then(Value::as_i64) {
@@ -103,11 +122,61 @@ async fn request_examples_work_in_spec_order() {
         }
     }
     assert_eq!(
-        posted, 9,
-        "POST and PUT of cells and tasks, thermal and profile POSTs, session start and \
-         measurement carry examples"
+        posted, 11,
+        "token creation and login, POST and PUT of cells and tasks, thermal and profile \
+         POSTs, session start and measurement carry examples"
     );
     server.stop().await;
+}
+
+#[test]
+fn every_route_declares_its_security_and_refusals() {
+    use cycletune::api::Access;
+    let spec = spec();
+    assert_eq!(
+        spec["components"]["securitySchemes"]["bearerToken"]["scheme"],
+        "bearer"
+    );
+    assert_eq!(
+        spec["security"],
+        serde_json::json!([{"bearerToken": []}, {"dashboardCookie": []}])
+    );
+    for endpoint in cycletune::api::endpoints() {
+        let method = endpoint.method.as_str().to_lowercase();
+        let operation = &spec["paths"][endpoint.path][&method];
+        let what = format!("{} {}", endpoint.method, endpoint.path);
+        let responses = operation["responses"].as_object().expect("responses");
+        let refers = |code: &str, target: &str| {
+            responses.get(code).and_then(|r| r.get("$ref")) == Some(&Value::from(target))
+        };
+        if endpoint.access == Access::Public {
+            assert_eq!(
+                operation["security"],
+                serde_json::json!([]),
+                "{what} is public"
+            );
+            assert!(
+                !responses.contains_key("401") || endpoint.path == "/v1/login",
+                "{what} is public"
+            );
+            continue;
+        }
+        assert!(operation.get("security").is_none(), "{what} needs a token");
+        assert!(
+            refers("401", "#/components/responses/Unauthenticated"),
+            "{what}: 401"
+        );
+        assert!(
+            refers("403", "#/components/responses/Forbidden"),
+            "{what}: 403"
+        );
+        let writes = endpoint.method != Method::GET;
+        assert_eq!(
+            refers("429", "#/components/responses/RateLimited"),
+            writes,
+            "{what}: 429 on writes only"
+        );
+    }
 }
 
 #[tokio::test]

@@ -5,7 +5,7 @@
 mod common;
 
 use common::*;
-use cycletune::gateway::{GatewayError, Progress, run_simulated_gateway};
+use cycletune::gateway::{GatewayError, Progress, Server, run_simulated_gateway};
 use cycletune::sim::Perturbation;
 use serde_json::json;
 
@@ -13,18 +13,26 @@ use serde_json::json;
 async fn the_simulated_gateway_advances_a_session_over_http() {
     let server = TestServer::start().await;
     let start = json!({"generator": {"kind": "bang_zero_bang"}, "stop": {"max_cycles": 30}});
-    let (_, _, session_id) = start_session(
+    let (cell_id, _, session_id) = start_session(
         &server,
         &pick_and_place_cell(),
         &pick_and_place_task(),
         &start,
     )
     .await;
-    let base = server.base.clone();
+    // The gateway drives its cell with a gateway token, as on a plant.
+    let gateway = server
+        .mint(
+            "sim-gateway",
+            cycletune::store::tokens::Role::Gateway,
+            Some(cell_id),
+        )
+        .await;
+    let link = Server::new(&server.base, Some(gateway.clone()));
     let runtime = tokio::runtime::Handle::current();
     let run = tokio::task::spawn_blocking(move || {
         run_simulated_gateway(
-            &base,
+            &link,
             session_id,
             Perturbation {
                 plc_wait_s: 0.1,
@@ -64,11 +72,11 @@ async fn the_simulated_gateway_advances_a_session_over_http() {
     assert_eq!(first, nominal);
 
     // An unknown session: refused with the server's status, no retries.
-    let base = server.base.clone();
+    let link = Server::new(&server.base, Some(gateway));
     let runtime = tokio::runtime::Handle::current();
     let err = tokio::task::spawn_blocking(move || {
         run_simulated_gateway(
-            &base,
+            &link,
             session_id + 1000,
             Perturbation::default(),
             1,

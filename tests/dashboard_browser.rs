@@ -4,7 +4,8 @@
 //!
 //! The session page, which follows its session's server-sent events (a stream that keeps
 //! `--dump-dom`'s virtual time from running out), is tested live through chromedriver in
-//! `dashboard_live.rs`.
+//! `dashboard_live.rs`, which also logs in with a viewer token. `--dump-dom` cannot fill a
+//! form, so the server here lets loopback callers in without a token, as the quick start does.
 //!
 //! Skips with a message when no chromium is installed, except in CI (`CI=true`), where
 //! `.ci/run` installs it and a missing browser is a failure. `CYCLETUNE_CHROMIUM` overrides
@@ -163,7 +164,7 @@ async fn the_cells_page_lists_the_cell_in_a_real_browser() {
     let Some(browser) = browser_or_skip() else {
         return;
     };
-    let server = TestServer::start().await;
+    let server = TestServer::start_anonymous().await;
     let cell = with(cell_example(), "/name", json!(CELL_NAME));
     let created = server.create("/v1/cells", &cell).await;
     let cell_id = created["cell_id"].as_i64().expect("cell_id");
@@ -190,7 +191,7 @@ async fn a_point_near_its_limit_is_marked_in_words_not_only_in_colour() {
     };
     // Limits at 34.6 °C: the nominal cycle's points (34.1 and 34.3 °C at the 38 °C limits) are
     // left with 5.7 % and 3.4 % of their 6.6 K headroom (34.6 − 3 − 25).
-    let server = TestServer::start().await;
+    let server = TestServer::start_anonymous().await;
     let cell = with(
         with(common::pick_and_place_cell(), "/name", json!(CELL_NAME)),
         "/thermal/max_temperature_c",

@@ -114,11 +114,24 @@ fn pages_have_accessible_structure() {
         );
         assert!(body.contains("<h1"), "{path}: a top heading");
         assert!(body.contains("<h2"), "{path}: section headings");
+        if path == "/login" {
+            // A form instead of tables: its field is labelled, its refusal announced.
+            assert!(
+                body.contains("<label for=\"token\""),
+                "{path}: labelled field"
+            );
+            assert!(body.contains("role=\"alert\""), "{path}: refusal announced");
+            continue;
+        }
         assert!(body.contains("<th scope=\"col\""), "{path}: table headers");
         assert!(body.contains("aria-live"), "{path}: live status announced");
     }
     // Plots are drawn by the script: each one an SVG image with an aria-label.
-    let script = ASSETS[3].2;
+    let script = ASSETS
+        .iter()
+        .find(|(path, _, _)| *path == "/dashboard/dashboard.js")
+        .expect("the script is an asset")
+        .2;
     assert!(script.contains("role: \"img\""));
     assert!(script.contains("\"aria-label\": `${label}"));
 }

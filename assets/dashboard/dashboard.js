@@ -8,9 +8,20 @@ const FALLBACK_POLL_MS = 15000; // session page: events say when to refresh, thi
 const NEAR_LIMIT = 0.05; // share of a point's temperature headroom under which it is "near"
 const SVG_NS = "http://www.w3.org/2000/svg";
 
-// GET a JSON route; null for 204/404 (nothing there yet), an Error for anything else.
+// The login page, with this page to come back to.
+function toLogin() {
+  const back = location.pathname + location.search;
+  location.assign(`/login?next=${encodeURIComponent(back)}`);
+}
+
+// GET a JSON route; null for 204/404 (nothing there yet), an Error for anything else. Without a
+// valid token (401) the page goes to the login.
 async function getJson(path) {
   const response = await fetch(path, { cache: "no-store", headers: { accept: "application/json" } });
+  if (response.status === 401) {
+    toLogin();
+    throw new Error("not logged in");
+  }
   if (response.status === 204 || response.status === 404 || response.status === 409) return null;
   if (!response.ok) throw new Error(`${path}: HTTP ${response.status}`);
   return response.json();
@@ -450,8 +461,71 @@ function follow(id, refresh) {
   setInterval(run, FALLBACK_POLL_MS);
 }
 
+// ---- who is logged in --------------------------------------------------------------------
+
+// Shows the caller in the header, with a log-out button for a token kept by the login.
+async function showCaller() {
+  const header = document.querySelector("header");
+  if (!header) return;
+  let me;
+  try {
+    me = await getJson("/v1/me");
+  } catch (error) {
+    return;
+  }
+  if (!me) return;
+  const who = el("p", { class: "who", id: "who" }, `${me.name} · ${me.role}`);
+  if (me.token_id !== null && me.token_id !== undefined) {
+    const button = el("button", { type: "button", id: "logout" }, "Log out");
+    button.addEventListener("click", async () => {
+      await fetch("/v1/logout", { method: "POST" });
+      toLogin();
+    });
+    who.append(" ", button);
+  }
+  header.append(who);
+}
+
+// Only a path of this service is a place to come back to after the login.
+function nextPage() {
+  const next = new URLSearchParams(location.search).get("next") || "/";
+  return next.startsWith("/") && !next.startsWith("//") ? next : "/";
+}
+
+function login() {
+  const form = document.getElementById("login");
+  const message = document.getElementById("login-message");
+  form.addEventListener("submit", async (event) => {
+    event.preventDefault();
+    message.hidden = true;
+    const token = document.getElementById("token").value.trim();
+    const response = await fetch("/v1/login", {
+      method: "POST",
+      headers: { "content-type": "application/json", accept: "application/json" },
+      body: JSON.stringify({ token }),
+    });
+    if (response.ok) {
+      location.assign(nextPage());
+      return;
+    }
+    let detail = `HTTP ${response.status}`;
+    try {
+      detail = (await response.json()).detail || detail;
+    } catch (error) {
+      // Not a problem body: the status says enough.
+    }
+    message.textContent = `Not logged in: ${detail}`;
+    message.hidden = false;
+  });
+}
+
 document.addEventListener("DOMContentLoaded", () => {
   const page = document.body.dataset.page;
+  if (page === "login") {
+    login();
+    return;
+  }
+  showCaller();
   if (page === "cells") poll(refreshCells);
   if (page === "session") {
     const id = encodeURIComponent(decodeURIComponent(location.pathname.split("/").filter(Boolean).pop() || ""));

@@ -15,15 +15,18 @@ use axum::response::{IntoResponse, Response};
 pub const INDEX_HTML: &str = include_str!("../../assets/dashboard/index.html");
 /// The session page (the same for every session; the script reads the id from the URL).
 pub const SESSION_HTML: &str = include_str!("../../assets/dashboard/session.html");
+/// The login page: a token in, kept in an `HttpOnly`, `SameSite=Strict` cookie.
+pub const LOGIN_HTML: &str = include_str!("../../assets/dashboard/login.html");
 /// The stylesheet of both pages.
 pub const DASHBOARD_CSS: &str = include_str!("../../assets/dashboard/dashboard.css");
 /// The script of both pages: polling, tables and inline SVG plots.
 pub const DASHBOARD_JS: &str = include_str!("../../assets/dashboard/dashboard.js");
 
 /// Every embedded asset: (URL path, media type, body), for the tests and the route table.
-pub const ASSETS: [(&str, &str, &str); 4] = [
+pub const ASSETS: [(&str, &str, &str); 5] = [
     ("/", HTML, INDEX_HTML),
     ("/sessions/{session_id}", HTML, SESSION_HTML),
+    ("/login", HTML, LOGIN_HTML),
     ("/dashboard/dashboard.css", CSS, DASHBOARD_CSS),
     ("/dashboard/dashboard.js", JS, DASHBOARD_JS),
 ];
@@ -55,6 +58,10 @@ pub(super) async fn index() -> Response {
 
 pub(super) async fn session() -> Response {
     asset(HTML, SESSION_HTML)
+}
+
+pub(super) async fn login() -> Response {
+    asset(HTML, LOGIN_HTML)
 }
 
 pub(super) async fn css() -> Response {

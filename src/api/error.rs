@@ -3,7 +3,8 @@
 //! value in the request body (`thermal.max_temperature_c[0]`, `motions[2].start[1]`). Where the
 //! detail names a value a client acts on, an extension member carries it too (RFC 9457 §3.2):
 //! `pending_cycle` (409 on a measurement), `state` (409 from `next` while paused), `limit_bytes`
-//! (413), `smallest_budget` (422 on an infeasible budget).
+//! (413), `smallest_budget` (422 on an infeasible budget). A 401 carries `WWW-Authenticate`, a
+//! 429 `Retry-After`.
 
 use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
@@ -24,6 +25,23 @@ pub enum ApiError {
     MalformedJson {
         /// What the parser said, with line and column.
         detail: String,
+    },
+    /// The request needs a token, or its token is unknown, revoked or expired (401).
+    Unauthenticated {
+        /// What is missing or wrong, never the token itself.
+        detail: String,
+    },
+    /// The caller may not do this, or the request comes from another origin (403).
+    Forbidden {
+        /// What the caller may not do.
+        detail: String,
+    },
+    /// The caller's token made too many writes; retry after `retry_after_s` (429).
+    RateLimited {
+        /// The limit that was reached.
+        detail: String,
+        /// Seconds until the next write is accepted, also in `Retry-After`.
+        retry_after_s: u64,
     },
     /// A path names a cell, task or route that does not exist (404).
     NotFound {
@@ -100,6 +118,9 @@ impl ApiError {
     pub fn status_code(&self) -> StatusCode {
         match self {
             Self::MalformedJson { .. } => StatusCode::BAD_REQUEST,
+            Self::Unauthenticated { .. } => StatusCode::UNAUTHORIZED,
+            Self::Forbidden { .. } => StatusCode::FORBIDDEN,
+            Self::RateLimited { .. } => StatusCode::TOO_MANY_REQUESTS,
             Self::NotFound { .. } => StatusCode::NOT_FOUND,
             Self::Conflict { .. } => StatusCode::CONFLICT,
             Self::PayloadTooLarge { .. } => StatusCode::PAYLOAD_TOO_LARGE,
@@ -115,6 +136,9 @@ impl ApiError {
     pub fn problem_type(&self) -> &'static str {
         match self {
             Self::MalformedJson { .. } => "urn:cycletune:problem:malformed-json",
+            Self::Unauthenticated { .. } => "urn:cycletune:problem:unauthenticated",
+            Self::Forbidden { .. } => "urn:cycletune:problem:forbidden",
+            Self::RateLimited { .. } => "urn:cycletune:problem:rate-limited",
             Self::NotFound { .. } => "urn:cycletune:problem:not-found",
             Self::Conflict { .. } => "urn:cycletune:problem:conflict",
             Self::PayloadTooLarge { .. } => "urn:cycletune:problem:payload-too-large",
@@ -165,6 +189,9 @@ impl ApiError {
         };
         let (detail, field) = match self {
             Self::MalformedJson { detail }
+            | Self::Unauthenticated { detail }
+            | Self::Forbidden { detail }
+            | Self::RateLimited { detail, .. }
             | Self::NotFound { detail }
             | Self::UnsupportedMediaType { detail }
             | Self::Status { detail, .. } => (detail.clone(), None),
@@ -209,9 +236,20 @@ impl IntoResponse for ApiError {
         }
         let body = serde_json::to_vec(&self.problem()).unwrap_or_default();
         let mut response = (self.status_code(), body).into_response();
-        response
-            .headers_mut()
-            .insert(header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON));
+        let headers = response.headers_mut();
+        headers.insert(header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON));
+        match inner {
+            Self::Unauthenticated { .. } => {
+                headers.insert(
+                    header::WWW_AUTHENTICATE,
+                    HeaderValue::from_static("Bearer realm=\"cycletune\""),
+                );
+            }
+            Self::RateLimited { retry_after_s, .. } => {
+                headers.insert(header::RETRY_AFTER, HeaderValue::from(*retry_after_s));
+            }
+            _ => {}
+        }
         response
     }
 }

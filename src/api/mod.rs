@@ -4,9 +4,11 @@
 //! One table, [`endpoints`], lists every (method, path, handler); the router is built from it and
 //! a test checks it against `openapi.yaml`. Every error is an [`ApiError`] answered as RFC 9457
 //! problem+json; request bodies go through the [`Json`] extractor, whose rejections are
-//! `ApiError`s too. Around the routes: request ids, request tracing, gzip, a body size limit and
-//! a timeout (tower-http).
+//! `ApiError`s too. Each route carries an [`Access`] class, checked before its handler
+//! ([`auth`]). Around the routes: request ids, request tracing, gzip, a body size limit, a
+//! timeout and, when origins are configured, CORS (tower-http).
 
+pub mod auth;
 mod cells;
 pub mod dashboard;
 mod error;
@@ -14,6 +16,7 @@ mod fleet;
 mod json;
 mod sessions;
 mod tasks;
+mod tokens;
 // Thermal identification and prediction (issue 3), profiles (issue 4).
 mod profiles;
 mod thermal;
@@ -37,12 +40,14 @@ use tracing::Level;
 use crate::jobs::Sessions;
 use crate::store::Store;
 
+pub use auth::{Access, AuthMode, AuthSettings, Caller};
 pub use cells::{CellBody, CellList};
 pub use error::{ApiError, PROBLEM_JSON, Problem};
 pub use fleet::{FleetBody, FleetCell};
 pub use json::{Json, parse};
 pub use sessions::{HistoryBody, LONG_POLL_MARGIN, SessionBody, SessionList, SessionSummary};
 pub use tasks::{TaskBody, TaskList};
+pub use tokens::{AuditList, CreatedToken, TokenList};
 // Thermal identification and prediction (issue 3), profiles (issue 4).
 pub use profiles::{MAX_PROFILE_KNOTS, MAX_PROFILE_SAMPLES, ProfileBody, ProfileInput};
 pub use thermal::{
@@ -59,13 +64,15 @@ pub const DEFAULT_BODY_LIMIT_BYTES: usize = 1024 * 1024;
 /// Default longest time a request may take before it is answered 503 [s].
 pub const DEFAULT_REQUEST_TIMEOUT: Duration = Duration::from_secs(30);
 
-/// Limits applied to every request.
+/// Limits and access settings applied to every request.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Settings {
     /// Largest request body [bytes]; larger bodies are answered 413.
     pub body_limit_bytes: usize,
     /// Longest time a request may take; slower ones are answered 503.
     pub request_timeout: Duration,
+    /// When a token is needed, CORS origins, write rate limits.
+    pub auth: AuthSettings,
 }
 
 impl Default for Settings {
@@ -73,6 +80,7 @@ impl Default for Settings {
         Self {
             body_limit_bytes: DEFAULT_BODY_LIMIT_BYTES,
             request_timeout: DEFAULT_REQUEST_TIMEOUT,
+            auth: AuthSettings::default(),
         }
     }
 }
@@ -86,6 +94,8 @@ pub struct AppState {
     pub settings: Settings,
     /// The optimization sessions and their jobs.
     pub sessions: Sessions,
+    /// The access checks; [`serve`] sets them for the address it listens on.
+    guard: Arc<auth::Guard>,
     /// Turns true when the server starts shutting down, so that event streams end and let the
     /// graceful shutdown finish.
     shutdown: Arc<tokio::sync::watch::Sender<bool>>,
@@ -95,12 +105,32 @@ impl AppState {
     /// State over `store` with the given limits.
     pub fn new(store: Store, settings: Settings) -> Self {
         let sessions = Sessions::new(store.clone());
+        // Until `serve` knows the address, nobody is anonymous.
+        let guard = Arc::new(auth::Guard::new(&settings.auth, false));
         Self {
             store,
             settings,
             sessions,
+            guard,
             shutdown: Arc::new(tokio::sync::watch::Sender::new(false)),
         }
+    }
+
+    /// The access checks of this server.
+    pub(crate) fn guard(&self) -> &auth::Guard {
+        &self.guard
+    }
+
+    /// This state for a server listening on a loopback address or not: callers without a
+    /// token are anonymous engineers only on loopback, in the `auto` mode.
+    pub fn listening_on(mut self, loopback: bool) -> Self {
+        self.guard = Arc::new(auth::Guard::new(&self.settings.auth, loopback));
+        self
+    }
+
+    /// Whether callers without a token are let in (auto mode, loopback address).
+    pub fn anonymous_loopback(&self) -> bool {
+        self.guard.anonymous_loopback()
     }
 
     /// Resolves once the server has started shutting down.
@@ -119,10 +149,12 @@ pub struct Endpoint {
     pub method: Method,
     /// Path template, with parameters in braces (`/v1/cells/{cell_id}`).
     pub path: &'static str,
+    /// Who may call it.
+    pub access: Access,
     handler: MethodRouter<AppState>,
 }
 
-fn endpoint<H, T>(method: Method, path: &'static str, handler: H) -> Endpoint
+fn endpoint<H, T>(method: Method, path: &'static str, access: Access, handler: H) -> Endpoint
 where
     H: axum::handler::Handler<T, AppState>,
     T: 'static,
@@ -131,106 +163,168 @@ where
     Endpoint {
         method,
         path,
+        access,
         handler: on(filter, handler),
     }
 }
 
-/// Every route of the API, in the order of `openapi.yaml`.
+/// Every route of the API, in the order of `openapi.yaml`, with who may call it.
 pub fn endpoints() -> Vec<Endpoint> {
+    use Access::{Admin, Anyone, Drive, Engineer, Public, Read};
     vec![
-        endpoint(Method::GET, "/healthz", health),
+        endpoint(Method::GET, "/healthz", Public, health),
         // The dashboard (issue 8): pages and their embedded assets.
-        endpoint(Method::GET, "/", dashboard::index),
-        endpoint(Method::GET, "/sessions/{session_id}", dashboard::session),
-        endpoint(Method::GET, "/dashboard/dashboard.css", dashboard::css),
-        endpoint(Method::GET, "/dashboard/dashboard.js", dashboard::js),
-        endpoint(Method::GET, "/v1/openapi.yaml", openapi),
-        endpoint(Method::GET, "/v1/cells", cells::list),
-        endpoint(Method::POST, "/v1/cells", cells::create),
-        endpoint(Method::GET, "/v1/cells/{cell_id}", cells::get),
-        endpoint(Method::PUT, "/v1/cells/{cell_id}", cells::replace),
-        endpoint(Method::DELETE, "/v1/cells/{cell_id}", cells::delete),
-        endpoint(Method::GET, "/v1/cells/{cell_id}/tasks", tasks::list),
-        endpoint(Method::POST, "/v1/cells/{cell_id}/tasks", tasks::create),
+        endpoint(Method::GET, "/", Public, dashboard::index),
+        endpoint(
+            Method::GET,
+            "/sessions/{session_id}",
+            Public,
+            dashboard::session,
+        ),
+        endpoint(Method::GET, "/login", Public, dashboard::login),
+        endpoint(
+            Method::GET,
+            "/dashboard/dashboard.css",
+            Public,
+            dashboard::css,
+        ),
+        endpoint(
+            Method::GET,
+            "/dashboard/dashboard.js",
+            Public,
+            dashboard::js,
+        ),
+        endpoint(Method::GET, "/v1/openapi.yaml", Public, openapi),
+        // Access control (issue 14): the dashboard's login, who am I, tokens, audit trail.
+        endpoint(Method::GET, "/v1/tokens", Admin, tokens::list),
+        endpoint(Method::POST, "/v1/tokens", Admin, tokens::create),
+        endpoint(
+            Method::DELETE,
+            "/v1/tokens/{token_id}",
+            Admin,
+            tokens::revoke,
+        ),
+        endpoint(Method::POST, "/v1/login", Public, tokens::login),
+        endpoint(Method::POST, "/v1/logout", Public, tokens::logout),
+        endpoint(Method::GET, "/v1/me", Anyone, tokens::me),
+        endpoint(Method::GET, "/v1/audit", Admin, tokens::audit),
+        endpoint(Method::GET, "/v1/cells", Read, cells::list),
+        endpoint(Method::POST, "/v1/cells", Engineer, cells::create),
+        endpoint(Method::GET, "/v1/cells/{cell_id}", Read, cells::get),
+        endpoint(Method::PUT, "/v1/cells/{cell_id}", Engineer, cells::replace),
+        endpoint(
+            Method::DELETE,
+            "/v1/cells/{cell_id}",
+            Engineer,
+            cells::delete,
+        ),
+        endpoint(Method::GET, "/v1/cells/{cell_id}/tasks", Read, tasks::list),
+        endpoint(
+            Method::POST,
+            "/v1/cells/{cell_id}/tasks",
+            Engineer,
+            tasks::create,
+        ),
         endpoint(
             Method::GET,
             "/v1/cells/{cell_id}/tasks/{task_id}",
+            Read,
             tasks::get,
         ),
         endpoint(
             Method::PUT,
             "/v1/cells/{cell_id}/tasks/{task_id}",
+            Engineer,
             tasks::replace,
         ),
         endpoint(
             Method::DELETE,
             "/v1/cells/{cell_id}/tasks/{task_id}",
+            Engineer,
             tasks::delete,
         ),
-        // Thermal identification and prediction (issue 3), profiles (issue 4).
+        // Thermal identification and prediction (issue 3), profiles (issue 4). A prediction
+        // and a profile store nothing: whoever may read may compute them.
         endpoint(
             Method::POST,
             "/v1/cells/{cell_id}/thermal-identification",
+            Engineer,
             thermal::identify,
         ),
         endpoint(
             Method::POST,
             "/v1/cells/{cell_id}/thermal-prediction",
+            Read,
             thermal::predict,
         ),
-        endpoint(Method::POST, "/v1/profiles", profiles::generate),
+        endpoint(Method::POST, "/v1/profiles", Read, profiles::generate),
         // Optimization sessions (issue 6).
         endpoint(
             Method::POST,
             "/v1/cells/{cell_id}/sessions",
+            Engineer,
             sessions::start,
         ),
-        endpoint(Method::GET, "/v1/sessions", sessions::list),
-        endpoint(Method::GET, "/v1/fleet", fleet::fleet),
-        endpoint(Method::GET, "/v1/sessions/{session_id}", sessions::get),
+        endpoint(Method::GET, "/v1/sessions", Read, sessions::list),
+        endpoint(Method::GET, "/v1/fleet", Read, fleet::fleet),
+        endpoint(
+            Method::GET,
+            "/v1/sessions/{session_id}",
+            Read,
+            sessions::get,
+        ),
         endpoint(
             Method::GET,
             "/v1/sessions/{session_id}/next",
+            Drive,
             sessions::next,
         ),
         endpoint(
             Method::POST,
             "/v1/sessions/{session_id}/cycles",
+            Drive,
             sessions::record,
         ),
         endpoint(
             Method::GET,
             "/v1/sessions/{session_id}/history",
+            Read,
             sessions::history,
         ),
         endpoint(
             Method::GET,
             "/v1/sessions/{session_id}/result",
+            Read,
             sessions::result,
         ),
         endpoint(
             Method::GET,
             "/v1/sessions/{session_id}/profiles",
+            Read,
             sessions::profiles,
         ),
         endpoint(
             Method::GET,
             "/v1/sessions/{session_id}/events",
+            Read,
             sessions::events,
         ),
         endpoint(
             Method::POST,
             "/v1/sessions/{session_id}/pause",
+            Engineer,
             sessions::pause,
         ),
         endpoint(
             Method::POST,
             "/v1/sessions/{session_id}/resume",
+            Engineer,
             sessions::resume,
         ),
         endpoint(
             Method::POST,
             "/v1/sessions/{session_id}/cancel",
+            Engineer,
             sessions::cancel,
         ),
     ]
@@ -244,18 +338,36 @@ pub fn routes() -> Vec<(Method, &'static str)> {
         .collect()
 }
 
+/// The handler of `endpoint` behind the access checks of its class.
+fn guarded(endpoint: Endpoint, state: &AppState) -> MethodRouter<AppState> {
+    let access = endpoint.access;
+    endpoint
+        .handler
+        .route_layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            move |state, request, next| auth::authorize(state, access, request, next),
+        ))
+}
+
 /// The complete application: routes, error mapping and middleware.
 pub fn router(state: AppState) -> Router {
     let limit = state.settings.body_limit_bytes;
     let timeout = state.settings.request_timeout;
+    let cors = auth::cors_layer(&state.settings.auth);
     let routes = endpoints()
         .into_iter()
         .fold(Router::new(), |router, endpoint| {
-            router.route(endpoint.path, endpoint.handler)
+            let path = endpoint.path;
+            router.route(path, guarded(endpoint, &state))
         })
         .fallback(no_route)
         .with_state(state);
-    // Layers run outside in: the last one added sees the request first.
+    // Layers run outside in: the last one added sees the request first. CORS answers its
+    // preflights before anything else looks at them; without allowed origins there is none.
+    let routes = match cors {
+        Some(cors) => routes.layer(cors),
+        None => routes,
+    };
     routes
         // The tower-http limit below is the only one; axum's own default would cap it at 2 MiB.
         .layer(DefaultBodyLimit::disable())
@@ -285,12 +397,19 @@ pub fn router(state: AppState) -> Router {
 }
 
 /// Serves the application on `listener` until `shutdown` completes, then lets the requests in
-/// flight finish. The active sessions are recovered in the background meanwhile.
+/// flight finish. The active sessions are recovered in the background meanwhile. Refuses to
+/// start where every request needs a token (a non-loopback address, or the required mode) and
+/// the database has none.
 pub async fn serve(
     listener: tokio::net::TcpListener,
     state: AppState,
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> std::io::Result<()> {
+    let loopback = listener.local_addr()?.ip().is_loopback();
+    let state = state.listening_on(loopback);
+    auth::check_tokens_exist(&state.store, &state.settings.auth, loopback)
+        .await
+        .map_err(std::io::Error::other)?;
     state.sessions.recover_in_background();
     let flag = state.shutdown.clone();
     axum::serve(listener, router(state))

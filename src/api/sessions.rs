@@ -12,6 +12,7 @@ use std::convert::Infallible;
 use std::sync::Arc;
 use std::time::Duration;
 
+use axum::Extension;
 use axum::body::{Body, Bytes};
 use axum::extract::{FromRequest, Path, Query, Request, State};
 use axum::http::{HeaderMap, StatusCode, header};
@@ -21,6 +22,7 @@ use serde::de::DeserializeOwned;
 use serde::{Deserialize, Deserializer, Serialize};
 use serde_json::Value;
 
+use super::auth::Caller;
 use super::{ApiError, AppState, Json, parse_id};
 use crate::jobs::{Control, JobError, NextCycle, SessionFeed, SessionProfiles, SessionView};
 use crate::model::SampledTrace;
@@ -29,7 +31,7 @@ use crate::session::{
     MeasuredDuty, Measurement, PenaltySpec, RecordOutcome, SessionKind, SessionResult, SessionSpec,
     SessionStatus, StopReason, StopRule,
 };
-use crate::store::sessions::{self, SessionLifecycle, SessionRecord};
+use crate::store::sessions::{self, MeasurementOrigin, SessionLifecycle, SessionRecord};
 
 /// The long-poll of `next` ends this long before the request timeout, so that its answer
 /// arrives before the timeout's 503.
@@ -144,6 +146,8 @@ pub struct HistoryBody {
     pub session_id: i64,
     /// One row per evaluation, in order.
     pub history: Vec<HistoryRow>,
+    /// Who posted each measured cycle, and when, in cycle order.
+    pub measurements: Vec<MeasurementOrigin>,
 }
 
 /// The body of a session start: the task to optimize and the session's settings.
@@ -477,6 +481,7 @@ pub(super) async fn next(
 pub(super) async fn record(
     State(state): State<AppState>,
     Path(session_id): Path<String>,
+    Extension(caller): Extension<Caller>,
     headers: HeaderMap,
     body: Bytes,
 ) -> Result<Json<RecordOutcome>, ApiError> {
@@ -498,7 +503,10 @@ pub(super) async fn record(
                 .to_owned(),
         });
     }
-    let outcome = state.sessions.record(session_id, measurement, text).await?;
+    let outcome = state
+        .sessions
+        .record(session_id, measurement, text, &caller.name)
+        .await?;
     Ok(Json(outcome))
 }
 
@@ -508,9 +516,12 @@ pub(super) async fn history(
 ) -> Result<Json<HistoryBody>, ApiError> {
     let session_id = parse_id("session", &session_id)?;
     let view = state.sessions.view(session_id).await?;
+    let mut conn = state.store.read().await?;
+    let measurements = sessions::measurement_origins(&mut conn, session_id).await?;
     Ok(Json(HistoryBody {
         session_id,
         history: view.progress.history.clone(),
+        measurements,
     }))
 }
 

@@ -13,10 +13,13 @@
 //! give the stabilized temperature, the remaining margin T_max,j − T_j of each point and the
 //! constraint of eq. (7), −margin·t_c, when the cycle time is known.
 
+use axum::Extension;
 use axum::extract::rejection::QueryRejection;
 use axum::extract::{Path, Query, State};
+use axum::response::{IntoResponse, Response};
 use serde::{Deserialize, Serialize};
 
+use super::auth::NothingStored;
 use super::cells::existing;
 use super::{ApiError, AppState, Json, parse_id};
 use crate::cell::{CellSpec, SpecError, Strict, ThermalSpec};
@@ -203,7 +206,7 @@ pub(super) async fn identify(
     Path(cell_id): Path<String>,
     query: Result<Query<IdentificationQuery>, QueryRejection>,
     Json(Strict(request)): Json<Strict<IdentificationRequest>>,
-) -> Result<Json<IdentificationBody>, ApiError> {
+) -> Result<Response, ApiError> {
     let cell_id = parse_id("cell", &cell_id)?;
     let apply = apply_query(query)?;
     if !apply {
@@ -211,13 +214,15 @@ pub(super) async fn identify(
         let cell = existing(&mut conn, cell_id).await?;
         drop(conn);
         let (fit, model) = fit_for(&cell.spec, &request)?;
-        return Ok(Json(IdentificationBody {
+        let body = Json(IdentificationBody {
             cell_id,
             applied: false,
             fit,
             thermal_error: model.as_ref().err().cloned(),
             thermal: model.ok(),
-        }));
+        });
+        // A fit that is not applied changes nothing: no audit event either.
+        return Ok((Extension(NothingStored), body).into_response());
     }
     let mut tx = state.store.write().await?;
     let cell = existing(&mut tx, cell_id).await?;
@@ -239,7 +244,8 @@ pub(super) async fn identify(
         fit,
         thermal: Some(thermal),
         thermal_error: None,
-    }))
+    })
+    .into_response())
 }
 
 pub(super) async fn predict(

@@ -1,8 +1,14 @@
 //! An in-process cycletune server for the demo: `api::serve` on 127.0.0.1:0 with a temporary
 //! SQLite file, its own tokio runtime, and the few calls the demo makes to register a cell, a
 //! task and a session and to read a session's history and result.
+//!
+//! The server runs as a plant's would, with every request authenticated: the demo registers
+//! with an engineer token and each session's gateway drives it with a gateway token of its
+//! cell, both created in the database before the server starts taking requests.
 
+use std::collections::HashMap;
 use std::path::PathBuf;
+use std::sync::Mutex;
 
 use serde::de::DeserializeOwned;
 use serde_json::Value;
@@ -10,11 +16,12 @@ use tokio::runtime::Runtime;
 use tokio::sync::oneshot;
 
 use super::DemoError;
-use crate::api::{self, AppState, Settings};
+use crate::api::{self, AppState, AuthMode, AuthSettings, Settings};
 use crate::cell::{CellSpec, TaskSpec};
-use crate::gateway::{GatewayError, HttpSession};
+use crate::gateway::{GatewayError, HttpSession, Server};
 use crate::session::{HistoryRow, SessionResult, SessionSpec, SessionStatus};
 use crate::store::Store;
+use crate::store::tokens::{self, NewToken, Role};
 
 /// The body of `GET /v1/sessions/{id}/history`, as far as the demo reads it.
 #[derive(serde::Deserialize)]
@@ -32,6 +39,32 @@ pub(super) struct DemoServer {
     shutdown: Option<oneshot::Sender<()>>,
     served: Option<tokio::task::JoinHandle<std::io::Result<()>>>,
     store: Store,
+    /// Secret of the engineer token that registers cells, tasks and sessions.
+    engineer: String,
+    /// Secret of the gateway token of each session's cell, by session.
+    gateways: Mutex<HashMap<i64, String>>,
+}
+
+/// Creates a token of `role` named `name` in `store`; returns its secret.
+async fn mint(
+    store: &Store,
+    name: String,
+    role: Role,
+    cell_id: Option<i64>,
+) -> Result<String, DemoError> {
+    let mut tx = store.write().await.map_err(server_error)?;
+    let new = NewToken {
+        name,
+        role,
+        cell_id,
+        expires_in_s: None,
+    };
+    let (_, secret) = tokens::create(&mut tx, &new, "demo")
+        .await
+        .map_err(server_error)?
+        .ok_or_else(|| server_error(format!("token {:?} exists already", new.name)))?;
+    tx.commit().await.map_err(server_error)?;
+    Ok(secret)
 }
 
 fn server_error(what: impl std::fmt::Display) -> DemoError {
@@ -52,17 +85,27 @@ impl DemoServer {
             &runtime
         ));
         let (tx, rx) = oneshot::channel::<()>();
-        let (store, base, served) = runtime.block_on(async {
+        let (store, base, served, engineer) = runtime.block_on(async {
             let store = Store::open(&database).await.map_err(server_error)?;
+            let engineer = mint(&store, "demo-engineer".into(), Role::Engineer, None).await?;
             let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
                 .await
                 .map_err(server_error)?;
             let base = format!("http://{}", listener.local_addr().map_err(server_error)?);
-            let state = AppState::new(store.clone(), Settings::default());
+            let settings = Settings {
+                auth: AuthSettings {
+                    mode: AuthMode::Required,
+                    // Simulated cells run cycles far faster than real ones.
+                    write_rate_per_s: 0,
+                    ..AuthSettings::default()
+                },
+                ..Settings::default()
+            };
+            let state = AppState::new(store.clone(), settings);
             let served = tokio::spawn(api::serve(listener, state, async move {
                 let _ = rx.await;
             }));
-            Ok::<_, DemoError>((store, base, served))
+            Ok::<_, DemoError>((store, base, served, engineer))
         })?;
         Ok(Self {
             runtime,
@@ -72,6 +115,8 @@ impl DemoServer {
             shutdown: Some(tx),
             served: Some(served),
             store,
+            engineer,
+            gateways: Mutex::new(HashMap::new()),
         })
     }
 
@@ -83,7 +128,10 @@ impl DemoServer {
     ) -> Result<T, DemoError> {
         let url = format!("{}{path}", self.base);
         self.runtime.block_on(async {
-            let mut request = self.client.request(method.clone(), &url);
+            let mut request = self
+                .client
+                .request(method.clone(), &url)
+                .bearer_auth(&self.engineer);
             if let Some(body) = body {
                 request = request.json(body);
             }
@@ -125,14 +173,35 @@ impl DemoServer {
             &format!("/v1/cells/{cell_id}/sessions"),
             Some(&start),
         )?;
-        session["session_id"]
+        let session_id = session["session_id"]
             .as_i64()
-            .ok_or_else(|| server_error("session_id"))
+            .ok_or_else(|| server_error("session_id"))?;
+        let gateway = self.runtime.block_on(mint(
+            &self.store,
+            format!("demo-gateway-cell-{cell_id}"),
+            Role::Gateway,
+            Some(cell_id),
+        ))?;
+        self.gateways
+            .lock()
+            .map_err(|_| server_error("the gateway tokens are poisoned"))?
+            .insert(session_id, gateway);
+        Ok(session_id)
     }
 
-    /// The gateway's link to session `session_id`; use it from this thread only.
+    /// The gateway's link to session `session_id`, with the gateway token of its cell; use it
+    /// from this thread only.
     pub fn link(&self, session_id: i64) -> HttpSession {
-        HttpSession::new(&self.base, session_id, self.runtime.handle().clone())
+        let token = self
+            .gateways
+            .lock()
+            .ok()
+            .and_then(|gateways| gateways.get(&session_id).cloned());
+        HttpSession::new(
+            &Server::new(&self.base, token),
+            session_id,
+            self.runtime.handle().clone(),
+        )
     }
 
     /// History, result (if any) and status of a session.

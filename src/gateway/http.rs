@@ -3,8 +3,9 @@
 //! `GET /v1/cells/{id}` for the cell the simulated gateway runs.
 //!
 //! Connection errors and 5xx answers are retried with exponential backoff (the service may be
-//! restarting; measurement posts are idempotent per cycle); 4xx answers stop the gateway with
-//! the problem's `detail`.
+//! restarting; measurement posts are idempotent per cycle), a 429 after its `Retry-After`;
+//! other 4xx answers stop the gateway with the problem's `detail`. A token, if given, goes with
+//! every request as `Authorization: Bearer`.
 
 use std::time::Duration;
 
@@ -26,21 +27,50 @@ pub const MAX_BACKOFF_S: f64 = 5.0;
 /// Attempts per request before the gateway gives up.
 pub const MAX_ATTEMPTS: u32 = 10;
 
+/// Where a cycletune server is, and the token to show it.
+#[derive(Clone, PartialEq, Eq)]
+pub struct Server {
+    /// Base URL, `http://host:port`.
+    pub base: String,
+    /// Token sent as `Authorization: Bearer`, if any.
+    pub token: Option<String>,
+}
+
+impl std::fmt::Debug for Server {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        // The secret stays out of every log line and panic message.
+        f.debug_struct("Server")
+            .field("base", &self.base)
+            .field("token", &self.token.as_ref().map(|_| "…"))
+            .finish()
+    }
+}
+
+impl Server {
+    /// The server at `base`, with an optional token.
+    pub fn new(base: &str, token: Option<String>) -> Self {
+        Self {
+            base: base.trim_end_matches('/').to_owned(),
+            token,
+        }
+    }
+}
+
 /// A session on a cycletune server, driven from a blocking thread inside a tokio runtime.
 pub struct HttpSession {
     client: reqwest::Client,
-    base: String,
+    server: Server,
     session_id: i64,
     runtime: Handle,
 }
 
 impl HttpSession {
-    /// A link to session `session_id` of the server at `base` (`http://host:port`); call it
-    /// from a blocking thread of the runtime `runtime` (`spawn_blocking`).
-    pub fn new(base: &str, session_id: i64, runtime: Handle) -> Self {
+    /// A link to session `session_id` of `server`; call it from a blocking thread of the
+    /// runtime `runtime` (`spawn_blocking`).
+    pub fn new(server: &Server, session_id: i64, runtime: Handle) -> Self {
         Self {
             client: reqwest::Client::new(),
-            base: base.trim_end_matches('/').to_owned(),
+            server: server.clone(),
             session_id,
             runtime,
         }
@@ -88,12 +118,15 @@ impl HttpSession {
         path: &str,
         body: Option<String>,
     ) -> Result<(StatusCode, String), GatewayError> {
-        let url = format!("{}{path}", self.base);
+        let url = format!("{}{path}", self.server.base);
         let mut delay = FIRST_BACKOFF_S;
         let mut attempt = 0;
         loop {
             attempt += 1;
             let mut request = self.client.request(method.clone(), &url);
+            if let Some(token) = &self.server.token {
+                request = request.bearer_auth(token);
+            }
             if let Some(body) = &body {
                 request = request
                     .header("content-type", "application/json")
@@ -102,11 +135,27 @@ impl HttpSession {
             let answer = self.runtime.block_on(async {
                 let response = request.send().await?;
                 let status = response.status();
+                let retry_after = response
+                    .headers()
+                    .get(reqwest::header::RETRY_AFTER)
+                    .and_then(|value| value.to_str().ok())
+                    .and_then(|value| value.parse::<f64>().ok());
                 let text = response.text().await?;
-                Ok::<_, reqwest::Error>((status, text))
+                Ok::<_, reqwest::Error>((status, text, retry_after))
+            });
+            let answer = answer.map(|(status, text, retry_after)| {
+                // A rate limit says when to come back: wait that long, then retry.
+                if let Some(wait) = retry_after.filter(|_| status == StatusCode::TOO_MANY_REQUESTS)
+                {
+                    delay = wait.clamp(FIRST_BACKOFF_S, MAX_BACKOFF_S);
+                }
+                (status, text)
             });
             let retry_reason = match &answer {
                 Ok((status, _)) if status.is_server_error() => format!("status {status}"),
+                Ok((status, _)) if *status == StatusCode::TOO_MANY_REQUESTS => {
+                    format!("status {status}")
+                }
                 Ok((status, text)) if status.is_client_error() => {
                     let detail = serde_json::from_str::<Value>(text)
                         .ok()

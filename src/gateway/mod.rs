@@ -16,7 +16,9 @@ use thiserror::Error;
 use crate::session::{CycleRequest, Engine, Measurement, SessionError, SessionStatus};
 use crate::sim::{SimError, SimulatedCell};
 
-pub use http::{FIRST_BACKOFF_S, HttpSession, LONG_POLL_WAIT_S, MAX_ATTEMPTS, MAX_BACKOFF_S};
+pub use http::{
+    FIRST_BACKOFF_S, HttpSession, LONG_POLL_WAIT_S, MAX_ATTEMPTS, MAX_BACKOFF_S, Server,
+};
 
 /// Why the gateway loop stopped before its session ended.
 #[derive(Debug, Error)]
@@ -183,11 +185,11 @@ pub fn run_gateway(
     })
 }
 
-/// Runs a simulated cell as the PLC gateway of session `session_id` on the server at `base`:
+/// Runs a simulated cell as the PLC gateway of session `session_id` on `server`:
 /// reads the session's cell, then runs cycles until the session ends or `max_cycles` ran.
 /// Call from a blocking thread of the tokio runtime `runtime`.
 pub fn run_simulated_gateway(
-    base: &str,
+    server: &Server,
     session_id: i64,
     perturbation: crate::sim::Perturbation,
     seed: u64,
@@ -195,7 +197,7 @@ pub fn run_simulated_gateway(
     progress: Progress,
     runtime: tokio::runtime::Handle,
 ) -> Result<GatewayRun, GatewayError> {
-    let mut link = HttpSession::new(base, session_id, runtime);
+    let mut link = HttpSession::new(server, session_id, runtime);
     let cell = link.cell()?;
     let sample_period_s = link.sample_period_s()?;
     let mut simulated = SimulatedCell::new(

@@ -18,10 +18,12 @@ const COMMAND_QUEUE: usize = 16;
 
 /// What the actor of a session is asked to do.
 pub(crate) enum Command {
-    /// Record the measurement of a cycle; `body` is the request body as posted.
+    /// Record the measurement of a cycle; `body` is the request body as posted, `posted_by`
+    /// the name of the token that posted it.
     Record {
         measurement: Measurement,
         body: String,
+        posted_by: String,
         reply: oneshot::Sender<Result<RecordOutcome, JobError>>,
     },
     /// Pause, resume or cancel.
@@ -108,9 +110,10 @@ impl Actor {
             Command::Record {
                 measurement,
                 body,
+                posted_by,
                 reply,
             } => {
-                let outcome = self.record(measurement, body).await;
+                let outcome = self.record(measurement, body, posted_by).await;
                 let _ = reply.send(outcome);
             }
             Command::Control { action, reply } => {
@@ -128,6 +131,7 @@ impl Actor {
         &mut self,
         measurement: Measurement,
         body: String,
+        posted_by: String,
     ) -> Result<RecordOutcome, JobError> {
         let state = self.state();
         let Some(mut engine) = self.engine.take() else {
@@ -168,7 +172,10 @@ impl Actor {
         let progress = Arc::new(Progress::of(engine, next_state));
         let pending = engine.pending().cloned().map(Arc::new);
         let row = progress.row(next_state).map_err(JobError::Internal)?;
-        match self.persist(Some((outcome.cycle, &body)), &row).await {
+        match self
+            .persist(Some((outcome.cycle, &body, &posted_by)), &row)
+            .await
+        {
             Ok(updated_at) => {
                 self.publish(&row, updated_at, progress, pending);
                 Ok(outcome)
@@ -203,15 +210,16 @@ impl Actor {
         Ok(self.view.borrow().clone())
     }
 
-    /// Stores the measurement `cycle` with its body (if any) and the row, in one transaction.
+    /// Stores the measurement `cycle` with its body and poster (if any) and the row, in one
+    /// transaction.
     async fn persist(
         &self,
-        measurement: Option<(u64, &str)>,
+        measurement: Option<(u64, &str, &str)>,
         row: &SessionProgress,
     ) -> Result<String, JobError> {
         let mut tx = self.store.write().await?;
-        if let Some((cycle, body)) = measurement {
-            sessions::insert_measurement(&mut tx, self.session_id, cycle, body).await?;
+        if let Some((cycle, body, posted_by)) = measurement {
+            sessions::insert_measurement(&mut tx, self.session_id, cycle, body, posted_by).await?;
         }
         let updated_at = sessions::update(&mut tx, self.session_id, row)
             .await?

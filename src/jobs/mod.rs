@@ -386,12 +386,14 @@ impl Sessions {
     }
 
     /// Records the measurement of a cycle; `body` is the request body exactly as posted, the
-    /// copy that is stored. A re-post of a recorded cycle returns its outcome again.
+    /// copy that is stored, and `posted_by` the name of the token that posted it. A re-post of
+    /// a recorded cycle returns its outcome again.
     pub async fn record(
         &self,
         session_id: i64,
         measurement: Measurement,
         body: String,
+        posted_by: &str,
     ) -> Result<RecordOutcome, JobError> {
         for _ in 0..LOOKUP_ATTEMPTS {
             match self.find(session_id).await? {
@@ -400,6 +402,7 @@ impl Sessions {
                     let command = Command::Record {
                         measurement: measurement.clone(),
                         body: body.clone(),
+                        posted_by: posted_by.to_owned(),
                         reply,
                     };
                     if handle.commands.send(command).await.is_err() {

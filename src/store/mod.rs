@@ -8,11 +8,13 @@
 //! Adding a resource (sessions, measurements): a new migration file `migrations/NNNN_<name>.sql`,
 //! a module here with its record type and functions, and a `pub mod` line below.
 
+pub mod audit;
 pub mod cells;
 mod error;
 mod rows;
 pub mod sessions;
 pub mod tasks;
+pub mod tokens;
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;

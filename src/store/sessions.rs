@@ -350,22 +350,75 @@ pub async fn measurements(
     .await
 }
 
-/// Stores the measurement of cycle `cycle` of the session `session_id`, with its body as posted.
+/// Stores the measurement of cycle `cycle` of the session `session_id`, with its body as posted
+/// and the name of the token that posted it.
 pub async fn insert_measurement(
     conn: &mut SqliteConnection,
     session_id: i64,
     cycle: u64,
     body: &str,
+    posted_by: &str,
 ) -> Result<(), StoreError> {
     let cycle = i64::try_from(cycle)
         .map_err(|_| StoreError::Encode(format!("cycle {cycle} exceeds the storable range")))?;
-    sqlx::query("insert into measurement (session_id, cycle, body) values (?, ?, ?)")
+    sqlx::query("insert into measurement (session_id, cycle, body, posted_by) values (?, ?, ?, ?)")
         .bind(session_id)
         .bind(cycle)
         .bind(body)
+        .bind(posted_by)
         .execute(&mut *conn)
         .await?;
     Ok(())
+}
+
+/// Who posted a stored measurement, and when.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
+pub struct MeasurementOrigin {
+    /// Cycle number k it answers.
+    pub cycle: u64,
+    /// Name of the token that posted it, `anonymous` for a loopback post without a token;
+    /// `None` for measurements stored before access control.
+    pub posted_by: Option<String>,
+    /// Time it was stored, UTC, RFC 3339.
+    pub received_at: String,
+}
+
+/// Who posted each measurement of the session `session_id`, in cycle order.
+pub async fn measurement_origins(
+    conn: &mut SqliteConnection,
+    session_id: i64,
+) -> Result<Vec<MeasurementOrigin>, StoreError> {
+    let query = sqlx::query(
+        "select cycle, posted_by, created_at from measurement where session_id = ? \
+         order by cycle",
+    )
+    .bind(session_id);
+    rows::all(conn, query, |row| {
+        let cycle: i64 = row.try_get("cycle")?;
+        Ok(MeasurementOrigin {
+            cycle: u64::try_from(cycle).map_err(|_| StoreError::Corrupt {
+                table: "measurement",
+                id: session_id,
+                reason: format!("cycle {cycle} < 0"),
+            })?,
+            posted_by: row.try_get("posted_by")?,
+            received_at: row.try_get("created_at")?,
+        })
+    })
+    .await
+}
+
+/// The cell of the session `session_id`, or `None` if there is no such session.
+pub async fn cell_of(
+    conn: &mut SqliteConnection,
+    session_id: i64,
+) -> Result<Option<i64>, StoreError> {
+    Ok(
+        sqlx::query_scalar("select cell_id from session where session_id = ?")
+            .bind(session_id)
+            .fetch_optional(&mut *conn)
+            .await?,
+    )
 }
 
 /// Writes what the last measurement or change of state made of the session; returns the new

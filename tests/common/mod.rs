@@ -1,24 +1,44 @@
 //! A real cycletune server for integration tests: random port, temporary SQLite file, a reqwest
 //! client, and a direct view of the database to check that failed requests wrote nothing.
+//!
+//! The server needs a token for every request, as on a plant's network: an admin, an engineer
+//! and a viewer token are created before it starts, and `client` sends the engineer's. Tests of
+//! access control use `send_as` with any token, or none.
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use cycletune::api::{self, AppState, Settings};
+use cycletune::api::{self, AppState, AuthMode, AuthSettings, Settings};
 use cycletune::store::Store;
+use cycletune::store::tokens::{self, NewToken, Role};
 use reqwest::Method;
 use serde_json::Value;
 use sqlx::Row;
 use tokio::sync::oneshot;
 use tokio::task::JoinHandle;
 
+/// The secrets of the tokens a test server starts with.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct Tokens {
+    /// An admin token.
+    pub admin: String,
+    /// An engineer token, the one `TestServer::client` sends.
+    pub engineer: String,
+    /// A viewer token.
+    pub viewer: String,
+}
+
 /// A server running in the test's runtime until [`TestServer::stop`].
 pub struct TestServer {
     /// `http://127.0.0.1:PORT`.
     pub base: String,
-    /// Client without compression, so bodies arrive as sent.
+    /// Client without compression, so bodies arrive as sent; it sends the engineer token.
     pub client: reqwest::Client,
+    /// Client that sends no token.
+    pub bare: reqwest::Client,
+    /// The tokens created before the server started.
+    pub tokens: Tokens,
     /// The server's store, for direct looks at the database.
     pub store: Store,
     dir: Arc<tempfile::TempDir>,
@@ -62,11 +82,46 @@ impl TestServer {
         Self::start_in(dir, settings).await
     }
 
-    /// A server on `dir/cycletune.db`, which may already hold data.
+    /// A server on `dir/cycletune.db`, which may already hold data, in the required mode and
+    /// without write rate limits (tests post faster than any gateway).
     pub async fn start_in(dir: Arc<tempfile::TempDir>, settings: Settings) -> Self {
+        let settings = Settings {
+            auth: AuthSettings {
+                mode: AuthMode::Required,
+                write_rate_per_s: 0,
+                ..settings.auth.clone()
+            },
+            ..settings
+        };
+        Self::start_exact(dir, settings).await
+    }
+
+    /// A server on a fresh database, with the service's own defaults: on loopback, requests
+    /// without a token are anonymous engineers.
+    pub async fn start_anonymous() -> Self {
+        let dir = Arc::new(tempfile::tempdir().expect("temporary directory"));
+        Self::start_exact(dir, Settings::default()).await
+    }
+
+    /// A server on `dir/cycletune.db` with exactly `settings`.
+    pub async fn start_exact(dir: Arc<tempfile::TempDir>, settings: Settings) -> Self {
         let store = Store::open(&dir.path().join("cycletune.db"))
             .await
             .expect("open the database");
+        // A restart on the same database finds the tokens of the first start.
+        let saved = dir.path().join("test-tokens.json");
+        let tokens = match std::fs::read(&saved) {
+            Ok(bytes) => serde_json::from_slice(&bytes).expect("saved test tokens"),
+            Err(_) => {
+                let tokens = Tokens {
+                    admin: mint_in(&store, "test-admin", Role::Admin, None).await,
+                    engineer: mint_in(&store, "test-engineer", Role::Engineer, None).await,
+                    viewer: mint_in(&store, "test-viewer", Role::Viewer, None).await,
+                };
+                std::fs::write(&saved, serde_json::to_vec(&tokens).unwrap()).unwrap();
+                tokens
+            }
+        };
         let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
             .await
             .expect("bind a random port");
@@ -76,14 +131,54 @@ impl TestServer {
         let handle = tokio::spawn(api::serve(listener, state, async move {
             let _ = rx.await;
         }));
+        let mut headers = reqwest::header::HeaderMap::new();
+        headers.insert(
+            reqwest::header::AUTHORIZATION,
+            format!("Bearer {}", tokens.engineer).parse().unwrap(),
+        );
         Self {
             base,
-            client: reqwest::Client::new(),
+            client: reqwest::Client::builder()
+                .default_headers(headers)
+                .build()
+                .expect("a client"),
+            bare: reqwest::Client::new(),
+            tokens,
             store,
             dir,
             shutdown: Some(tx),
             handle: Some(handle),
         }
+    }
+
+    /// Creates a token of `role` (bound to `cell_id` for a gateway) named `name`; its secret.
+    pub async fn mint(&self, name: &str, role: Role, cell_id: Option<i64>) -> String {
+        mint_in(&self.store, name, role, cell_id).await
+    }
+
+    /// Sends a request as `token` (none: no Authorization header) with an optional body and
+    /// extra headers.
+    pub async fn send_as(
+        &self,
+        token: Option<&str>,
+        method: Method,
+        path: &str,
+        body: Option<&Value>,
+        headers: &[(&str, &str)],
+    ) -> Reply {
+        let mut request = self.bare.request(method, format!("{}{path}", self.base));
+        if let Some(token) = token {
+            request = request.bearer_auth(token);
+        }
+        if let Some(body) = body {
+            request = request
+                .header("content-type", "application/json")
+                .body(serde_json::to_vec(body).unwrap());
+        }
+        for (name, value) in headers {
+            request = request.header(*name, *value);
+        }
+        read_reply(request.send().await.expect("request reaches the server")).await
     }
 
     /// Stops the server gracefully, closes the database, and returns its directory.
@@ -126,17 +221,7 @@ impl TestServer {
         if let Some(body) = body {
             request = request.body(body);
         }
-        let response = request.send().await.expect("request reaches the server");
-        let status = response.status().as_u16();
-        let headers = response.headers().clone();
-        let text = response.text().await.expect("response body");
-        let json = serde_json::from_str(&text).unwrap_or(Value::Null);
-        Reply {
-            status,
-            headers,
-            json,
-            text,
-        }
+        read_reply(request.send().await.expect("request reaches the server")).await
     }
 
     /// GET `path`.
@@ -179,7 +264,15 @@ impl TestServer {
              || '|' || coalesce(final_view, '-') || '|' || created_at || '|' || updated_at \
              as line from session order by session_id",
             "select measurement_id || '|' || session_id || '|' || cycle || '|' || body || '|' \
-             || created_at as line from measurement order by measurement_id",
+             || coalesce(posted_by, '-') || '|' || created_at as line from measurement \
+             order by measurement_id",
+            // Access control (issue 14).
+            "select token_id || '|' || name || '|' || role || '|' || coalesce(cell_id, '-') \
+             || '|' || secret_sha256 || '|' || created_by || '|' || created_at || '|' \
+             || coalesce(expires_at, '-') || '|' || coalesce(revoked_at, '-') as line \
+             from api_token order by token_id",
+            "select audit_event_id || '|' || actor || '|' || method || '|' || path || '|' \
+             || status as line from audit_event order by audit_event_id",
             "select name || '|' || seq as line from sqlite_sequence order by name",
         ] {
             let rows = sqlx::query(sql)
@@ -195,6 +288,37 @@ impl TestServer {
         }
         text
     }
+}
+
+/// Reads a response completely.
+pub async fn read_reply(response: reqwest::Response) -> Reply {
+    let status = response.status().as_u16();
+    let headers = response.headers().clone();
+    let text = response.text().await.expect("response body");
+    let json = serde_json::from_str(&text).unwrap_or(Value::Null);
+    Reply {
+        status,
+        headers,
+        json,
+        text,
+    }
+}
+
+/// Creates a token in `store`; its secret.
+pub async fn mint_in(store: &Store, name: &str, role: Role, cell_id: Option<i64>) -> String {
+    let mut tx = store.write().await.expect("a write transaction");
+    let new = NewToken {
+        name: name.to_owned(),
+        role,
+        cell_id,
+        expires_in_s: None,
+    };
+    let (_, secret) = tokens::create(&mut tx, &new, "test")
+        .await
+        .expect("create a token")
+        .expect("a new token name");
+    tx.commit().await.expect("commit the token");
+    secret
 }
 
 /// Asserts a problem+json reply with `status` and, if given, `field`.
