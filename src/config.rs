@@ -273,6 +273,20 @@ pub fn init_tracing_with(format: LogFormat, default_filter: &str) {
     }
 }
 
+/// Installs the global tracing subscriber of the commands other than `serve`, writing to
+/// stderr, filtered by `RUST_LOG` (default `default_filter`).
+pub fn init_cli_tracing(format: LogFormat, default_filter: &str) {
+    let filter = tracing_subscriber::EnvFilter::try_from_default_env()
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(default_filter));
+    let builder = tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr);
+    match format {
+        LogFormat::Text => builder.init(),
+        LogFormat::Json => builder.json().init(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -6,7 +6,7 @@ use clap::Parser;
 use cycletune::api::{self, AppState};
 use cycletune::config::{
     Cli, Command, DEFAULT_LOG_FILTER, DemoArgs, QUIET_LOG_FILTER, ServeArgs, SimArgs, TokenArgs,
-    TokenCommand, init_tracing_with,
+    TokenCommand, init_cli_tracing, init_tracing_with,
 };
 use cycletune::demo::{DemoOptions, format_report, run_demo};
 use cycletune::gateway::{Progress, Server, run_simulated_gateway};
@@ -19,7 +19,12 @@ async fn main() -> ExitCode {
         Command::Serve(_) => DEFAULT_LOG_FILTER,
         Command::Sim(_) | Command::Demo(_) | Command::Token(_) => QUIET_LOG_FILTER,
     };
-    init_tracing_with(cli.log_format, default_filter);
+    // The service logs to stdout, as containers expect; the other commands print their
+    // results there (a token's secret, a report), so their log goes to stderr.
+    match cli.command {
+        Command::Serve(_) => init_tracing_with(cli.log_format, default_filter),
+        _ => init_cli_tracing(cli.log_format, default_filter),
+    }
     let outcome = match cli.command {
         Command::Serve(args) => serve(args).await,
         Command::Sim(args) => sim(args).await,
@@ -45,8 +50,12 @@ async fn serve(args: ServeArgs) -> Result<(), String> {
     let store = Store::open(&args.database)
         .await
         .map_err(|err| err.to_string())?;
-    let state =
-        AppState::new(store.clone(), args.settings()).listening_on(address.ip().is_loopback());
+    let loopback = address.ip().is_loopback();
+    let settings = args.settings();
+    api::auth::check_tokens_exist(&store, &settings.auth, loopback)
+        .await
+        .map_err(|err| format!("refusing to serve on {address}: {err}"))?;
+    let state = AppState::new(store.clone(), settings).listening_on(loopback);
     let access = if state.anonymous_loopback() {
         "tokens optional on loopback"
     } else {
