@@ -231,7 +231,7 @@ fn table() -> Vec<Row> {
             "/v1/sessions/{session_id}/next",
             "/v1/sessions/2/next",
             None,
-            DRIVE,
+            READ_OWN,
         ),
         row(
             Method::POST,

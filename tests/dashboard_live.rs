@@ -7,7 +7,11 @@
 //! data point per measured evaluation, its velocity and torque plots draw every sample of
 //! `GET /v1/sessions/{id}/profiles`, and after more cycles are posted the same page shows more
 //! evaluations, told by the session's server-sent events; the cells page links the session.
-//! The browser's console stays empty.
+//! The browser's console stays empty. The browser logs in on the login page with a viewer
+//! token first; the server, as every test server, takes no request without a token.
+//!
+//! A page of another origin, in a browser logged in as an engineer, cannot cancel a session;
+//! the same request from the dashboard's own origin can.
 //! Screenshots of a control-room and a phone-sized window are saved under `target/`.
 //!
 //! Skips with a message when chromedriver is not installed, except in CI (`CI=true`), where
@@ -215,6 +219,33 @@ impl Browser<'_> {
     async fn close(self) {
         self.command("DELETE", "", None).await;
     }
+
+    /// Logs in on the login page of `base` with `token` and waits for the page `next`.
+    async fn login(&self, base: &str, token: &str, next: &str) {
+        self.open(&format!("{base}/login?next={next}")).await;
+        self.wait_for(
+            "the login form",
+            "return document.getElementById('login') !== null;",
+            |v| *v == json!(true),
+        )
+        .await;
+        self.command(
+            "POST",
+            "/execute/sync",
+            Some(json!({
+                "script": "document.getElementById('token').value = arguments[0]; \
+                           document.getElementById('login').requestSubmit();",
+                "args": [token],
+            })),
+        )
+        .await;
+        self.wait_for(
+            "the page after the login",
+            "return location.pathname;",
+            |v| v == next,
+        )
+        .await;
+    }
 }
 
 /// The driver, or `None` (the test skips) when it is missing outside CI.
@@ -273,9 +304,22 @@ async fn the_session_page_follows_the_session_live() {
 
     let driver = Driver::start(&path).await;
     let browser = driver.browser(1280, 1600).await;
+    // A viewer logs in: the login page keeps the token in a cookie and goes to the session.
+    let page = format!("/sessions/{session_id}");
     browser
-        .open(&format!("{}/sessions/{session_id}", server.base))
+        .login(&server.base, &server.tokens.viewer, &page)
         .await;
+    let who = browser
+        .wait_for(
+            "the caller in the header",
+            "const who = document.getElementById('who'); return who ? who.textContent : null;",
+            |v| v.is_string(),
+        )
+        .await;
+    assert!(
+        who.as_str().unwrap().contains("test-viewer · viewer"),
+        "{who}"
+    );
     browser
         .wait_for(
             "one point per measured evaluation",
@@ -375,5 +419,92 @@ async fn the_session_page_follows_the_session_live() {
     let console = browser.console().await;
     assert!(console.is_empty(), "console entries: {console:#?}");
     browser.close().await;
+    server.stop().await;
+}
+
+/// A page of another origin (another port of 127.0.0.1) whose script posts a bodyless
+/// command to `target` as a cross-site "simple" request, the kind a browser sends without a
+/// preflight and with the cookies of the target; the title says when the post went out.
+async fn hostile_origin(target: String) -> (String, tokio::task::JoinHandle<()>) {
+    let page = format!(
+        "<!doctype html><html lang=\"en\"><head><title>loading</title></head><body><script>\
+         fetch({target:?}, {{method: 'POST', mode: 'no-cors', credentials: 'include', \
+         headers: {{'content-type': 'text/plain'}}, body: 'x'}})\
+         .then(() => {{ document.title = 'sent'; }}, () => {{ document.title = 'failed'; }});\
+         </script></body></html>"
+    );
+    let app = axum::Router::new().route(
+        "/",
+        axum::routing::get(move || {
+            let page = page.clone();
+            async move { axum::response::Html(page) }
+        }),
+    );
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let base = format!("http://{}", listener.local_addr().unwrap());
+    let handle = tokio::spawn(async move {
+        axum::serve(listener, app).await.unwrap();
+    });
+    (base, handle)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_page_of_another_origin_cannot_cancel_a_session() {
+    let Some(path) = driver_or_skip() else {
+        return;
+    };
+    let server = TestServer::start().await;
+    let start = json!({"generator": {"kind": "bang_zero_bang"}});
+    let (_, _, session_id) = common::start_session(
+        &server,
+        &common::cell_example(),
+        &common::task_example(),
+        &start,
+    )
+    .await;
+    let cancel = format!("{}/v1/sessions/{session_id}/cancel", server.base);
+    let (hostile, hostile_server) = hostile_origin(cancel.clone()).await;
+
+    let driver = Driver::start(&path).await;
+    let browser = driver.browser(1024, 768).await;
+    // An engineer, logged in to the dashboard, opens another site in the same browser.
+    browser
+        .login(&server.base, &server.tokens.engineer, "/")
+        .await;
+    let before = server.snapshot().await;
+    browser.open(&format!("{hostile}/")).await;
+    browser
+        .wait_for("the hostile post sent", "return document.title;", |v| {
+            v == "sent" || v == "failed"
+        })
+        .await;
+    let state = server.get(&format!("/v1/sessions/{session_id}")).await;
+    assert_eq!(state.json["state"], "running", "{}", state.text);
+    assert_eq!(
+        server.snapshot().await,
+        before,
+        "the hostile post changed nothing"
+    );
+
+    // The very same request from the dashboard's own origin is the engineer's to make.
+    browser.open(&format!("{}/", server.base)).await;
+    let status = browser
+        .command(
+            "POST",
+            "/execute/async",
+            Some(json!({
+                "script": "const done = arguments[arguments.length - 1]; \
+                           fetch(arguments[0], {method: 'POST', headers: \
+                           {'content-type': 'text/plain'}, body: 'x'}) \
+                           .then((r) => done(r.status), (e) => done(String(e)));",
+                "args": [cancel],
+            })),
+        )
+        .await;
+    assert_eq!(status, json!(200));
+    let state = server.get(&format!("/v1/sessions/{session_id}")).await;
+    assert_eq!(state.json["state"], "cancelled");
+    browser.close().await;
+    hostile_server.abort();
     server.stop().await;
 }

@@ -58,7 +58,7 @@ pub enum Access {
     /// Reading (and computing without storing): viewers, engineers, admins, and a gateway for
     /// what belongs to its cell.
     Read,
-    /// The PLC gateway's commands (`next`, `cycles`): the gateway of the session's cell,
+    /// The PLC gateway's measurements (`cycles`): the gateway of the session's cell,
     /// engineers and admins.
     Drive,
     /// Changing cells, tasks and sessions: engineers and admins.

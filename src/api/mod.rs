@@ -276,7 +276,7 @@ pub fn endpoints() -> Vec<Endpoint> {
         endpoint(
             Method::GET,
             "/v1/sessions/{session_id}/next",
-            Drive,
+            Read,
             sessions::next,
         ),
         endpoint(
