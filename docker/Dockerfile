@@ -22,6 +22,11 @@ WORKDIR /data
 VOLUME ["/data"]
 EXPOSE 8080
 ENV RUST_LOG=cycletune=info,tower_http=info
+# `cycletune token …` run in the container finds the service's database without a flag.
+ENV CYCLETUNE_DATABASE=/data/cycletune.db
+# On every interface every request needs a token, and the service does not start before one
+# exists: create the first with `docker compose run --rm cycletune token create --role admin
+# --name NAME` (docker/compose.yaml).
 # cycletune finishes the requests in flight on SIGTERM, then closes the database.
 STOPSIGNAL SIGTERM
 ENTRYPOINT ["cycletune"]
