@@ -120,6 +120,43 @@ impl BangZeroBang {
         }
     }
 
+    /// λ, λ̇, λ̈ at `t` by the formula of `phase` (0 accelerate, 1 cruise, 2 decelerate), so
+    /// that a phase's state at its own end is seen (the law jumps in λ̈ there).
+    pub fn phase_state(&self, phase: usize, t: f64) -> PathState {
+        let v = self.peak_speed;
+        match phase {
+            0 => PathState {
+                position: 0.5 * self.acceleration * t * t,
+                speed: self.acceleration * t,
+                acceleration: self.acceleration,
+            },
+            1 => PathState {
+                position: 0.5 * v * self.accel_time + v * (t - self.accel_time),
+                speed: v,
+                acceleration: 0.0,
+            },
+            _ => {
+                let remaining = (self.duration() - t).max(0.0);
+                PathState {
+                    position: 1.0 - 0.5 * self.deceleration * remaining * remaining,
+                    speed: self.deceleration * remaining,
+                    acceleration: -self.deceleration,
+                }
+            }
+        }
+    }
+
+    /// The phase (0, 1, 2) that holds time `t`, a boundary belonging to the later phase.
+    pub(crate) fn phase_at(&self, t: f64) -> usize {
+        if t < self.accel_time {
+            0
+        } else if t < self.accel_time + self.cruise_time {
+            1
+        } else {
+            2
+        }
+    }
+
     /// Phase boundaries [s], 0 and t_f included, zero-length phases dropped.
     pub fn breakpoints(&self) -> Vec<f64> {
         let mut out = vec![0.0];

@@ -6,8 +6,9 @@
 //! Gauss–Legendre quadrature of order [`GAUSS_POINTS`] on every smooth piece of the law, each
 //! piece cut into [`EVALUATION_PANELS`] panels: exact for the polynomial laws along a straight
 //! path with constant dynamics, and far more accurate than the trapezoid rule of eq. (36)
-//! elsewhere. Peaks and limit checks use a dense sampling of [`DENSE_SAMPLES`] points per piece,
-//! plus the end of each piece seen from inside it (the law can jump at a breakpoint).
+//! elsewhere. Peaks and the joint-limit checks are maxima of the law on each smooth piece, its
+//! one-sided ends included, Coulomb friction on while moving (`peaks.rs`); boundary conditions,
+//! monotone progress and positions are checked on [`DENSE_SAMPLES`] points per piece.
 
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
@@ -15,6 +16,7 @@ use serde::{Deserialize, Serialize};
 use super::analytic::AnalyticLaw;
 use super::bang_zero_bang::BangZeroBang;
 use super::error::{ProfileError, positive};
+use super::peaks::{JointPeaks, LimitExcess, LimitKind, Peak, joint_peaks};
 use super::spline::CubicSplineLaw;
 use crate::model::{JointLimits, PathDynamics, ThermalModel};
 
@@ -22,7 +24,7 @@ use crate::model::{JointLimits, PathDynamics, ThermalModel};
 pub const GAUSS_POINTS: usize = 5;
 /// Panels per smooth piece of a time law in the thermal integrals of a returned profile.
 pub const EVALUATION_PANELS: usize = 4;
-/// Samples per smooth piece in the dense verification and the peak search.
+/// Grid intervals per smooth piece in the dense verification and the peak search.
 pub const DENSE_SAMPLES: usize = 24;
 /// The end of a smooth piece is sampled this fraction of its length before the breakpoint [-],
 /// so the one-sided state of the piece is seen.
@@ -117,6 +119,23 @@ impl TimeLaw {
             Self::BangZeroBang(law) => law.state(t),
             Self::Analytic(law) => law.state(t),
             Self::Spline(law) => law.state(t),
+        }
+    }
+
+    /// λ, λ̇, λ̈ at `t` by the formula of smooth piece `piece` (between breakpoints `piece`
+    /// and `piece + 1`), its ends included: the one-sided state at a breakpoint.
+    pub fn piece_state(&self, piece: usize, t: f64) -> PathState {
+        match self {
+            Self::BangZeroBang(law) => {
+                let breaks = law.breakpoints();
+                let mid = match (breaks.get(piece), breaks.get(piece + 1)) {
+                    (Some(a), Some(b)) => 0.5 * (a + b),
+                    _ => t,
+                };
+                law.phase_state(law.phase_at(mid), t)
+            }
+            Self::Analytic(law) => law.state(t.clamp(0.0, law.duration())),
+            Self::Spline(law) => law.segment_state_at(piece, t),
         }
     }
 
@@ -270,13 +289,37 @@ impl Profile {
         dynamics: &dyn PathDynamics,
         thermal: &ThermalModel,
     ) -> ProfileEvaluation {
+        self.evaluate_with(dynamics, thermal, &self.joint_peaks(dynamics))
+    }
+
+    /// Peaks of |q̇|, |q̈| and |Γ| per axis, maxima of the law with their times (`peaks.rs`).
+    pub fn joint_peaks(&self, dynamics: &dyn PathDynamics) -> JointPeaks {
+        joint_peaks(&self.law, dynamics)
+    }
+
+    /// Every joint limit of `limits` (one per axis) the profile exceeds beyond
+    /// [`LIMIT_TOLERANCE`], with its exact peak.
+    pub fn limit_excesses(
+        &self,
+        dynamics: &dyn PathDynamics,
+        limits: &[JointLimits],
+    ) -> Vec<LimitExcess> {
+        excesses(&self.joint_peaks(dynamics), limits)
+    }
+
+    fn evaluate_with(
+        &self,
+        dynamics: &dyn PathDynamics,
+        thermal: &ThermalModel,
+        peaks: &JointPeaks,
+    ) -> ProfileEvaluation {
         let duration = self.duration();
         let (int_sq_torque, int_sq_velocity) = self.thermal_integrals(dynamics);
         let constraint = thermal.constraint(&int_sq_torque, &int_sq_velocity, duration);
         let mean_t = &int_sq_torque / duration;
         let mean_v = &int_sq_velocity / duration;
         let temperature = thermal.stabilized_temperature(&mean_t, &mean_v);
-        let [peak_torque, peak_velocity, peak_acceleration] = self.peaks(dynamics);
+        let [peak_torque, peak_velocity, peak_acceleration] = peak_values(peaks);
         ProfileEvaluation {
             duration,
             int_sq_torque: int_sq_torque.iter().copied().collect(),
@@ -365,12 +408,15 @@ impl Profile {
                     0.0,
                 ));
             }
-            let state = joint_state_at(dynamics, t, path);
-            check_limits(&state, limits)?;
+            if let Some((low, high)) = &limits.position {
+                check_position(dynamics, t, path.position, low, high)?;
+            }
         }
+        let peaks = joint_peaks(&self.law, dynamics);
+        check_peaks(&peaks, limits)?;
         let evaluation = match thermal {
-            Some((model, _)) => self.evaluate(dynamics, model),
-            None => self.evaluate_without_thermal(dynamics),
+            Some((model, _)) => self.evaluate_with(dynamics, model, &peaks),
+            None => self.evaluate_without_thermal(dynamics, &peaks),
         };
         if let Some((model, budget)) = thermal {
             let headroom = model.headroom();
@@ -388,29 +434,14 @@ impl Profile {
         Ok(evaluation)
     }
 
-    /// Peak |Γ_k|, |q̇_k| and |q̈_k| per axis over the dense samples [N·m, rad/s, rad/s²].
-    fn peaks(&self, dynamics: &dyn PathDynamics) -> [Vec<f64>; 3] {
-        let axes = dynamics.axes();
-        let mut peaks = [vec![0.0; axes], vec![0.0; axes], vec![0.0; axes]];
-        for t in self.dense_times() {
-            let state = joint_state_at(dynamics, t, self.at_closed(t));
-            for (peak, values) in
-                peaks
-                    .iter_mut()
-                    .zip([&state.torque, &state.velocity, &state.acceleration])
-            {
-                for (p, v) in peak.iter_mut().zip(values) {
-                    *p = f64::max(*p, v.abs());
-                }
-            }
-        }
-        peaks
-    }
-
     /// Peaks and integrals when no thermal model is at hand (constraint rows left empty).
-    fn evaluate_without_thermal(&self, dynamics: &dyn PathDynamics) -> ProfileEvaluation {
+    fn evaluate_without_thermal(
+        &self,
+        dynamics: &dyn PathDynamics,
+        peaks: &JointPeaks,
+    ) -> ProfileEvaluation {
         let (int_sq_torque, int_sq_velocity) = self.thermal_integrals(dynamics);
-        let [peak_torque, peak_velocity, peak_acceleration] = self.peaks(dynamics);
+        let [peak_torque, peak_velocity, peak_acceleration] = peak_values(peaks);
         ProfileEvaluation {
             duration: self.duration(),
             int_sq_torque: int_sq_torque.iter().copied().collect(),
@@ -443,37 +474,84 @@ pub(crate) fn joint_state_at(dynamics: &dyn PathDynamics, t: f64, path: PathStat
     }
 }
 
-fn check_limits(state: &JointState, limits: &LimitSet) -> Result<(), ProfileError> {
-    let t = state.time;
+/// Peak values in the order of [`ProfileEvaluation`]: torque, velocity, acceleration.
+fn peak_values(peaks: &JointPeaks) -> [Vec<f64>; 3] {
+    let values = |p: &[Peak]| p.iter().map(|p| p.value).collect::<Vec<f64>>();
+    [
+        values(&peaks.torque),
+        values(&peaks.velocity),
+        values(&peaks.acceleration),
+    ]
+}
+
+fn check_peaks(peaks: &JointPeaks, limits: &LimitSet) -> Result<(), ProfileError> {
     let checks = [
-        ("velocity", &limits.velocity, &state.velocity),
-        ("acceleration", &limits.acceleration, &state.acceleration),
-        ("torque", &limits.torque, &state.torque),
+        ("velocity", &limits.velocity, &peaks.velocity),
+        ("acceleration", &limits.acceleration, &peaks.acceleration),
+        ("torque", &limits.torque, &peaks.torque),
     ];
-    for (name, bound, values) in checks {
+    for (name, bound, peaks) in checks {
         if let Some(bound) = bound {
-            for (k, v) in values.iter().enumerate() {
+            for (k, peak) in peaks.iter().enumerate() {
                 let limit = bound[k] * (1.0 + LIMIT_TOLERANCE);
-                if !(v.abs() <= limit) {
+                if !(peak.value <= limit) {
                     return Err(verification(
-                        &format!("{name} of joint {k} at t = {t:.6} s"),
-                        v.abs(),
+                        &format!("{name} of joint {k} at t = {:.6} s", peak.time),
+                        peak.value,
                         bound[k],
                     ));
                 }
             }
         }
     }
-    if let Some((low, high)) = &limits.position {
-        for (k, q) in state.position.iter().enumerate() {
-            let slack = LIMIT_TOLERANCE * (high[k] - low[k]);
-            if !(*q >= low[k] - slack && *q <= high[k] + slack) {
-                return Err(verification(
-                    &format!("position of joint {k} at t = {t:.6} s"),
-                    *q,
-                    if *q < low[k] { low[k] } else { high[k] },
-                ));
+    Ok(())
+}
+
+/// The limits of `limits` (one per axis, or none) that `peaks` exceed beyond [`LIMIT_TOLERANCE`].
+pub(crate) fn excesses(peaks: &JointPeaks, limits: &[JointLimits]) -> Vec<LimitExcess> {
+    let mut out = Vec::new();
+    for (k, joint) in limits.iter().enumerate() {
+        for (quantity, peak, limit) in [
+            (LimitKind::Velocity, peaks.velocity.get(k), joint.velocity),
+            (
+                LimitKind::Acceleration,
+                peaks.acceleration.get(k),
+                joint.acceleration,
+            ),
+            (LimitKind::Torque, peaks.torque.get(k), joint.torque),
+        ] {
+            if let Some(peak) = peak
+                && !(peak.value <= limit * (1.0 + LIMIT_TOLERANCE))
+            {
+                out.push(LimitExcess {
+                    joint: k,
+                    quantity,
+                    peak: peak.value,
+                    limit,
+                    time: peak.time,
+                });
             }
+        }
+    }
+    out
+}
+
+fn check_position(
+    dynamics: &dyn PathDynamics,
+    t: f64,
+    lambda: f64,
+    low: &DVector<f64>,
+    high: &DVector<f64>,
+) -> Result<(), ProfileError> {
+    let position = dynamics.path().position(lambda);
+    for (k, q) in position.iter().enumerate() {
+        let slack = LIMIT_TOLERANCE * (high[k] - low[k]);
+        if !(*q >= low[k] - slack && *q <= high[k] + slack) {
+            return Err(verification(
+                &format!("position of joint {k} at t = {t:.6} s"),
+                *q,
+                if *q < low[k] { low[k] } else { high[k] },
+            ));
         }
     }
     Ok(())

@@ -12,6 +12,7 @@
 //! In reading order:
 //! - [`Profile`] (`law.rs`): the plain-data result — duration, λ(t), joint states, samples,
 //!   Gauss-quadrature thermal integrals, constraint rows, stabilized temperatures, peaks.
+//! - [`joint_peaks`] (`peaks.rs`): exact maxima of |q̇|, |q̈|, |Γ| over a law, the limit checks.
 //! - [`bang_zero_bang`]: accelerate, cruise, decelerate from path, joint or percentage limits.
 //! - [`analytic_optimum`]: the closed-form thermal optimum of one axis (eq. 20–22), t_f by Brent.
 //! - [`CubicSplineLaw`] (eq. 33–34) and [`optimal_spline`]: the SQP over interval lengths.
@@ -25,6 +26,7 @@ mod bang_zero_bang;
 mod error;
 mod law;
 mod optimal;
+mod peaks;
 mod request;
 mod spline;
 
@@ -38,6 +40,10 @@ pub use law::{
 };
 pub use optimal::{
     MAX_KNOTS, MIN_KNOTS, SplineOutcome, SplineSettings, default_knots, optimal_spline,
+};
+pub use peaks::{
+    JointPeaks, LimitExcess, LimitKind, PEAK_CURVATURE_SAFETY, PEAK_TIME_TOLERANCE, Peak,
+    joint_peaks,
 };
 pub use request::{GeneratorSettings, ProfileReport, ProfileRequest, SolverReport, generate};
 pub use spline::CubicSplineLaw;

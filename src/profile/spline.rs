@@ -107,6 +107,21 @@ impl CubicSplineLaw {
         .state
     }
 
+    /// λ, λ̇, λ̈ at `t` by the cubic of segment `segment`, its ends included.
+    pub fn segment_state_at(&self, segment: usize, t: f64) -> PathState {
+        let j = segment.min(self.intervals.len() - 1);
+        let theta = ((t - self.times[j]) / self.intervals[j]).clamp(0.0, 1.0);
+        segment_state(
+            self.knots[j],
+            self.knots[j + 1],
+            self.intervals[j],
+            self.knot_accelerations[j],
+            self.knot_accelerations[j + 1],
+            theta,
+        )
+        .state
+    }
+
     /// Knot times [s]: the spline is a cubic between them.
     pub fn breakpoints(&self) -> Vec<f64> {
         self.times.clone()
