@@ -524,7 +524,12 @@ paths:
         the budget p of problem (6) [K·s]: ∫(AΓ² + Bq̇²)dt − (T_max − γ − T_amb)·t_f ≤ p, with
         p = 0 the motion alone, repeated, reaches T_max. Samples every `sample_period` [s], at
         most 20000. A budget no motion meets is a 422 on `budget` naming the limiting point and,
-        where one exists, the smallest feasible budget.
+        where one exists, the smallest feasible budget. The cell's joint velocity, acceleration
+        and torque limits are enforced unless `joint_limits` is `ignore`: the spline optimizes
+        under them (the binding one is `active_limit`); BANG-zero-BANG limits or an analytic
+        optimum over one are a 422 on `joint_limits` with the member `limit` (joint, quantity,
+        exact peak, limit, time). Peaks are maxima of the law, Coulomb friction included at
+        t = 0⁺ and t_f⁻; `joint_limits.exceeded` lists every limit the profile exceeds.
       requestBody:
         required: true
         content:
@@ -1511,14 +1516,28 @@ components:
             "deceleration"} | {"kind": "joint", "velocity": [..], "acceleration": [..],
             "deceleration": [..]} | {"kind": "percent", "velocity_pct", "acceleration_pct",
             "deceleration_pct"}}`, `{"kind": "analytic"}`, or `{"kind": "spline", "settings":
-            {"knots": 32, "enforce_velocity": false, "enforce_acceleration": false,
-            "enforce_torque": false, "max_iterations": 200}}`.
+            {"knots": 32, "enforce_velocity": true, "enforce_acceleration": true,
+            "enforce_torque": true, "max_iterations": 200}}` (`false` opts out of one limit).
           properties:
             kind:
               type: string
               enum: [bang_zero_bang, analytic, spline]
         budget: {type: number, default: 0, description: "Budget p of problem (6) [K·s]."}
         sample_period: {type: [number, "null"], exclusiveMinimum: 0, description: "Period of the samples [s]."}
+        joint_limits:
+          type: string
+          enum: [enforce, ignore]
+          default: enforce
+          description: Whether the cell's joint velocity, acceleration and torque limits hold.
+    LimitExcess:
+      type: object
+      required: [joint, quantity, peak, limit, time]
+      properties:
+        joint: {type: integer}
+        quantity: {type: string, enum: [velocity, acceleration, torque]}
+        peak: {type: number, description: "Maximum of |q̇|, |q̈| or |Γ| over the motion [rad/s, rad/s², N·m]."}
+        limit: {type: number, description: "The joint's limit [same unit]."}
+        time: {type: number, description: "When the peak is reached [s]."}
     Profile:
       type: object
       properties:
@@ -1545,6 +1564,16 @@ components:
         solver:
           type: [object, "null"]
           description: SQP report of the spline generator.
+        joint_limits:
+          type: object
+          required: [mode, exceeded]
+          properties:
+            mode: {type: string, enum: [enforce, ignore]}
+            exceeded:
+              type: array
+              description: Every joint limit the profile exceeds (empty when enforced).
+              items:
+                $ref: "#/components/schemas/LimitExcess"
     TaskInput:
       type: object
       description: |

@@ -191,7 +191,14 @@ fn joint_limits_are_checked_not_silently_violated() {
     let mut limits = profile_support::wide_limits();
     limits.velocity = 1.0;
     let err = analytic_optimum(&robot, &model, 0.0, &[limits]).unwrap_err();
-    assert!(matches!(err, ProfileError::Verification { .. }), "{err}");
+    // A request fault naming the limit (a 422 on `joint_limits`), not a failed verification.
+    let ProfileError::LimitExceeded { excess, .. } = &err else {
+        panic!("{err}")
+    };
+    assert_eq!(excess.quantity, cycletune::profile::LimitKind::Velocity);
+    assert_eq!(excess.limit, 1.0);
+    assert!(excess.peak > 1.0);
+    assert_eq!(err.field(), Some("joint_limits"));
 }
 
 #[test]

@@ -135,15 +135,13 @@ fn settings_are_validated_by_name() {
     )
     .unwrap_err();
     assert_eq!(err.field(), Some("settings.knots"));
+    // Limits are enforced by default; one per joint, or none at all.
     let err = optimal_spline(
         &robot,
         &model,
         0.0,
-        &[],
-        &SplineSettings {
-            enforce_torque: true,
-            ..SplineSettings::default()
-        },
+        &[limits(1.0, 1.0, 10.0), limits(1.0, 1.0, 10.0)],
+        &SplineSettings::default(),
     )
     .unwrap_err();
     assert_eq!(err.field(), Some("limits"));

@@ -11,6 +11,12 @@
 //! ([`MAX_PROFILE_KNOTS`]), SQP iterations and samples ([`MAX_PROFILE_SAMPLES`]), so that one
 //! request cannot hold the server. A request no motion satisfies is a 422 naming the limiting
 //! constraint and, where one exists, the smallest feasible budget.
+//!
+//! The cell's joint velocity, acceleration and torque limits are enforced unless the request
+//! says `"joint_limits": "ignore"`: the spline optimizes under them (200, the limit reported
+//! active), BANG-zero-BANG limits and an analytic optimum over one are a 422 on `joint_limits`
+//! with the member `limit` (joint, quantity, exact peak, limit, time). The answer's
+//! `joint_limits.exceeded` lists every limit the profile exceeds.
 
 use axum::extract::State;
 use serde::{Deserialize, Serialize};
@@ -20,8 +26,9 @@ use super::{ApiError, AppState, Json};
 use crate::cell::{RobotSpec, Strict, ThermalSpec};
 use crate::model::{JointLimits, PathSpec, ReducedPath, Robot, RobotDynamics, ThermalModel};
 use crate::profile::{
-    ActiveLimit, GeneratorSettings, JointState, Profile, ProfileError, ProfileEvaluation,
-    ProfileRequest, SolverReport, TimeLaw, generate as generate_profile,
+    ActiveLimit, GeneratorSettings, JointLimitMode, JointLimitReport, JointState, Profile,
+    ProfileError, ProfileEvaluation, ProfileRequest, SolverReport, TimeLaw,
+    generate as generate_profile,
 };
 use crate::store::cells;
 
@@ -57,6 +64,10 @@ pub struct ProfileInput {
     /// Period of the returned samples; none returns no samples [s].
     #[serde(default)]
     pub sample_period: Option<f64>,
+    /// `enforce` (default): the cell's joint velocity, acceleration and torque limits hold;
+    /// `ignore`: they do not, and the answer lists those exceeded.
+    #[serde(default)]
+    pub joint_limits: JointLimitMode,
 }
 
 /// One motion: a straight line from `start` to `end`, or a spline through `waypoints` [rad].
@@ -92,6 +103,8 @@ pub struct ProfileBody {
     pub samples: Vec<JointState>,
     /// What the SQP of the spline generator did.
     pub solver: Option<SolverReport>,
+    /// Whether the joint limits were enforced, and every limit the profile exceeds.
+    pub joint_limits: JointLimitReport,
 }
 
 fn invalid(field: impl Into<String>, detail: impl Into<String>) -> ApiError {
@@ -258,6 +271,8 @@ impl From<ProfileError> for ApiError {
                         smallest_budget: Some(smallest),
                         ..
                     } => error.with_member("smallest_budget", *smallest),
+                    ProfileError::LimitExceeded { excess, .. } => error
+                        .with_member("limit", serde_json::to_value(excess).unwrap_or(Value::Null)),
                     _ => error,
                 }
             }
@@ -351,6 +366,7 @@ pub(super) async fn generate(
         generator,
         budget: input.budget,
         sample_period: None,
+        joint_limits: input.joint_limits,
     };
     let sample_period = input.sample_period;
     let body = tokio::task::spawn_blocking(move || -> Result<ProfileBody, ApiError> {
@@ -386,6 +402,7 @@ pub(super) async fn generate(
             budget_margin: report.budget_margin,
             samples,
             solver: report.solver,
+            joint_limits: report.joint_limits,
         })
     })
     .await

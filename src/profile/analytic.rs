@@ -460,7 +460,7 @@ fn optimal_duration(axis: &AxisThermal, budget: f64) -> Duration {
 
 /// Analytic optimum (§4.1.2) of a single axis with the dynamics of eq. (8) along a straight
 /// path, under the thermal budget `budget` [K·s] of problem (6). `limits` (empty or one entry)
-/// are checked on the result, never silently violated.
+/// are enforced: an optimum over a joint limit is [`ProfileError::LimitExceeded`].
 pub fn analytic_optimum(
     dynamics: &dyn PathDynamics,
     thermal: &ThermalModel,
@@ -529,10 +529,23 @@ pub fn analytic_optimum(
         law: TimeLaw::Analytic(law),
         active_limit: ActiveLimit::Thermal,
     };
+    if !limits.is_empty() {
+        super::error::shape("limits", 1, limits.len())?;
+        // The law is the thermal optimum only while no joint limit binds; past one, the
+        // optimum under the limits is another law (the spline generator enforces them).
+        if let Some(excess) = profile.limit_excesses(dynamics, limits).first() {
+            return Err(ProfileError::LimitExceeded {
+                excess: *excess,
+                advice: "the analytic thermal optimum of §4.1 holds only while no joint limit \
+                         binds; use the spline generator, which enforces the joint limits, a \
+                         smaller budget, or joint_limits \"ignore\""
+                    .into(),
+            });
+        }
+    }
     let checks = if limits.is_empty() {
         LimitSet::default()
     } else {
-        super::error::shape("limits", 1, limits.len())?;
         LimitSet::all(limits)
     };
     profile.verify(dynamics, &checks, Some((thermal, budget)))?;

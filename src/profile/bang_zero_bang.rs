@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use super::error::{ProfileError, positive, shape};
 use super::law::{ActiveLimit, LimitSet, PathState, Profile, TimeLaw};
+use super::peaks::JointLimitMode;
 use crate::model::{GeometricPath, JointLimits, PathDynamics};
 
 /// Abscissae scanned for the largest |Q'_k| when converting joint limits to path limits.
@@ -229,9 +230,39 @@ struct JointCaps {
 }
 
 /// BANG-zero-BANG profile along `dynamics`' path; `nominal` (one per joint, may be empty for
-/// [`BangZeroBangLimits::Path`]) are the cell's joint limits, used by the percentage form.
-/// The profile is verified densely against the joint limits it was built from.
+/// [`BangZeroBangLimits::Path`]) are the cell's joint limits, used by the percentage form and
+/// enforced: velocity, acceleration and torque (exact peaks, Coulomb friction at 0⁺ and t_f⁻).
+/// A law over one of them is [`ProfileError::LimitExceeded`] naming it.
 pub fn bang_zero_bang(
+    dynamics: &dyn PathDynamics,
+    nominal: &[JointLimits],
+    limits: &BangZeroBangLimits,
+) -> Result<Profile, ProfileError> {
+    bang_zero_bang_with(dynamics, nominal, limits, JointLimitMode::Enforce)
+}
+
+/// [`bang_zero_bang`], the cell's joint limits `nominal` enforced or not as `mode` says.
+pub fn bang_zero_bang_with(
+    dynamics: &dyn PathDynamics,
+    nominal: &[JointLimits],
+    limits: &BangZeroBangLimits,
+    mode: JointLimitMode,
+) -> Result<Profile, ProfileError> {
+    let profile = unchecked(dynamics, nominal, limits)?;
+    if mode == JointLimitMode::Enforce && !nominal.is_empty() {
+        shape("nominal_limits", dynamics.axes(), nominal.len())?;
+        if let Some(excess) = profile.limit_excesses(dynamics, nominal).first() {
+            return Err(ProfileError::LimitExceeded {
+                excess: *excess,
+                advice: "lower the BANG-zero-BANG limits of generator.limits".into(),
+            });
+        }
+    }
+    Ok(profile)
+}
+
+/// The profile of `limits`, verified against the limits it was built from only.
+fn unchecked(
     dynamics: &dyn PathDynamics,
     nominal: &[JointLimits],
     limits: &BangZeroBangLimits,

@@ -1,5 +1,6 @@
 use thiserror::Error;
 
+use super::peaks::LimitExcess;
 use crate::model::ModelError;
 
 /// Why a profile could not be generated; each message names the field and the value.
@@ -40,6 +41,19 @@ pub enum ProfileError {
         /// The smallest budget that admits a motion, where one exists [K·s].
         smallest_budget: Option<f64>,
     },
+    /// The generator's motion exceeds a joint limit it must respect (the limits are enforced
+    /// unless the request opts out).
+    #[error(
+        "{} of joint {} reaches {:.6} {} at t = {:.6} s, over its limit {} {}: {advice}",
+        excess.quantity.name(), excess.joint, excess.peak, excess.quantity.unit(), excess.time,
+        excess.limit, excess.quantity.unit()
+    )]
+    LimitExceeded {
+        /// The limit, the exact peak and when it is reached.
+        excess: LimitExcess,
+        /// What the client can do about it.
+        advice: String,
+    },
     /// A generated profile failed its dense verification; it is not returned.
     #[error("generated profile fails verification: {check} is {value:.9e}, limit {limit:.9e}")]
     Verification {
@@ -58,7 +72,13 @@ impl ProfileError {
         match self {
             Self::OutOfRange { field, .. } | Self::Invalid { field, .. } => Some(field),
             Self::Model(err) => Some(err.field()),
+            // A thermal point is met through the budget; a joint limit no motion respects
+            // (Coulomb friction or gravity alone over a torque limit) through the limits.
+            Self::Infeasible { constraint, .. } if !constraint.starts_with("thermal") => {
+                Some("joint_limits")
+            }
             Self::Infeasible { .. } => Some("budget"),
+            Self::LimitExceeded { .. } => Some("joint_limits"),
             Self::Verification { .. } => None,
         }
     }

@@ -31,7 +31,9 @@ mod request;
 mod spline;
 
 pub use analytic::{AnalyticLaw, ROOT_TOLERANCE, analytic_optimum};
-pub use bang_zero_bang::{BangZeroBang, BangZeroBangLimits, PATH_SCAN_SAMPLES, bang_zero_bang};
+pub use bang_zero_bang::{
+    BangZeroBang, BangZeroBangLimits, PATH_SCAN_SAMPLES, bang_zero_bang, bang_zero_bang_with,
+};
 pub use error::ProfileError;
 pub use law::{
     ActiveLimit, BOUNDARY_TOLERANCE, DENSE_SAMPLES, EVALUATION_PANELS, GAUSS_POINTS, JointState,
@@ -42,8 +44,10 @@ pub use optimal::{
     MAX_KNOTS, MIN_KNOTS, SplineOutcome, SplineSettings, default_knots, optimal_spline,
 };
 pub use peaks::{
-    JointPeaks, LimitExcess, LimitKind, PEAK_CURVATURE_SAFETY, PEAK_TIME_TOLERANCE, Peak,
-    joint_peaks,
+    JointLimitMode, JointPeaks, LimitExcess, LimitKind, PEAK_CURVATURE_SAFETY, PEAK_TIME_TOLERANCE,
+    Peak, joint_peaks,
 };
-pub use request::{GeneratorSettings, ProfileReport, ProfileRequest, SolverReport, generate};
+pub use request::{
+    GeneratorSettings, JointLimitReport, ProfileReport, ProfileRequest, SolverReport, generate,
+};
 pub use spline::CubicSplineLaw;

@@ -36,6 +36,7 @@ use serde::{Deserialize, Serialize};
 use super::bang_zero_bang::{BangZeroBang, BangZeroBangLimits, bang_zero_bang};
 use super::error::{ProfileError, finite, shape};
 use super::law::{ActiveLimit, LimitSet, Profile, ProfileEvaluation, TimeLaw, unit_gauss_rule};
+use super::peaks::LimitKind;
 use super::spline::{CubicSplineLaw, accelerations_with_sensitivity, segment_state};
 use crate::model::{JointLimits, PathDynamics, ThermalModel};
 use crate::optim::sqp::{
@@ -61,11 +62,12 @@ const ACTIVE_TOLERANCE: f64 = 1e-5;
 pub struct SplineSettings {
     /// Number of knots n (abscissae Λ_i), in [4, 512].
     pub knots: usize,
-    /// Enforce the joint velocity limits at the knots and segment midpoints (checked densely everywhere).
+    /// Enforce the joint velocity limits (SQP rows at the knots and segment midpoints, exact
+    /// peaks checked); `false` opts out. Moot without limits.
     pub enforce_velocity: bool,
-    /// Enforce the joint acceleration limits at the knots and segment midpoints (checked densely everywhere).
+    /// Enforce the joint acceleration limits, as the velocity limits; `false` opts out.
     pub enforce_acceleration: bool,
-    /// Enforce the joint torque limits at the knots and segment midpoints (checked densely everywhere).
+    /// Enforce the joint torque limits, Coulomb friction at 0⁺ and t_f⁻ included; `false` opts out.
     pub enforce_torque: bool,
     /// Most SQP iterations.
     pub max_iterations: usize,
@@ -75,9 +77,9 @@ impl Default for SplineSettings {
     fn default() -> Self {
         Self {
             knots: 32,
-            enforce_velocity: false,
-            enforce_acceleration: false,
-            enforce_torque: false,
+            enforce_velocity: true,
+            enforce_acceleration: true,
+            enforce_torque: true,
             max_iterations: 200,
         }
     }
@@ -462,8 +464,8 @@ impl SqpProblem for SplineProblem<'_> {
 }
 
 /// Fastest spline time law along `dynamics`' path under the thermal budget `budget` [K·s] of
-/// problem (6); `limits` (one per joint, or empty when no limit is enforced) are the joint
-/// limits the settings ask to enforce.
+/// problem (6); `limits` (one per joint, or empty when none is enforced) are the cell's joint
+/// limits, all enforced unless the settings opt out of some.
 pub fn optimal_spline(
     dynamics: &dyn PathDynamics,
     thermal: &ThermalModel,
@@ -487,6 +489,13 @@ pub fn optimal_spline(
             requirement: "must be in [4, 512]",
         });
     }
+    // Limits given are enforced unless a setting opts out; without limits there is none.
+    let settings = &SplineSettings {
+        enforce_velocity: settings.enforce_velocity && !limits.is_empty(),
+        enforce_acceleration: settings.enforce_acceleration && !limits.is_empty(),
+        enforce_torque: settings.enforce_torque && !limits.is_empty(),
+        ..settings.clone()
+    };
     let enforce_any =
         settings.enforce_velocity || settings.enforce_acceleration || settings.enforce_torque;
     if enforce_any {
@@ -711,7 +720,22 @@ pub fn optimal_spline(
                 }
             }
             let Some(mut high) = found else {
-                return Err(first_error);
+                // What no slow-down removes (Coulomb friction or gravity over a torque limit
+                // between the knots) is a limit of the cell, not a fault of the request.
+                let slowest = build(&stretched(1.0 + 1e-4 * 2f64.powi(19)))?;
+                let enforced = |kind: LimitKind| match kind {
+                    LimitKind::Velocity => settings.enforce_velocity,
+                    LimitKind::Acceleration => settings.enforce_acceleration,
+                    LimitKind::Torque => settings.enforce_torque,
+                };
+                let excesses = slowest.limit_excesses(dynamics, limits);
+                return match excesses.into_iter().find(|e| enforced(e.quantity)) {
+                    Some(excess) => Err(ProfileError::LimitExceeded {
+                        excess,
+                        advice: "no slower spline respects it either".into(),
+                    }),
+                    None => Err(first_error),
+                };
             };
             let mut low = 1.0;
             for _ in 0..DICHOTOMY_STEPS / 2 {

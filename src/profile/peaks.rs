@@ -43,6 +43,17 @@ pub struct Peak {
     pub time: f64,
 }
 
+/// Whether a generator must respect the cell's joint velocity, acceleration and torque limits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JointLimitMode {
+    /// Respect them: a motion over a limit is never returned (the default).
+    #[default]
+    Enforce,
+    /// Do not respect them; the answer lists every limit the motion exceeds.
+    Ignore,
+}
+
 /// A joint quantity that has a limit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

@@ -1,14 +1,16 @@
 //! One stateless profile request, as `POST /v1/profiles` takes it: the generator with its
-//! settings, the thermal budget p of problem (6) [K·s], and a sample period [s]. The caller
+//! settings, the thermal budget p of problem (6) [K·s], a sample period [s], and whether the
+//! cell's joint limits are enforced (the default) or only reported against. The caller
 //! resolves the cell (robot, path, thermal model, joint limits); [`generate`] is pure.
 
 use serde::{Deserialize, Serialize};
 
 use super::analytic::analytic_optimum;
-use super::bang_zero_bang::{BangZeroBangLimits, bang_zero_bang};
+use super::bang_zero_bang::{BangZeroBangLimits, bang_zero_bang_with};
 use super::error::{ProfileError, finite};
 use super::law::{ActiveLimit, JointState, Profile, ProfileEvaluation, TimeLaw};
 use super::optimal::{SplineSettings, optimal_spline};
+use super::peaks::{JointLimitMode, LimitExcess};
 use crate::model::{JointLimits, PathDynamics, ThermalModel};
 use crate::optim::sqp::SqpStatus;
 
@@ -42,6 +44,19 @@ pub struct ProfileRequest {
     /// Period of the returned samples; none returns no samples [s].
     #[serde(default)]
     pub sample_period: Option<f64>,
+    /// Whether the cell's joint velocity, acceleration and torque limits are enforced (default).
+    #[serde(default)]
+    pub joint_limits: JointLimitMode,
+}
+
+/// The profile against the cell's joint limits.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct JointLimitReport {
+    /// Whether the limits were enforced, as requested.
+    pub mode: JointLimitMode,
+    /// Every joint limit the profile exceeds, with its exact peak: empty when enforced, unless
+    /// the spline settings opted out of some.
+    pub exceeded: Vec<LimitExcess>,
 }
 
 /// What the SQP of the spline generator did.
@@ -74,6 +89,8 @@ pub struct ProfileReport {
     pub samples: Vec<JointState>,
     /// SQP report of the spline generator.
     pub solver: Option<SolverReport>,
+    /// The profile against the cell's joint limits.
+    pub joint_limits: JointLimitReport,
 }
 
 /// Runs one request along `dynamics`' path; `limits` are the cell's joint limits, one per
@@ -91,16 +108,33 @@ pub fn generate(
     super::error::shape("thermal.axes", dynamics.axes(), thermal.axes())?;
     let (profile, evaluation, solver): (Profile, Option<ProfileEvaluation>, _) =
         match &request.generator {
-            GeneratorSettings::BangZeroBang { limits: settings } => {
-                (bang_zero_bang(dynamics, limits, settings)?, None, None)
-            }
-            GeneratorSettings::Analytic => (
-                analytic_optimum(dynamics, thermal, request.budget, limits)?,
+            GeneratorSettings::BangZeroBang { limits: settings } => (
+                bang_zero_bang_with(dynamics, limits, settings, request.joint_limits)?,
                 None,
                 None,
             ),
+            GeneratorSettings::Analytic => {
+                let enforced = match request.joint_limits {
+                    JointLimitMode::Enforce => limits,
+                    JointLimitMode::Ignore => &[],
+                };
+                (
+                    analytic_optimum(dynamics, thermal, request.budget, enforced)?,
+                    None,
+                    None,
+                )
+            }
             GeneratorSettings::Spline { settings } => {
-                let out = optimal_spline(dynamics, thermal, request.budget, limits, settings)?;
+                let settings = match request.joint_limits {
+                    JointLimitMode::Enforce => settings.clone(),
+                    JointLimitMode::Ignore => SplineSettings {
+                        enforce_velocity: false,
+                        enforce_acceleration: false,
+                        enforce_torque: false,
+                        ..settings.clone()
+                    },
+                };
+                let out = optimal_spline(dynamics, thermal, request.budget, limits, &settings)?;
                 let report = SolverReport {
                     status: out.status,
                     iterations: out.iterations,
@@ -111,6 +145,14 @@ pub fn generate(
             }
         };
     let evaluation = evaluation.unwrap_or_else(|| profile.evaluate(dynamics, thermal));
+    let joint_limits = JointLimitReport {
+        mode: request.joint_limits,
+        exceeded: if limits.len() == dynamics.axes() {
+            profile.limit_excesses(dynamics, limits)
+        } else {
+            Vec::new()
+        },
+    };
     let samples = match request.sample_period {
         Some(period) => profile.sample(dynamics, period)?,
         None => Vec::new(),
@@ -127,5 +169,6 @@ pub fn generate(
         evaluation,
         samples,
         solver,
+        joint_limits,
     })
 }
