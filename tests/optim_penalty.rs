@@ -174,10 +174,11 @@ fn courant_sequence_reaches_the_tolerance() {
     assert!(max_abs_diff(&out.point, &[1.0, 1.0]) < 1e-3);
 }
 
-/// Exponential penalty (43): min x1 + x2² + σ exp((1 − x1)/s) has the closed-form minimizer
-/// x1 = 1 + s ln(σ/s), x2 = 0: feasible but conservative, as §6.3 observes.
+/// Exponential penalty (43) with the multiplier updates σ ← σ exp(c̃): min x1 + x2² s.t.
+/// x1 ≥ 1 has x* = (1, 0), λ* = 1 (in units of c/s: s·λ*). With fixed σ the minimizer of (43)
+/// would be x1 = 1 + s ln(σ/s), feasible but conservative, as §6.3 observes.
 #[test]
-fn exponential_penalty_matches_its_closed_form() {
+fn exponential_multiplier_method_reaches_the_constrained_optimum() {
     let (sigma, scale) = (50.0, 0.01);
     let settings = ConstrainedSettings {
         method: PenaltyMethod::Exponential,
@@ -190,10 +191,109 @@ fn exponential_penalty_matches_its_closed_form() {
         constraints: vec![1.0 - x[0]],
     });
     report("exponential", &out);
-    assert_eq!(out.status, ConstrainedStatus::Converged);
-    let x1 = 1.0 + scale * (sigma / scale).ln();
+    assert_eq!(out.status, ConstrainedStatus::Converged, "{:?}", out.kkt);
     assert!(
-        max_abs_diff(&out.point, &[x1, 0.0]) < 1e-5,
+        max_abs_diff(&out.point, &[1.0, 0.0]) < 1e-4,
+        "{:?}",
+        out.point
+    );
+    let kkt = out.kkt.unwrap();
+    assert!(kkt.certified);
+    // Multiplier of c̃ = c/s: s·λ* = 0.01.
+    assert!(
+        (kkt.multipliers[0] - scale).abs() < 1e-3 * scale + 1e-6,
+        "{kkt:?}"
+    );
+}
+
+/// The textbook problem min x1 + x2 s.t. x1² + x2² ≤ 2: x* = (−1, −1), λ* = 1/2
+/// (∇f = (1, 1) = −λ*·2x*). A method reports `Converged` only where it is: within 1e-3 of x*.
+fn circle(x: &[f64]) -> Evaluation {
+    Evaluation {
+        objective: x[0] + x[1],
+        constraints: vec![x[0] * x[0] + x[1] * x[1] - 2.0],
+    }
+}
+
+fn distance_to_circle_optimum(point: &[f64]) -> f64 {
+    ((point[0] + 1.0).powi(2) + (point[1] + 1.0).powi(2)).sqrt()
+}
+
+#[test]
+fn exact_l1_and_exponential_never_claim_convergence_away_from_the_optimum() {
+    for (method, sigma) in [
+        (PenaltyMethod::ExactL1, 2.0),
+        (PenaltyMethod::ExactL1, 5.0),
+        (PenaltyMethod::ExactL1, 50.0),
+        (PenaltyMethod::Exponential, 50.0),
+        (PenaltyMethod::Exponential, 5.0),
+    ] {
+        for start in [[0.0, 0.0], [0.5, -0.3], [-2.0, 1.0]] {
+            let settings = ConstrainedSettings {
+                method,
+                default_penalty: sigma,
+                feasibility_tolerance: 1e-6,
+                ..al_settings(1, 0.1)
+            };
+            let out = solve(&start, settings, circle);
+            let distance = distance_to_circle_optimum(&out.point);
+            eprintln!(
+                "{method:?} σ {sigma} from {start:?}: {:?}, {} cycles, {:.3e} from x*, kkt {:?}",
+                out.status, out.cycles, distance, out.kkt
+            );
+            match out.status {
+                ConstrainedStatus::Converged => {
+                    assert!(distance < 1e-3, "{method:?} claims {:?}", out.point);
+                    assert!(out.max_violation <= 1e-6);
+                    let kkt = out.kkt.as_ref().unwrap();
+                    assert!((kkt.multipliers[0] - 0.5).abs() < 1e-2, "{kkt:?}");
+                }
+                ConstrainedStatus::NotCertified(_)
+                | ConstrainedStatus::Infeasible
+                | ConstrainedStatus::OuterIterationsExhausted
+                | ConstrainedStatus::BudgetExhausted => {}
+                other => panic!("{method:?}: unexpected {other:?}"),
+            }
+        }
+    }
+}
+
+/// The exponential multiplier method solves the textbook problem and comes within 1e-4 of
+/// HS22's x* = (1, 1).
+#[test]
+fn exponential_multiplier_method_solves_the_circle_and_hs22() {
+    let settings = ConstrainedSettings {
+        method: PenaltyMethod::Exponential,
+        default_penalty: 50.0,
+        ..al_settings(1, 0.1)
+    };
+    let out = solve(&[0.0, 0.0], settings, circle);
+    report("circle exponential", &out);
+    assert_eq!(out.status, ConstrainedStatus::Converged, "{:?}", out.kkt);
+    assert!(
+        distance_to_circle_optimum(&out.point) < 1e-4,
+        "{:?}",
+        out.point
+    );
+    let settings = ConstrainedSettings {
+        method: PenaltyMethod::Exponential,
+        default_penalty: 50.0,
+        ..al_settings(2, 0.1)
+    };
+    let out = solve(&[2.0, 2.0], settings, hs22);
+    report("HS22 exponential", &out);
+    // Two active constraints: the multiplier method converges linearly and may use up its 30
+    // outer iterations just short of the certificate; it must then say so.
+    assert!(
+        matches!(
+            out.status,
+            ConstrainedStatus::Converged | ConstrainedStatus::OuterIterationsExhausted
+        ),
+        "{:?}",
+        out.status
+    );
+    assert!(
+        max_abs_diff(&out.point, &[1.0, 1.0]) < 1e-4,
         "{:?}",
         out.point
     );

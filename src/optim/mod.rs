@@ -8,12 +8,15 @@
 //!
 //! - [`newuoa`]: Powell's NEWUOA (eq. 40–41, Table 2) for one unconstrained objective.
 //! - [`bounds`]: the smooth box transformation that keeps every asked point in its bounds.
+//! - [`kkt`]: first-order evidence at a result from the stored measurements, which the exact
+//!   L1 and exponential methods need before they report convergence.
 //! - [`penalty`]: Courant (eq. 42, Table 3), exponential (eq. 43), exact L1 (eq. 44) and the
 //!   augmented Lagrangian (eq. 45, Table 4) on top of NEWUOA, with averaging of repeated
 //!   cycles, failed cycles and re-use of every stored measurement.
 //! - `sqp`: the lower-level SQP (§4.2.2).
 
 pub mod bounds;
+pub mod kkt;
 pub mod newuoa;
 pub mod penalty;
 pub mod sqp;
@@ -22,7 +25,8 @@ pub use bounds::BoxTransform;
 pub use newuoa::{Ask, Newuoa, NewuoaSettings, Outcome, Query, TerminationReason};
 pub use penalty::{
     ConstrainedAsk, ConstrainedOptimizer, ConstrainedOutcome, ConstrainedQuery,
-    ConstrainedSettings, ConstrainedStatus, Evaluation, EvaluationRecord, PenaltyMethod,
+    ConstrainedSettings, ConstrainedStatus, Evaluation, EvaluationRecord, NotCertifiedReason,
+    PenaltyMethod,
 };
 
 /// Errors of the derivative-free optimizers: invalid settings or an out-of-order tell.

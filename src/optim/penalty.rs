@@ -9,8 +9,14 @@
 //! Penalty functions Φ minimized by NEWUOA:
 //! - Courant (42): `Φ = t_c + σ Σ max(c̃_i, 0)²`, σ multiplied by `penalty_growth` (Table 3:
 //!   1, 10, 10², …) until `max c̃_i ≤ feasibility_tolerance`.
-//! - Exponential (43): `Φ = t_c + Σ σ_i exp(c̃_i)`, fixed σ (one NEWUOA run, not exact).
-//! - Exact L1 (44): `Φ = t_c + σ Σ max(c̃_i, 0)`, fixed σ (one run; exact for σ > max λ*_i).
+//! - Exponential (43): `Φ = t_c + Σ σ_i exp(c̃_i)`. With fixed σ (the paper's use) its minimizer
+//!   is strictly feasible and biased (min x₁ + x₂ s.t. x₁² + x₂² ≤ 2 with σ = 50 lands 1.3
+//!   from x*); here σ_i is updated after each inner run to the multiplier estimate
+//!   σ_i exp(c̃_i), the exponential multiplier method (Tseng & Bertsekas 1993), which converges
+//!   to a KKT point. It reports `Converged` only with KKT evidence ([`super::kkt`]).
+//! - Exact L1 (44): `Φ = t_c + σ Σ max(c̃_i, 0)`, fixed σ (one run; exact for σ > max λ*_i). Φ
+//!   has a kink on the boundary where NEWUOA's quadratic models may stall; without KKT evidence
+//!   the run ends `NotCertified`, never `Converged`.
 //! - Augmented Lagrangian (45): `Φ = t_c + ½ Σ σ_i max(c̃_i − θ_i, 0)²`, `θ_i = −λ_i/σ_i`, with
 //!   multipliers `λ_i ≥ 0` and the outer updates of Table 4 in the textbook
 //!   Powell–Hestenes–Rockafellar form (Nocedal & Wright, Numerical Optimization, 2nd ed., §17.4;
@@ -48,6 +54,7 @@ use serde::{Deserialize, Serialize};
 
 use super::OptimError;
 use super::bounds::BoxTransform;
+use super::kkt::{self, KktEvidence, NoEvidence, Sample};
 use super::newuoa::{Ask, Newuoa, NewuoaSettings, TerminationReason};
 
 /// Factor of the σ increase in the augmented Lagrangian when ψ does not decrease enough (Table 4).
@@ -195,6 +202,20 @@ pub enum ConstrainedStatus {
     OuterIterationsExhausted,
     /// An inner run ended without converging.
     InnerRunFailed(TerminationReason),
+    /// The run stopped on a feasible point the measurements do not certify as a KKT point
+    /// ([`super::kkt`]): the exact L1 penalty stalled on its kink, or no gradient could be
+    /// estimated there. The point is reported, not claimed optimal.
+    NotCertified(NotCertifiedReason),
+}
+
+/// Why a result is not certified.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[non_exhaustive]
+pub enum NotCertifiedReason {
+    /// The estimated ∇t + Σλ∇c̃ is far from zero: a descent direction is left.
+    NotStationary,
+    /// Too few measured points around the result to estimate its gradients.
+    NoEvidence(NoEvidence),
 }
 
 /// The end of a constrained run.
@@ -220,6 +241,9 @@ pub struct ConstrainedOutcome {
     pub multipliers: Vec<f64>,
     /// Final penalties σ_i.
     pub penalties: Vec<f64>,
+    /// First-order evidence at the result (exact L1 and exponential methods).
+    #[serde(default)]
+    pub kkt: Option<KktEvidence>,
 }
 
 /// What `ask` answers.
@@ -258,6 +282,9 @@ pub struct ConstrainedOptimizer {
     next_seq: u64,
     pending: Option<PendingCycle>,
     outcome: Option<ConstrainedOutcome>,
+    /// KKT evidence of the last outer update, reported with the outcome.
+    #[serde(default)]
+    evidence: Option<KktEvidence>,
 }
 
 impl ConstrainedOptimizer {
@@ -357,6 +384,7 @@ impl ConstrainedOptimizer {
             next_seq: 0,
             pending: None,
             outcome: None,
+            evidence: None,
         };
         run.next_from_inner();
         Ok(run)
@@ -621,13 +649,33 @@ impl ConstrainedOptimizer {
         let final_run = self.inner.rho_end() <= self.settings.newuoa.rho_end
             || reason == TerminationReason::NoiseLevelReached;
         match self.settings.method {
-            PenaltyMethod::Exponential | PenaltyMethod::ExactL1 => {
-                self.finish(if violation <= tol {
-                    ConstrainedStatus::Converged
-                } else {
+            PenaltyMethod::ExactL1 => {
+                // One run: the minimizer of (44) is the solution for σ > max λ*, but NEWUOA's
+                // quadratic models of a function with a kink on the boundary may stall on it.
+                let status = if violation > tol {
                     ConstrainedStatus::Infeasible
-                });
+                } else {
+                    self.certify()
+                };
+                self.finish(status);
                 return false;
+            }
+            PenaltyMethod::Exponential => {
+                let status = self.certify();
+                if violation <= tol && final_run && status == ConstrainedStatus::Converged {
+                    self.finish(status);
+                    return false;
+                }
+                if last_outer {
+                    self.finish(ConstrainedStatus::OuterIterationsExhausted);
+                    return false;
+                }
+                // Exponential multiplier method: the multiplier of (43) at the inner minimizer
+                // is σ_i exp(c̃_i), the next weight.
+                let initial = self.initial_penalties();
+                for ((sigma, c), initial) in self.penalties.iter_mut().zip(&scaled).zip(&initial) {
+                    *sigma = exponential_weight_update(*sigma, *c, *initial);
+                }
             }
             PenaltyMethod::Courant => {
                 if violation <= tol && final_run {
@@ -719,19 +767,102 @@ impl ConstrainedOptimizer {
             outer_iterations: self.outer_iteration + 1,
             multipliers,
             penalties: self.penalties.clone(),
+            kkt: self.evidence.clone(),
         });
     }
+
+    /// σ of the settings, per constraint.
+    fn initial_penalties(&self) -> Vec<f64> {
+        if self.settings.penalty_initial.is_empty() {
+            vec![self.settings.default_penalty; self.settings.constraints]
+        } else {
+            self.settings.penalty_initial.clone()
+        }
+    }
+
+    /// KKT evidence at the best record ([`super::kkt`]), kept for the outcome, and the status
+    /// it supports: `Converged` when certified.
+    fn certify(&mut self) -> ConstrainedStatus {
+        let Some((best, _)) = self.best_record() else {
+            return ConstrainedStatus::NotCertified(NotCertifiedReason::NoEvidence(
+                NoEvidence::Geometry,
+            ));
+        };
+        let k = self.settings.samples_per_point;
+        let scaled: Vec<(usize, Vec<f64>)> = self
+            .records
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| !r.failed && r.samples.len() == k)
+            .map(|(i, r)| {
+                let c = r
+                    .constraints()
+                    .iter()
+                    .zip(&self.scale)
+                    .map(|(c, s)| c / s)
+                    .collect();
+                (i, c)
+            })
+            .collect();
+        let samples: Vec<Sample<'_>> = scaled
+            .iter()
+            .map(|(i, c)| {
+                let r = &self.records[*i];
+                Sample {
+                    z: match &self.settings.bounds {
+                        Some(b) => b.from_box(&r.point),
+                        None => r.point.clone(),
+                    },
+                    objective: r.objective(),
+                    constraints: c,
+                }
+            })
+            .collect();
+        let Some(center) = scaled.iter().position(|(i, _)| *i == best) else {
+            return ConstrainedStatus::NotCertified(NotCertifiedReason::NoEvidence(
+                NoEvidence::Geometry,
+            ));
+        };
+        match kkt::evidence(&samples, center, self.settings.feasibility_tolerance) {
+            Ok(evidence) => {
+                let certified = evidence.certified;
+                self.evidence = Some(evidence);
+                if certified {
+                    ConstrainedStatus::Converged
+                } else {
+                    ConstrainedStatus::NotCertified(NotCertifiedReason::NotStationary)
+                }
+            }
+            Err(reason) => {
+                self.evidence = None;
+                ConstrainedStatus::NotCertified(NotCertifiedReason::NoEvidence(reason))
+            }
+        }
+    }
+}
+
+/// Largest scaled step exp(c̃) of one exponential multiplier update, against overflow.
+const EXPONENTIAL_MAX_STEP: f64 = 5.0;
+/// Smallest weight of the exponential penalty, relative to its initial σ, against underflow.
+const EXPONENTIAL_MIN_WEIGHT: f64 = 1e-12;
+
+/// Exponential multiplier update (Tseng & Bertsekas, "On the convergence of the exponential
+/// multiplier method for convex programming", Math. Programming 60, 1993): σ ← σ·exp(c̃).
+fn exponential_weight_update(sigma: f64, scaled_c: f64, initial: f64) -> f64 {
+    (sigma * scaled_c.min(EXPONENTIAL_MAX_STEP).exp()).max(EXPONENTIAL_MIN_WEIGHT * initial)
 }
 
 /// ρ_end of the inner run of outer iteration `k` (see [`INNER_RHO_END_FACTOR`]).
 fn stage_rho_end(settings: &ConstrainedSettings, k: usize) -> f64 {
     let rho_end = settings.newuoa.rho_end;
     match settings.method {
-        PenaltyMethod::Courant | PenaltyMethod::AugmentedLagrangian => {
+        PenaltyMethod::Courant
+        | PenaltyMethod::AugmentedLagrangian
+        | PenaltyMethod::Exponential => {
             let exponent = i32::try_from(k + 1).unwrap_or(i32::MAX);
             (settings.newuoa.rho_begin * INNER_RHO_END_FACTOR.powi(exponent)).max(rho_end)
         }
-        PenaltyMethod::Exponential | PenaltyMethod::ExactL1 => rho_end,
+        PenaltyMethod::ExactL1 => rho_end,
     }
 }
 

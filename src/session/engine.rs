@@ -947,6 +947,10 @@ impl Engine {
                         ConstrainedStatus::InnerRunFailed(
                             TerminationReason::TooManyFailedEvaluations,
                         ) => (SessionState::Failed, StopReason::TooManyAbortedCycles),
+                        // A feasible point without first-order evidence: stopped, not converged.
+                        ConstrainedStatus::NotCertified(_) => {
+                            (SessionState::Stopped, StopReason::OptimizerFailed)
+                        }
                         ConstrainedStatus::InnerRunFailed(TerminationReason::RhoEndReached)
                         | ConstrainedStatus::InnerRunFailed(TerminationReason::NoiseLevelReached) => {
                             (SessionState::Converged, StopReason::Converged)
