@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use super::error::{ProfileError, positive, shape};
 use super::law::{ActiveLimit, LimitSet, PathState, Profile, TimeLaw};
+use super::peaks::JointLimitMode;
 use crate::model::{GeometricPath, JointLimits, PathDynamics};
 
 /// Abscissae scanned for the largest |Q'_k| when converting joint limits to path limits.
@@ -120,6 +121,43 @@ impl BangZeroBang {
         }
     }
 
+    /// λ, λ̇, λ̈ at `t` by the formula of `phase` (0 accelerate, 1 cruise, 2 decelerate), so
+    /// that a phase's state at its own end is seen (the law jumps in λ̈ there).
+    pub fn phase_state(&self, phase: usize, t: f64) -> PathState {
+        let v = self.peak_speed;
+        match phase {
+            0 => PathState {
+                position: 0.5 * self.acceleration * t * t,
+                speed: self.acceleration * t,
+                acceleration: self.acceleration,
+            },
+            1 => PathState {
+                position: 0.5 * v * self.accel_time + v * (t - self.accel_time),
+                speed: v,
+                acceleration: 0.0,
+            },
+            _ => {
+                let remaining = (self.duration() - t).max(0.0);
+                PathState {
+                    position: 1.0 - 0.5 * self.deceleration * remaining * remaining,
+                    speed: self.deceleration * remaining,
+                    acceleration: -self.deceleration,
+                }
+            }
+        }
+    }
+
+    /// The phase (0, 1, 2) that holds time `t`, a boundary belonging to the later phase.
+    pub(crate) fn phase_at(&self, t: f64) -> usize {
+        if t < self.accel_time {
+            0
+        } else if t < self.accel_time + self.cruise_time {
+            1
+        } else {
+            2
+        }
+    }
+
     /// Phase boundaries [s], 0 and t_f included, zero-length phases dropped.
     pub fn breakpoints(&self) -> Vec<f64> {
         let mut out = vec![0.0];
@@ -192,9 +230,39 @@ struct JointCaps {
 }
 
 /// BANG-zero-BANG profile along `dynamics`' path; `nominal` (one per joint, may be empty for
-/// [`BangZeroBangLimits::Path`]) are the cell's joint limits, used by the percentage form.
-/// The profile is verified densely against the joint limits it was built from.
+/// [`BangZeroBangLimits::Path`]) are the cell's joint limits, used by the percentage form and
+/// enforced: velocity, acceleration and torque (exact peaks, Coulomb friction at 0⁺ and t_f⁻).
+/// A law over one of them is [`ProfileError::LimitExceeded`] naming it.
 pub fn bang_zero_bang(
+    dynamics: &dyn PathDynamics,
+    nominal: &[JointLimits],
+    limits: &BangZeroBangLimits,
+) -> Result<Profile, ProfileError> {
+    bang_zero_bang_with(dynamics, nominal, limits, JointLimitMode::Enforce)
+}
+
+/// [`bang_zero_bang`], the cell's joint limits `nominal` enforced or not as `mode` says.
+pub fn bang_zero_bang_with(
+    dynamics: &dyn PathDynamics,
+    nominal: &[JointLimits],
+    limits: &BangZeroBangLimits,
+    mode: JointLimitMode,
+) -> Result<Profile, ProfileError> {
+    let profile = unchecked(dynamics, nominal, limits)?;
+    if mode == JointLimitMode::Enforce && !nominal.is_empty() {
+        shape("nominal_limits", dynamics.axes(), nominal.len())?;
+        if let Some(excess) = profile.limit_excesses(dynamics, nominal).first() {
+            return Err(ProfileError::LimitExceeded {
+                excess: *excess,
+                advice: "lower the BANG-zero-BANG limits of generator.limits".into(),
+            });
+        }
+    }
+    Ok(profile)
+}
+
+/// The profile of `limits`, verified against the limits it was built from only.
+fn unchecked(
     dynamics: &dyn PathDynamics,
     nominal: &[JointLimits],
     limits: &BangZeroBangLimits,

@@ -12,6 +12,7 @@
 //! In reading order:
 //! - [`Profile`] (`law.rs`): the plain-data result — duration, λ(t), joint states, samples,
 //!   Gauss-quadrature thermal integrals, constraint rows, stabilized temperatures, peaks.
+//! - [`joint_peaks`] (`peaks.rs`): exact maxima of |q̇|, |q̈|, |Γ| over a law, the limit checks.
 //! - [`bang_zero_bang`]: accelerate, cruise, decelerate from path, joint or percentage limits.
 //! - [`analytic_optimum`]: the closed-form thermal optimum of one axis (eq. 20–22), t_f by Brent.
 //! - [`CubicSplineLaw`] (eq. 33–34) and [`optimal_spline`]: the SQP over interval lengths.
@@ -25,11 +26,14 @@ mod bang_zero_bang;
 mod error;
 mod law;
 mod optimal;
+mod peaks;
 mod request;
 mod spline;
 
 pub use analytic::{AnalyticLaw, ROOT_TOLERANCE, analytic_optimum};
-pub use bang_zero_bang::{BangZeroBang, BangZeroBangLimits, PATH_SCAN_SAMPLES, bang_zero_bang};
+pub use bang_zero_bang::{
+    BangZeroBang, BangZeroBangLimits, PATH_SCAN_SAMPLES, bang_zero_bang, bang_zero_bang_with,
+};
 pub use error::ProfileError;
 pub use law::{
     ActiveLimit, BOUNDARY_TOLERANCE, DENSE_SAMPLES, EVALUATION_PANELS, GAUSS_POINTS, JointState,
@@ -39,5 +43,11 @@ pub use law::{
 pub use optimal::{
     MAX_KNOTS, MIN_KNOTS, SplineOutcome, SplineSettings, default_knots, optimal_spline,
 };
-pub use request::{GeneratorSettings, ProfileReport, ProfileRequest, SolverReport, generate};
+pub use peaks::{
+    JointLimitMode, JointPeaks, LimitExcess, LimitKind, PEAK_CURVATURE_SAFETY, PEAK_TIME_TOLERANCE,
+    Peak, joint_peaks,
+};
+pub use request::{
+    GeneratorSettings, JointLimitReport, ProfileReport, ProfileRequest, SolverReport, generate,
+};
 pub use spline::CubicSplineLaw;
