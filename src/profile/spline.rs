@@ -96,21 +96,18 @@ impl CubicSplineLaw {
     /// λ, λ̇, λ̈ at `t` in [0, t_f] (eq. 33 and its derivatives).
     pub fn state(&self, t: f64) -> PathState {
         let (j, theta) = self.locate(t);
-        segment_state(
-            self.knots[j],
-            self.knots[j + 1],
-            self.intervals[j],
-            self.knot_accelerations[j],
-            self.knot_accelerations[j + 1],
-            theta,
-        )
-        .state
+        self.cubic(j, theta)
     }
 
     /// λ, λ̇, λ̈ at `t` by the cubic of segment `segment`, its ends included.
     pub fn segment_state_at(&self, segment: usize, t: f64) -> PathState {
         let j = segment.min(self.intervals.len() - 1);
         let theta = ((t - self.times[j]) / self.intervals[j]).clamp(0.0, 1.0);
+        self.cubic(j, theta)
+    }
+
+    /// λ, λ̇, λ̈ of segment `j` at the fraction `theta` of its interval.
+    fn cubic(&self, j: usize, theta: f64) -> PathState {
         segment_state(
             self.knots[j],
             self.knots[j + 1],

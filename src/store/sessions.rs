@@ -336,18 +336,23 @@ pub async fn measurements(
     )
     .bind(session_id);
     rows::all(conn, query, |row| {
-        let cycle: i64 = row.try_get("cycle")?;
         Ok(StoredMeasurement {
-            cycle: u64::try_from(cycle).map_err(|_| StoreError::Corrupt {
-                table: "measurement",
-                id: session_id,
-                reason: format!("cycle {cycle} < 0"),
-            })?,
+            cycle: cycle_of(row, session_id)?,
             body: row.try_get("body")?,
             created_at: row.try_get("created_at")?,
         })
     })
     .await
+}
+
+/// The cycle number of a measurement row of the session `session_id`.
+fn cycle_of(row: &SqliteRow, session_id: i64) -> Result<u64, StoreError> {
+    let cycle: i64 = row.try_get("cycle")?;
+    u64::try_from(cycle).map_err(|_| StoreError::Corrupt {
+        table: "measurement",
+        id: session_id,
+        reason: format!("cycle {cycle} < 0"),
+    })
 }
 
 /// Stores the measurement of cycle `cycle` of the session `session_id`, with its body as posted
@@ -394,13 +399,8 @@ pub async fn measurement_origins(
     )
     .bind(session_id);
     rows::all(conn, query, |row| {
-        let cycle: i64 = row.try_get("cycle")?;
         Ok(MeasurementOrigin {
-            cycle: u64::try_from(cycle).map_err(|_| StoreError::Corrupt {
-                table: "measurement",
-                id: session_id,
-                reason: format!("cycle {cycle} < 0"),
-            })?,
+            cycle: cycle_of(row, session_id)?,
             posted_by: row.try_get("posted_by")?,
             received_at: row.try_get("created_at")?,
         })
