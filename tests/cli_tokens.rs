@@ -183,6 +183,7 @@ impl Served {
             }
         }
         let _ = child.kill();
+        let _ = child.wait();
         Err(format!("no address logged: {seen}"))
     }
 
