@@ -454,6 +454,38 @@ async fn a_gateway_lists_only_its_own_cells_sessions_and_drives_only_them() {
         )
         .await;
     common::assert_problem(&foreign, 403, None);
+    // Neither a repeated nor a percent-encoded parameter lists another cell's sessions.
+    for query in [
+        "cell=1&cell=2",
+        "cell=1&c%65ll=2",
+        "cell=01&cell=2",
+        "state=running",
+    ] {
+        let sneaky = server
+            .send_as(
+                gateway.as_deref(),
+                Method::GET,
+                &format!("/v1/sessions?{query}"),
+                None,
+                &[],
+            )
+            .await;
+        common::assert_problem(&sneaky, 403, None);
+    }
+    let padded = server
+        .send_as(
+            gateway.as_deref(),
+            Method::GET,
+            "/v1/sessions?cell=01",
+            None,
+            &[],
+        )
+        .await;
+    assert_eq!(
+        padded.status, 200,
+        "the same cell written otherwise: {}",
+        padded.text
+    );
 
     // The pending cycle of session 2 (cell 1): its gateway may post it, the other may not.
     let next = server

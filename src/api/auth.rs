@@ -23,7 +23,7 @@
 
 use std::num::NonZeroU32;
 
-use axum::extract::{FromRequestParts, RawPathParams, Request, State};
+use axum::extract::{FromRequestParts, Query, RawPathParams, Request, State};
 use axum::http::{HeaderMap, HeaderValue, Method, StatusCode, header};
 use axum::middleware::Next;
 use axum::response::{IntoResponse, Response};
@@ -340,12 +340,11 @@ pub(crate) async fn caller_of(
     }
 }
 
-/// Whether a gateway of `cell_id` may reach the route of `params` (and `query`) at `path`.
+/// Whether a gateway of `cell_id` may reach the route of `params` at `uri`.
 async fn gateway_reaches(
     state: &AppState,
     params: &RawPathParams,
-    path: &str,
-    query: Option<&str>,
+    uri: &axum::http::Uri,
     cell_id: i64,
 ) -> Result<bool, ApiError> {
     for (name, value) in params {
@@ -363,14 +362,17 @@ async fn gateway_reaches(
         }
     }
     // The listing of sessions is the gateway's only when it is filtered to its cell
-    // (`?cell=N`); no other route without a cell or session in its path is.
-    let own = cell_id.to_string();
-    Ok(path == "/v1/sessions"
-        && query.is_some_and(|query| {
-            query
-                .split('&')
-                .any(|pair| pair.split_once('=') == Some(("cell", own.as_str())))
-        }))
+    // (`?cell=N`); no other route without a cell or session in its path is. The query is
+    // decoded as the handler decodes it, and every `cell` in it must be the gateway's, so
+    // that neither a repeated nor a percent-encoded name lists another cell.
+    if uri.path() != "/v1/sessions" {
+        return Ok(false);
+    }
+    let Ok(Query(pairs)) = Query::<Vec<(String, String)>>::try_from_uri(uri) else {
+        return Ok(false);
+    };
+    let mut cells = pairs.iter().filter(|(name, _)| name == "cell").peekable();
+    Ok(cells.peek().is_some() && cells.all(|(_, value)| value.parse::<i64>() == Ok(cell_id)))
 }
 
 /// Runs the checks of the module documentation before the handler of a route of class
@@ -472,7 +474,7 @@ async fn check(
         let params = RawPathParams::from_request_parts(&mut parts, state)
             .await
             .map_err(|_| ApiError::internal("path parameters of a matched route"))?;
-        if !gateway_reaches(state, &params, parts.uri.path(), parts.uri.query(), cell_id).await? {
+        if !gateway_reaches(state, &params, &parts.uri, cell_id).await? {
             return Err(ApiError::Forbidden {
                 detail: format!(
                     "the gateway token {:?} drives cell {cell_id} only",
