@@ -5,7 +5,8 @@
 //! optimizer that allocates those budgets from cycles measured on the real cell.
 #![warn(missing_docs)]
 
-/// HTTP API: routes, JSON extractor, problem+json errors, the OpenAPI contract.
+/// HTTP API: routes, access control by token and role, JSON extractor, problem+json errors,
+/// the OpenAPI contract.
 pub mod api;
 /// Robot cells and cyclic tasks as users describe them, and their validation.
 pub mod cell;

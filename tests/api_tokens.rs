@@ -639,3 +639,45 @@ async fn cors_stays_closed_unless_origins_are_configured() {
     assert_problem(&foreign, 403, None);
     open.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_open_event_stream_ends_when_its_token_is_revoked() {
+    let server = TestServer::start().await;
+    let cell = common::pick_and_place_cell();
+    let start = json!({"generator": {"kind": "bang_zero_bang"}});
+    let (_, _, session_id) =
+        common::start_session(&server, &cell, &common::pick_and_place_task(), &start).await;
+    let watcher = server.mint("wall-screen", Role::Viewer, None).await;
+    let stream = server
+        .bare
+        .get(format!("{}/v1/sessions/{session_id}/events", server.base))
+        .bearer_auth(&watcher)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(stream.status().as_u16(), 200);
+    let token_id: i64 =
+        sqlx::query_scalar("select token_id from api_token where name = 'wall-screen'")
+            .fetch_one(server.store.pool())
+            .await
+            .unwrap();
+    let revoked = server
+        .send_as(
+            Some(&server.tokens.admin),
+            Method::DELETE,
+            &format!("/v1/tokens/{token_id}"),
+            None,
+            &[],
+        )
+        .await;
+    assert_eq!(revoked.status, 200);
+    // The session changes; the stream of the revoked token ends instead of telling it.
+    let mut sim = common::exact_sim(&cell, 1);
+    common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 1).await;
+    let body = tokio::time::timeout(std::time::Duration::from_secs(30), stream.text())
+        .await
+        .expect("the stream ends")
+        .unwrap();
+    assert_eq!(body.matches("event: session").count(), 1, "{body}");
+    server.stop().await;
+}

@@ -596,36 +596,61 @@ fn session_event(view: &SessionView) -> Event {
 pub(super) async fn events(
     State(state): State<AppState>,
     Path(session_id): Path<String>,
+    Extension(caller): Extension<Caller>,
 ) -> Result<Response, ApiError> {
     let session_id = parse_id("session", &session_id)?;
     let feed = state.sessions.feed(session_id).await?;
     let shutdown = state.shutting_down();
-    let stream = futures_util::stream::unfold(EventsState::Start(feed), |events| async move {
-        let (view, receiver) = match events {
-            EventsState::Done => return None,
-            EventsState::Start(SessionFeed::Ended(view)) => (view, None),
-            EventsState::Start(SessionFeed::Live(mut receiver)) => {
-                let view = receiver.borrow_and_update().clone();
-                (view, Some(receiver))
-            }
-            EventsState::Following(mut receiver) => {
-                // A closed channel: the session's job stopped, so this stream ends too; the
-                // client reconnects and follows the session again.
-                receiver.changed().await.ok()?;
-                let view = receiver.borrow_and_update().clone();
-                (view, Some(receiver))
-            }
-        };
-        let next = match receiver {
-            Some(receiver) if view.record.state.is_active() => EventsState::Following(receiver),
-            _ => EventsState::Done,
-        };
-        Some((Ok::<_, Infallible>(session_event(&view)), next))
+    let watched = caller
+        .token_id
+        .map(|token_id| (state.store.clone(), token_id));
+    let stream = futures_util::stream::unfold(EventsState::Start(feed), move |events| {
+        let watched = watched.clone();
+        async move {
+            let (view, receiver) = match events {
+                EventsState::Done => return None,
+                EventsState::Start(SessionFeed::Ended(view)) => (view, None),
+                EventsState::Start(SessionFeed::Live(mut receiver)) => {
+                    let view = receiver.borrow_and_update().clone();
+                    (view, Some(receiver))
+                }
+                EventsState::Following(mut receiver) => {
+                    // A closed channel: the session's job stopped, so this stream ends too; the
+                    // client reconnects and follows the session again.
+                    receiver.changed().await.ok()?;
+                    // Each event is an answer like any other: a token revoked or expired since
+                    // the stream opened gets no more of them.
+                    if let Some((store, token_id)) = &watched
+                        && !still_valid(store, *token_id).await
+                    {
+                        return None;
+                    }
+                    let view = receiver.borrow_and_update().clone();
+                    (view, Some(receiver))
+                }
+            };
+            let next = match receiver {
+                Some(receiver) if view.record.state.is_active() => EventsState::Following(receiver),
+                _ => EventsState::Done,
+            };
+            Some((Ok::<_, Infallible>(session_event(&view)), next))
+        }
     });
     let stream = futures_util::stream::StreamExt::take_until(stream, shutdown);
     Ok(Sse::new(stream)
         .keep_alive(KeepAlive::new().interval(EVENTS_KEEP_ALIVE))
         .into_response())
+}
+
+/// Whether the token `token_id` is still neither revoked nor expired; a database that does not
+/// answer counts as no.
+async fn still_valid(store: &crate::store::Store, token_id: i64) -> bool {
+    match store.read().await {
+        Ok(mut conn) => crate::store::tokens::is_valid(&mut conn, token_id)
+            .await
+            .unwrap_or(false),
+        Err(_) => false,
+    }
 }
 
 async fn control(

@@ -358,6 +358,17 @@ pub async fn authenticate(
     })
 }
 
+/// Whether the token `token_id` exists and is neither revoked nor expired.
+pub async fn is_valid(conn: &mut SqliteConnection, token_id: i64) -> Result<bool, StoreError> {
+    Ok(sqlx::query_scalar(
+        "select count(*) > 0 from api_token where token_id = ? and revoked_at is null \
+         and (expires_at is null or expires_at > strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))",
+    )
+    .bind(token_id)
+    .fetch_one(&mut *conn)
+    .await?)
+}
+
 /// Number of tokens that are neither revoked nor expired.
 pub async fn count_valid(conn: &mut SqliteConnection) -> Result<i64, StoreError> {
     Ok(sqlx::query_scalar(
