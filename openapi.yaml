@@ -2346,8 +2346,10 @@ components:
         max_scale:
           type: number
           minimum: 1
-          default: 1.5
-          description: Highest multiple of the nominal settings [-].
+          description: |
+            Highest multiple of the nominal settings set by the user [-]. Absent (the default):
+            each setting may go up to 100 % of the joint limits, 100/nominal_pct; never above
+            them whatever this says. Absent from the echoed settings when not given.
     SplineGenerator:
       type: object
       description: |
@@ -2550,6 +2552,71 @@ components:
         message:
           type: [string, "null"]
           description: A sentence for the operator when something needs attention.
+        limited_by:
+          type: array
+          description: Per motion, what keeps it from running faster at the last completed evaluation (empty before one).
+          items:
+            $ref: "#/components/schemas/MotionBinding"
+        best_limited_by:
+          type: array
+          description: Per motion, what keeps it from running faster at the best feasible evaluation (empty before one).
+          items:
+            $ref: "#/components/schemas/MotionBinding"
+    MotionBinding:
+      type: object
+      description: |
+        What keeps one motion from running faster. `binding` is the first of its settings'
+        bindings in the order thermal point, joint limit, user bound; `settings` gives each
+        BANG-zero-BANG setting's own (absent for spline motions). A thermal point binds within
+        2 % of its headroom of its limit, a scale within 1 % of its bound, a joint torque within
+        1 % of its limit.
+      required: [motion, binding]
+      properties:
+        motion:
+          type: integer
+          description: Index of the motion in the task.
+        binding:
+          $ref: "#/components/schemas/Binding"
+        settings:
+          type: object
+          required: [acceleration, velocity, deceleration]
+          properties:
+            acceleration:
+              $ref: "#/components/schemas/Binding"
+            velocity:
+              $ref: "#/components/schemas/Binding"
+            deceleration:
+              $ref: "#/components/schemas/Binding"
+    Binding:
+      type: object
+      description: |
+        `thermal_limit`: the predicted stabilized temperature of thermal `point` is at its limit;
+        `joint_limit`: the controller's `quantity` limit (`velocity`, `acceleration`,
+        `deceleration`, `torque`) of `joint` is reached; `user_bound`: the session's `bound`
+        (`min_scale` or `max_scale`) of value `scale` is reached; `none`: the motion could still
+        run faster (a velocity setting the motion never reaches binds nothing).
+      required: [kind]
+      properties:
+        kind:
+          type: string
+          enum: [thermal_limit, joint_limit, user_bound, none]
+        point:
+          type: integer
+          description: Thermal point, from 0 (thermal_limit).
+        quantity:
+          type: string
+          enum: [velocity, acceleration, deceleration, torque]
+          description: Which joint limit (joint_limit).
+        joint:
+          type: integer
+          description: Joint, from 0 (joint_limit).
+        bound:
+          type: string
+          enum: [min_scale, max_scale]
+          description: Which scale bound of the session's settings (user_bound).
+        scale:
+          type: number
+          description: Its value, a multiple of the nominal setting [-] (user_bound).
     SessionSummary:
       type: object
       required: [session_id, cell_id, task_id, generator, state, stop_reason, cycles_used, created_at, updated_at]
@@ -3135,3 +3202,8 @@ components:
           type: array
           items:
             $ref: "#/components/schemas/CycleMotion"
+        limited_by:
+          type: array
+          description: Per motion, what keeps it from running faster.
+          items:
+            $ref: "#/components/schemas/MotionBinding"

@@ -343,7 +343,7 @@ fn spec_errors_name_the_field() {
             Box::new(|s| {
                 s.generator = SessionKind::BangZeroBang {
                     min_scale: 1.2,
-                    max_scale: 1.5,
+                    max_scale: Some(1.5),
                 }
             }),
             "generator.min_scale",

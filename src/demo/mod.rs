@@ -33,7 +33,9 @@ use thiserror::Error;
 
 use crate::cell::TaskSpec;
 use crate::gateway::{GatewayError, LocalSession, Progress, run_gateway};
-use crate::session::{CellModel, Engine, HistoryRow, SessionError, SessionSpec, StopReason};
+use crate::session::{
+    CellModel, Engine, HistoryRow, MotionBinding, SessionError, SessionSpec, StopReason,
+};
 use crate::sim::{Perturbation, SimError, SimOutput, SimulatedCell};
 
 pub use plot::write_svg;
@@ -143,6 +145,8 @@ pub struct SessionOutcome {
     pub max_temperature_c: Vec<f64>,
     /// One row per evaluation.
     pub history: Vec<HistoryRow>,
+    /// Per motion, the constraint that binds at the result.
+    pub limited_by: Vec<MotionBinding>,
     /// CSV file of the history.
     pub csv: PathBuf,
 }
@@ -405,6 +409,7 @@ fn run_scenario(
             predicted_temperature_c: result.predicted_temperature_c.clone(),
             max_temperature_c: result.max_temperature_c.clone(),
             history,
+            limited_by: result.limited_by.clone(),
             csv,
         });
     }
@@ -497,6 +502,18 @@ pub fn format_report(report: &DemoReport) -> String {
                 s.cycles,
                 hottest
             );
+            if !s.limited_by.is_empty() {
+                let motions: Vec<String> = s
+                    .limited_by
+                    .iter()
+                    .map(|m| format!("{}: {}", m.motion, m.binding.describe()))
+                    .collect();
+                let _ = writeln!(
+                    text,
+                    "    limited by (motion: constraint) {}",
+                    motions.join(", ")
+                );
+            }
         }
         if let (Some(model), Some(complete)) = (
             scenario.session(Role::OptimalSpline),

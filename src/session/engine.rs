@@ -1,5 +1,6 @@
 use serde::{Deserialize, Serialize};
 
+use super::binding::{MotionBinding, ScaleBox, bang_zero_bang_bindings, spline_bindings};
 use super::error::SessionError;
 use super::measurement::{CycleEvaluation, Measurement, evaluate, fingerprint};
 use super::plan::{
@@ -160,6 +161,12 @@ pub struct SessionStatus {
     pub trust_radius: Option<f64>,
     /// A sentence for the operator when something needs attention.
     pub message: Option<String>,
+    /// Per motion, the constraint that binds at the last completed evaluation.
+    #[serde(default)]
+    pub limited_by: Vec<MotionBinding>,
+    /// Per motion, the constraint that binds at the best feasible evaluation.
+    #[serde(default)]
+    pub best_limited_by: Vec<MotionBinding>,
 }
 
 /// The best feasible cycle found, ready to deploy.
@@ -185,6 +192,9 @@ pub struct SessionResult {
     pub constraints: Vec<f64>,
     /// The motions to run, with their profiles.
     pub motions: Vec<MotionRequest>,
+    /// Per motion, the constraint that keeps it from running faster.
+    #[serde(default)]
+    pub limited_by: Vec<MotionBinding>,
 }
 
 /// What recording a measurement did.
@@ -215,6 +225,9 @@ struct Pending {
 struct Parameters {
     lower: Vec<f64>,
     upper: Vec<f64>,
+    /// Per parameter, whether the upper bound is the joint limit rather than the user's
+    /// `max_scale` (BANG-zero-BANG); empty otherwise.
+    upper_is_joint_limit: Vec<bool>,
     /// Budget units of the spline kind, H_min·d_i^nominal per motion [K·s]; empty otherwise.
     budget_unit: Vec<f64>,
     /// First point of the optimizer's own parameters before any retreat [-].
@@ -249,7 +262,9 @@ pub struct Engine {
     nominal_time: Option<f64>,
     best: Option<usize>,
     best_motions: Vec<MotionRequest>,
+    best_bindings: Vec<MotionBinding>,
     last_complete: Option<usize>,
+    last_bindings: Vec<MotionBinding>,
     /// Best feasible cycle time when it last improved beyond the noise, and the number of
     /// completed optimizer evaluations then [s].
     progress: Option<(f64, usize)>,
@@ -276,19 +291,30 @@ impl Engine {
                 min_scale,
                 max_scale,
             } => {
-                let mut lower = Vec::new();
-                let mut upper = Vec::new();
+                let (mut lower, mut upper, mut joint) = (Vec::new(), Vec::new(), Vec::new());
                 for m in &motions {
                     let n = &m.nominal;
                     for pct in [n.acceleration_pct, n.velocity_pct, n.deceleration_pct] {
+                        // 100 % of the joint limit, unless the user bounds the scale lower.
+                        let joint_limit = 100.0 / pct;
                         lower.push(*min_scale);
-                        upper.push(max_scale.min(100.0 / pct));
+                        match max_scale {
+                            Some(user) if *user < joint_limit => {
+                                upper.push(*user);
+                                joint.push(false);
+                            }
+                            _ => {
+                                upper.push(joint_limit);
+                                joint.push(true);
+                            }
+                        }
                     }
                 }
                 Parameters {
                     start: vec![1.0; lower.len()],
                     lower,
                     upper,
+                    upper_is_joint_limit: joint,
                     budget_unit: Vec::new(),
                 }
             }
@@ -322,6 +348,7 @@ impl Engine {
                 Parameters {
                     lower,
                     upper,
+                    upper_is_joint_limit: Vec::new(),
                     budget_unit: unit,
                     start,
                 }
@@ -358,7 +385,9 @@ impl Engine {
             nominal_time: None,
             best: None,
             best_motions: Vec::new(),
+            best_bindings: Vec::new(),
             last_complete: None,
+            last_bindings: Vec::new(),
             last_request: None,
             progress: None,
             optimizer_evaluations: 0,
@@ -554,6 +583,8 @@ impl Engine {
             outer_iteration,
             trust_radius,
             message: self.message.clone(),
+            limited_by: self.last_bindings.clone(),
+            best_limited_by: self.best_bindings.clone(),
         }
     }
 
@@ -575,6 +606,7 @@ impl Engine {
             max_temperature_c: self.max_temperatures(),
             constraints: row.constraints.clone(),
             motions: self.best_motions.clone(),
+            limited_by: self.best_bindings.clone(),
         })
     }
 
@@ -625,6 +657,7 @@ impl Engine {
         entry.predicted_temperature_c = temperature;
         entry.feasible = feasible;
         self.last_complete = Some(row);
+        self.last_bindings = self.bindings(row, motions);
         let better = self
             .best
             .and_then(|b| self.history[b].cycle_time_s)
@@ -632,6 +665,31 @@ impl Engine {
         if feasible && better {
             self.best = Some(row);
             self.best_motions = motions.to_vec();
+            self.best_bindings = self.last_bindings.clone();
+        }
+    }
+
+    /// What binds each motion of the completed evaluation `row`, run as `motions`.
+    fn bindings(&self, row: usize, motions: &[MotionRequest]) -> Vec<MotionBinding> {
+        let entry = &self.history[row];
+        let bang_zero_bang = matches!(self.spec.generator, SessionKind::BangZeroBang { .. });
+        // The nominal cycle of a spline session has no parameters of its own.
+        if bang_zero_bang && entry.parameters.len() == 3 * self.motions.len() {
+            let scales = ScaleBox {
+                lower: &self.parameters.lower,
+                upper: &self.parameters.upper,
+                upper_is_joint_limit: &self.parameters.upper_is_joint_limit,
+            };
+            bang_zero_bang_bindings(
+                &self.cell,
+                &self.motions,
+                motions,
+                &entry.parameters,
+                &scales,
+                &entry.constraints,
+            )
+        } else {
+            spline_bindings(&self.cell, &self.motions, motions, &entry.constraints)
         }
     }
 

@@ -14,7 +14,8 @@
 //!
 //! Parameters (`SessionKind`):
 //! - `bang_zero_bang`: p ∈ ℝ^{3N}, the acceleration, velocity and deceleration of each motion
-//!   as multiples of their nominal settings (§6.3), in [min_scale, min(max_scale, 100/nominal %)].
+//!   as multiples of their nominal settings (§6.3), in [min_scale, min(max_scale, 100/nominal %)]:
+//!   by default (no `max_scale`) up to 100 % of the joint limits.
 //! - `spline`: p ∈ ℝ^N, the thermal budget p_i [K·s] of problem (6) for each motion, scaled by
 //!   H_min·d_i^nominal (least headroom times the nominal motion's duration); each motion is the
 //!   optimal spline for its p_i (§4.2), the complete algorithm of Fig. 3. The start is the
@@ -30,9 +31,13 @@
 //! The result is the fastest evaluation measured within the limits (every c̃_j ≤ 0), not the
 //! optimizer's merit minimum, which may overshoot within its tolerance.
 //!
+//! Status and result say, per motion, which constraint binds at the last and the best point
+//! (a thermal point, a joint limit, a scale bound of the user, or none; see [`Binding`]).
+//!
 //! For plots, [`trace_motions`] samples the joint velocities and the torques of eq. (37) of a
 //! cycle's motions through the cell's dynamics.
 
+mod binding;
 mod engine;
 mod error;
 mod measurement;
@@ -40,6 +45,10 @@ mod plan;
 mod spec;
 mod trace;
 
+pub use binding::{
+    Binding, JointQuantity, LIMIT_BINDING_TOLERANCE, MotionBinding, SCALE_BINDING_TOLERANCE,
+    ScaleBound, SettingBindings, THERMAL_BINDING_TOLERANCE,
+};
 pub use engine::{
     CONSTRAINT_MARGIN, Engine, FEASIBILITY_TOLERANCE, HistoryRow, IMPROVEMENT_FLOOR,
     MAX_ABORTED_IN_A_ROW, MAX_RETREATS, MIN_PATIENCE, RETREAT_FRACTION, RecordOutcome,

@@ -21,10 +21,11 @@ pub enum SessionKind {
         /// Lowest multiple of the nominal value [-], e.g. 0.1 for 10 % of nominal.
         #[serde(default = "default_min_scale")]
         min_scale: f64,
-        /// Highest multiple of the nominal value [-], e.g. 1.5; never above 100 % of the joint
-        /// limits, whatever this says.
-        #[serde(default = "default_max_scale")]
-        max_scale: f64,
+        /// Highest multiple of the nominal value set by the user [-], e.g. 1.5; by default
+        /// (absent) each setting may go up to 100 % of the joint limits, 100/nominal_pct, and
+        /// never above them, whatever this says.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        max_scale: Option<f64>,
     },
     /// Optimal spline motions (§4.2) for one thermal budget p_i per motion: the complete
     /// two-level algorithm of Fig. 3.
@@ -41,9 +42,6 @@ pub enum SessionKind {
 
 fn default_min_scale() -> f64 {
     0.1
-}
-fn default_max_scale() -> f64 {
-    1.5
 }
 fn default_knots() -> usize {
     16
@@ -181,12 +179,12 @@ pub const MAX_CYCLES_PER_EVALUATION: u32 = 100;
 pub const MIN_SAMPLE_PERIOD_S: f64 = 1e-4;
 
 impl SessionSpec {
-    /// A BANG-zero-BANG session with the default settings (scales 0.1–1.5 of nominal,
-    /// augmented Lagrangian with Table 5's coefficients).
+    /// A BANG-zero-BANG session with the default settings (scales from 0.1 of nominal up to
+    /// 100 % of the joint limits, augmented Lagrangian with Table 5's coefficients).
     pub fn bang_zero_bang() -> Self {
         Self::with_generator(SessionKind::BangZeroBang {
             min_scale: default_min_scale(),
-            max_scale: default_max_scale(),
+            max_scale: None,
         })
     }
 
@@ -234,7 +232,9 @@ impl SessionSpec {
                 max_scale,
             } => {
                 positive("generator.min_scale", *min_scale)?;
-                positive("generator.max_scale", *max_scale)?;
+                if let Some(max_scale) = max_scale {
+                    positive("generator.max_scale", *max_scale)?;
+                }
                 if *min_scale >= 1.0 {
                     return Err(SessionError::spec(
                         "generator.min_scale",
@@ -243,7 +243,9 @@ impl SessionSpec {
                         ),
                     ));
                 }
-                if *max_scale < 1.0 {
+                if let Some(max_scale) = max_scale
+                    && *max_scale < 1.0
+                {
                     return Err(SessionError::spec(
                         "generator.max_scale",
                         format!(

@@ -1,0 +1,330 @@
+//! Default BANG-zero-BANG bounds reach the joint limits, and status and result say per motion
+//! which constraint binds (issue 12, item 5). The truths are computed here, independently of
+//! the engine: along a straight path a BANG-zero-BANG law of path speed v and path
+//! accelerations a, d moves joint k at |Δq_k|·v, |Δq_k|·a and |Δq_k|·d, so the joint that
+//! reaches a limit first is the k of min_k limit_k/|Δq_k|, and the largest scale a setting can
+//! take is 100/nominal_pct.
+
+mod session_support;
+
+use cycletune::cell::TaskSpec;
+use cycletune::profile::TimeLaw;
+use cycletune::session::{
+    Binding, CellModel, CycleRequest, Engine, IMPROVEMENT_FLOOR, JointQuantity, MotionBinding,
+    SCALE_BINDING_TOLERANCE, ScaleBound, SessionKind, SessionSpec, THERMAL_BINDING_TOLERANCE,
+};
+use session_support::*;
+
+/// Relative rounding allowed on a joint limit [-].
+const LIMIT_ROUNDING: f64 = 1e-9;
+
+/// Drives a BANG-zero-BANG session on `cell` noise-free to its end, checking every cycle handed
+/// out against the joint limits; returns the engine.
+fn run(cell: &CellModel, task: &TaskSpec, spec: SessionSpec) -> Engine {
+    let mut engine = Engine::new(cell.clone(), task, spec).unwrap();
+    let mut sim = exact_sim(cell);
+    let mut cycles = 0;
+    while let Some(request) = engine.pending().cloned() {
+        assert_within_joint_limits(cell, &request);
+        let m = sim.run(&request).unwrap();
+        engine.record(&m).unwrap();
+        cycles += 1;
+        assert!(cycles <= 400, "the session does not end");
+    }
+    engine
+}
+
+/// Joint speed and accelerations of every motion of `request`, from the law's own numbers,
+/// never above the cell's limits.
+fn assert_within_joint_limits(cell: &CellModel, request: &CycleRequest) {
+    for m in &request.motions {
+        let TimeLaw::BangZeroBang(law) = &m.law else {
+            panic!("a BANG-zero-BANG session hands out BANG-zero-BANG laws");
+        };
+        for (k, limit) in cell.limits().iter().enumerate() {
+            let dq = (m.end[k] - m.start[k]).abs();
+            let ceiling = 1.0 + LIMIT_ROUNDING;
+            assert!(
+                dq * law.peak_speed <= limit.velocity * ceiling,
+                "cycle {} motion {} joint {k}: {} rad/s over {}",
+                request.cycle,
+                m.motion,
+                dq * law.peak_speed,
+                limit.velocity
+            );
+            for a in [law.acceleration, law.deceleration] {
+                assert!(
+                    dq * a <= limit.acceleration * ceiling,
+                    "cycle {} motion {} joint {k}: {} rad/s² over {}",
+                    request.cycle,
+                    m.motion,
+                    dq * a,
+                    limit.acceleration
+                );
+            }
+        }
+    }
+}
+
+/// The joint that reaches `cap` first along the straight path of motion `i` of `task`.
+fn first_joint(task: &TaskSpec, i: usize, cap: impl Fn(usize) -> f64) -> usize {
+    let m = &task.motions[i];
+    (0..m.start.len())
+        .filter(|k| m.end[*k] != m.start[*k])
+        .min_by(|a, b| {
+            let ratio = |k: usize| cap(k) / (m.end[k] - m.start[k]).abs();
+            ratio(*a).total_cmp(&ratio(*b))
+        })
+        .unwrap()
+}
+
+/// The nominal percentages (a, v, d) of motion `i`.
+fn nominal_pct(task: &TaskSpec, i: usize) -> [f64; 3] {
+    let n = &task.motions[i].nominal;
+    [n.acceleration_pct, n.velocity_pct, n.deceleration_pct]
+}
+
+fn settings(binding: &MotionBinding) -> [Binding; 3] {
+    let s = binding.settings.as_ref().expect("BANG-zero-BANG settings");
+    [s.acceleration, s.velocity, s.deceleration]
+}
+
+/// Cycle time of `task` with every motion at 100 % of the joint limits, from the closed form of
+/// a BANG-zero-BANG law with a = d (triangular when v²/a ≥ 1: t = 2/√a; else 2v/a + (1 − v²/a)/v).
+fn joint_limit_cycle_time(cell: &CellModel, task: &TaskSpec) -> f64 {
+    let limits = cell.limits();
+    task.motions
+        .iter()
+        .map(|m| {
+            let path = |cap: &dyn Fn(usize) -> f64| {
+                (0..m.start.len())
+                    .filter(|k| m.end[*k] != m.start[*k])
+                    .map(|k| cap(k) / (m.end[k] - m.start[k]).abs())
+                    .fold(f64::INFINITY, f64::min)
+            };
+            let v = path(&|k| limits[k].velocity);
+            let a = path(&|k| limits[k].acceleration);
+            let motion = if v * v / a >= 1.0 {
+                2.0 / a.sqrt()
+            } else {
+                2.0 * v / a + (1.0 - v * v / a) / v
+            };
+            motion + m.dwell_s
+        })
+        .sum()
+}
+
+#[test]
+fn far_thermal_limit_ends_at_the_joint_limits_and_says_which() {
+    // At 500 °C the thermal limit is far away: only the joint limits stop the session.
+    let cell = hot_cell(500.0);
+    let task = pick_and_place();
+    let mut spec = SessionSpec::bang_zero_bang();
+    spec.stop.max_cycles = 400;
+    let engine = run(&cell, &task, spec);
+    let result = engine.result().expect("a feasible result");
+    assert!(engine.is_finished());
+    // Never faster than the joint limits allow, and within the resolution of the stop rule
+    // (a gain under IMPROVEMENT_FLOOR does not count as progress) of that cycle.
+    let fastest = joint_limit_cycle_time(&cell, &task);
+    assert!(
+        result.cycle_time_s >= fastest * (1.0 - 1e-9),
+        "{} s is faster than the joint limits allow, {fastest} s",
+        result.cycle_time_s
+    );
+    assert!(
+        result.cycle_time_s <= fastest * (1.0 + 2.0 * IMPROVEMENT_FLOOR),
+        "{} s, at the joint limits {fastest} s",
+        result.cycle_time_s
+    );
+    let limits = cell.limits();
+    let velocity = |k: usize| limits[k].velocity;
+    let acceleration = |k: usize| limits[k].acceleration;
+    assert_eq!(result.limited_by.len(), task.motions.len());
+    for (i, b) in result.limited_by.iter().enumerate() {
+        assert_eq!(b.motion, i);
+        let pct = nominal_pct(&task, i);
+        let joint_a = first_joint(&task, i, acceleration);
+        let expected = [
+            Binding::JointLimit {
+                quantity: JointQuantity::Acceleration,
+                joint: joint_a,
+            },
+            Binding::JointLimit {
+                quantity: JointQuantity::Velocity,
+                joint: first_joint(&task, i, velocity),
+            },
+            Binding::JointLimit {
+                quantity: JointQuantity::Deceleration,
+                joint: joint_a,
+            },
+        ];
+        for (s, binding) in settings(b).iter().enumerate() {
+            let scale = result.parameters[3 * i + s];
+            let joint_limit = 100.0 / pct[s];
+            assert!(
+                scale <= joint_limit,
+                "motion {i} setting {s}: {scale} above {joint_limit}"
+            );
+            let at_limit = scale >= joint_limit * (1.0 - SCALE_BINDING_TOLERANCE);
+            // Acceleration and deceleration always count; a velocity may be left short of its
+            // limit when the gain is under the stop rule's resolution, and then binds nothing.
+            assert!(
+                at_limit || s == 1,
+                "motion {i} setting {s}: {scale} of {joint_limit}"
+            );
+            let want = if at_limit { expected[s] } else { Binding::None };
+            assert_eq!(*binding, want, "motion {i} setting {s} at {scale}");
+        }
+        assert!(
+            matches!(b.binding, Binding::JointLimit { .. }),
+            "motion {i}: {b:?}"
+        );
+    }
+    // The status says the same of its best point.
+    assert_eq!(engine.status().best_limited_by, result.limited_by);
+}
+
+#[test]
+fn a_binding_thermal_limit_is_reported_with_its_point() {
+    // The default cell's limits bind between the nominal settings and the joint limits.
+    let cell = cell();
+    let task = pick_and_place();
+    let mut spec = SessionSpec::bang_zero_bang();
+    spec.stop.cycle_time_noise_s = 1e-3;
+    spec.stop.max_cycles = 300;
+    let engine = run(&cell, &task, spec);
+    let result = engine.result().expect("a feasible result");
+    // The hottest point relative to its headroom, from the measured temperatures.
+    let thermal = cell.thermal();
+    let headroom = thermal.headroom();
+    let (hottest, excess) = result
+        .predicted_temperature_c
+        .iter()
+        .zip(&result.max_temperature_c)
+        .enumerate()
+        .map(|(j, (t, max))| (j, (t - max) / headroom[j]))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .unwrap();
+    assert!(
+        excess >= -THERMAL_BINDING_TOLERANCE && excess <= 0.0,
+        "the thermal limit does not bind: {excess}"
+    );
+    let thermal_motions = result
+        .limited_by
+        .iter()
+        .filter(|b| b.binding == Binding::ThermalLimit { point: hottest })
+        .count();
+    assert!(thermal_motions >= 1, "{:#?}", result.limited_by);
+    for b in &result.limited_by {
+        assert_ne!(b.binding, Binding::None, "motion {}: {b:?}", b.motion);
+        // Nothing binds on a point that is not the hottest.
+        for s in settings(b) {
+            if let Binding::ThermalLimit { point } = s {
+                assert_eq!(point, hottest);
+            }
+        }
+    }
+}
+
+#[test]
+fn a_user_max_scale_is_reported_as_a_user_bound() {
+    let cell = hot_cell(500.0);
+    let task = pick_and_place();
+    let mut spec = SessionSpec::bang_zero_bang();
+    // Below every 100/nominal_pct of the task (at least 100/60).
+    spec.generator = SessionKind::BangZeroBang {
+        min_scale: 0.1,
+        max_scale: Some(1.2),
+    };
+    let engine = run(&cell, &task, spec);
+    let (_, upper) = engine.bounds();
+    assert!(upper.iter().all(|u| *u == 1.2), "{upper:?}");
+    let result = engine.result().expect("a feasible result");
+    let user = Binding::UserBound {
+        bound: ScaleBound::MaxScale,
+        scale: 1.2,
+    };
+    for (i, b) in result.limited_by.iter().enumerate() {
+        assert!(
+            result.parameters[3 * i..3 * i + 3]
+                .iter()
+                .all(|x| *x <= 1.2)
+        );
+        assert_eq!(b.binding, user, "motion {i}");
+        assert_eq!(settings(b), [user; 3], "motion {i}");
+    }
+}
+
+#[test]
+fn default_bounds_are_the_joint_limits_and_a_user_bound_above_them_is_capped() {
+    let cell = cell();
+    let task = pick_and_place();
+    let engine = Engine::new(cell.clone(), &task, SessionSpec::bang_zero_bang()).unwrap();
+    let expected: Vec<f64> = (0..task.motions.len())
+        .flat_map(|i| nominal_pct(&task, i).map(|p| 100.0 / p))
+        .collect();
+    assert_eq!(engine.bounds().1, expected.as_slice());
+    let mut spec = SessionSpec::bang_zero_bang();
+    spec.generator = SessionKind::BangZeroBang {
+        min_scale: 0.1,
+        max_scale: Some(2.2),
+    };
+    let engine = Engine::new(cell, &task, spec).unwrap();
+    let capped: Vec<f64> = expected.iter().map(|u| u.min(2.2)).collect();
+    assert_eq!(engine.bounds().1, capped.as_slice());
+}
+
+#[test]
+fn bindings_and_the_default_bound_have_a_snake_case_wire_format() {
+    let binding = MotionBinding {
+        motion: 2,
+        binding: Binding::JointLimit {
+            quantity: JointQuantity::Deceleration,
+            joint: 1,
+        },
+        settings: None,
+    };
+    assert_eq!(
+        serde_json::to_value(&binding).unwrap(),
+        serde_json::json!({"motion": 2,
+                           "binding": {"kind": "joint_limit", "quantity": "deceleration", "joint": 1}})
+    );
+    for (b, text) in [
+        (
+            Binding::ThermalLimit { point: 0 },
+            r#"{"kind":"thermal_limit","point":0}"#,
+        ),
+        (
+            Binding::UserBound {
+                bound: ScaleBound::MaxScale,
+                scale: 1.5,
+            },
+            r#"{"kind":"user_bound","bound":"max_scale","scale":1.5}"#,
+        ),
+        (Binding::None, r#"{"kind":"none"}"#),
+    ] {
+        assert_eq!(serde_json::to_string(&b).unwrap(), text);
+    }
+    // Without max_scale the session goes up to the joint limits, and says nothing of a bound.
+    let spec: SessionSpec =
+        serde_json::from_str(r#"{"generator": {"kind": "bang_zero_bang"}}"#).unwrap();
+    assert_eq!(
+        spec.generator,
+        SessionKind::BangZeroBang {
+            min_scale: 0.1,
+            max_scale: None
+        }
+    );
+    assert_eq!(
+        serde_json::to_value(&spec.generator).unwrap(),
+        serde_json::json!({"kind": "bang_zero_bang", "min_scale": 0.1})
+    );
+    let spec: SessionSpec =
+        serde_json::from_str(r#"{"generator": {"kind": "bang_zero_bang", "max_scale": 1.5}}"#)
+            .unwrap();
+    assert_eq!(
+        serde_json::to_value(&spec.generator).unwrap()["max_scale"],
+        1.5
+    );
+}
