@@ -328,3 +328,41 @@ fn bindings_and_the_default_bound_have_a_snake_case_wire_format() {
         1.5
     );
 }
+
+#[test]
+fn the_demo_pick_and_place_ends_on_a_thermal_or_joint_limit() {
+    // The Puma 560 of `cycletune demo` and its pick-and-place, default bounds (issue 12: with
+    // the old 1.5 × nominal bound it stopped with every scale at 1.45–1.50 and 8 K unused).
+    let cell = cycletune::demo::puma560_cell();
+    let task = cycletune::demo::pick_and_place();
+    let mut spec = SessionSpec::bang_zero_bang();
+    spec.stop.max_cycles = 400;
+    let engine = run(&cell, &task, spec);
+    let result = engine.result().expect("a feasible result");
+    // Never faster than the joint limits allow.
+    let fastest = joint_limit_cycle_time(&cell, &task);
+    assert!(result.cycle_time_s >= fastest * (1.0 - 1e-9));
+    let hottest = result
+        .constraints
+        .iter()
+        .fold(f64::NEG_INFINITY, |a, c| a.max(*c));
+    for b in &result.limited_by {
+        assert!(
+            matches!(
+                b.binding,
+                Binding::ThermalLimit { .. } | Binding::JointLimit { .. }
+            ),
+            "motion {}: {b:?}",
+            b.motion
+        );
+    }
+    // Where no thermal point binds, the joint limits do: the cycle is the one at the joint
+    // limits within the stop rule's resolution.
+    if hottest < -THERMAL_BINDING_TOLERANCE {
+        assert!(
+            result.cycle_time_s <= fastest * (1.0 + 2.0 * IMPROVEMENT_FLOOR),
+            "{} s, at the joint limits {fastest} s",
+            result.cycle_time_s
+        );
+    }
+}

@@ -117,8 +117,10 @@ pub const PUMA_DEMO_MAX_TEMPERATURE_C: f64 = 60.0;
 /// The thermal model of the demo's Puma 560 cell: the built-in model with a smaller motor on
 /// axis 1 (point 1: A = 1.2e-2 K/(N·m)² on axis 1, 1.5e-3 on axis 2; B = 1.0 K/(rad/s)² on
 /// axis 1, 0.3 on axis 2) and every limit at 60 °C, so that the base axis, which carries the
-/// long swings of both tasks, is thermally limited between the nominal settings and the joint
-/// limits. With the built-in model the limits do not bind on these tasks (joint limits first).
+/// long swings of both tasks, heats up well above its nominal temperature. With the built-in
+/// model the limits do not bind on these tasks (joint limits first); with this one the
+/// pick-and-place still reaches the joint limits first (about 57.8 °C there) and binds
+/// thermally with the undeclared payload.
 pub fn puma560_demo_thermal() -> ThermalModel {
     let builtin = puma560_thermal();
     let mut torque = builtin.torque_resistance().clone();
