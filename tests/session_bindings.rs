@@ -207,7 +207,7 @@ fn a_binding_thermal_limit_is_reported_with_its_point() {
         .max_by(|a, b| a.1.total_cmp(&b.1))
         .unwrap();
     assert!(
-        excess >= -THERMAL_BINDING_TOLERANCE && excess <= 0.0,
+        (-THERMAL_BINDING_TOLERANCE..=0.0).contains(&excess),
         "the thermal limit does not bind: {excess}"
     );
     let thermal_motions = result
