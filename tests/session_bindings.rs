@@ -19,18 +19,21 @@ use session_support::*;
 const LIMIT_ROUNDING: f64 = 1e-9;
 
 /// Drives a BANG-zero-BANG session on `cell` noise-free to its end, checking every cycle handed
-/// out against the joint limits; returns the engine.
+/// out against the joint limits, and that a replay of its log says the same; returns the engine.
 fn run(cell: &CellModel, task: &TaskSpec, spec: SessionSpec) -> Engine {
-    let mut engine = Engine::new(cell.clone(), task, spec).unwrap();
+    let mut engine = Engine::new(cell.clone(), task, spec.clone()).unwrap();
     let mut sim = exact_sim(cell);
-    let mut cycles = 0;
+    let mut log = Vec::new();
     while let Some(request) = engine.pending().cloned() {
         assert_within_joint_limits(cell, &request);
         let m = sim.run(&request).unwrap();
         engine.record(&m).unwrap();
-        cycles += 1;
-        assert!(cycles <= 400, "the session does not end");
+        log.push(m);
+        assert!(log.len() <= 400, "the session does not end");
     }
+    let replayed = Engine::replay(cell.clone(), task, spec, &log).unwrap();
+    assert_eq!(replayed.status(), engine.status());
+    assert_eq!(replayed.result(), engine.result());
     engine
 }
 
