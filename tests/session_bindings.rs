@@ -8,10 +8,11 @@
 mod session_support;
 
 use cycletune::cell::TaskSpec;
-use cycletune::profile::TimeLaw;
+use cycletune::profile::{BangZeroBang, TimeLaw};
 use cycletune::session::{
-    Binding, CellModel, CycleRequest, Engine, IMPROVEMENT_FLOOR, JointQuantity, MotionBinding,
-    SCALE_BINDING_TOLERANCE, ScaleBound, SessionKind, SessionSpec, THERMAL_BINDING_TOLERANCE,
+    Binding, CellModel, CycleRequest, Engine, IMPROVEMENT_FLOOR, JointQuantity,
+    LIMIT_BINDING_TOLERANCE, MotionBinding, SCALE_BINDING_TOLERANCE, ScaleBound, SessionKind,
+    SessionSpec, SessionState, THERMAL_BINDING_TOLERANCE,
 };
 use session_support::*;
 
@@ -367,5 +368,97 @@ fn the_demo_pick_and_place_ends_on_a_thermal_or_joint_limit() {
             "{} s, at the joint limits {fastest} s",
             result.cycle_time_s
         );
+    }
+}
+
+/// Peak |Γ_k| of a BANG-zero-BANG law on independent axes (eq. 8, Γ = Jq̈ + F_v q̇ + F_s sign q̇)
+/// along a straight path moving joint k by `dq`: Γ is affine in t on each phase, so the peak is
+/// at a phase end: J·dq·a + F_v·dq·v + F_s at the end of the acceleration, F_v·dq·v + F_s while
+/// cruising, |F_v·dq·v + F_s − J·dq·d| and |F_s − J·dq·d| at the ends of the deceleration.
+fn torque_peak(axis: &cycletune::model::AxisModel, dq: f64, law: &BangZeroBang) -> f64 {
+    let (j, fv, fs) = (axis.inertia, axis.viscous, axis.coulomb);
+    let (a, v, d) = (law.acceleration, law.peak_speed, law.deceleration);
+    [
+        j * dq * a + fv * dq * v + fs,
+        fv * dq * v + fs,
+        (fv * dq * v + fs - j * dq * d).abs(),
+        (fs - j * dq * d).abs(),
+    ]
+    .into_iter()
+    .fold(0.0, f64::max)
+}
+
+#[test]
+fn a_torque_limit_inside_the_box_caps_the_motions_and_is_reported() {
+    // Base torque at 90 N·m: the nominal settings hold it, 100 % of the acceleration limit does
+    // not (8 kg·m² × 12 rad/s² alone is 96 N·m), and the thermal limit is far away.
+    let base = hot_cell(500.0);
+    let mut limits = base.limits().to_vec();
+    limits[0].torque = 90.0;
+    let cell = CellModel::new(base.robot().clone(), limits, base.thermal().clone()).unwrap();
+    let task = pick_and_place();
+    let mut spec = SessionSpec::bang_zero_bang();
+    spec.stop.max_cycles = 400;
+    let mut engine = Engine::new(cell.clone(), &task, spec.clone()).unwrap();
+    let mut sim = exact_sim(&cell);
+    let axes = axes();
+    let mut log = Vec::new();
+    while let Some(request) = engine.pending().cloned() {
+        assert_within_joint_limits(&cell, &request);
+        for m in &request.motions {
+            let TimeLaw::BangZeroBang(law) = &m.law else {
+                panic!("BANG-zero-BANG laws");
+            };
+            for (k, axis) in axes.iter().enumerate() {
+                let dq = (m.end[k] - m.start[k]).abs();
+                let peak = torque_peak(axis, dq, law);
+                assert!(
+                    peak <= axis.limits.torque.min(cell.limits()[k].torque)
+                        * (1.0 + LIMIT_ROUNDING),
+                    "cycle {} motion {} joint {k}: {peak} N·m",
+                    request.cycle,
+                    m.motion
+                );
+            }
+        }
+        let measurement = sim.run(&request).unwrap();
+        engine.record(&measurement).unwrap();
+        log.push(measurement);
+        assert!(engine.cycles_used() <= 400);
+    }
+    // The stretched motions replay bit for bit.
+    let replayed = Engine::replay(cell.clone(), &task, spec, &log).unwrap();
+    assert_eq!(replayed.result(), engine.result());
+    assert_eq!(replayed.history(), engine.history());
+    // No point was lost to the limit: beyond it the motions run at the limit.
+    assert!(engine.history().iter().all(|row| !row.failed));
+    assert_ne!(engine.status().state, SessionState::Failed);
+    let result = engine.result().expect("a feasible result");
+    // No faster than the velocity and acceleration limits allow.
+    assert!(result.cycle_time_s >= joint_limit_cycle_time(&cell, &task));
+    let torque = Binding::JointLimit {
+        quantity: JointQuantity::Torque,
+        joint: 0,
+    };
+    let capped = result
+        .limited_by
+        .iter()
+        .filter(|b| b.binding == torque)
+        .count();
+    assert!(capped >= 2, "{:#?}", result.limited_by);
+    for (b, m) in result.limited_by.iter().zip(&result.motions) {
+        let TimeLaw::BangZeroBang(law) = &m.law else {
+            unreachable!()
+        };
+        let dq = (m.end[0] - m.start[0]).abs();
+        let peak = torque_peak(&axes[0], dq, law);
+        if b.binding == torque {
+            // Reported only within tolerance of the limit, from the independent peak.
+            assert!(
+                peak >= 90.0 * (1.0 - LIMIT_BINDING_TOLERANCE),
+                "motion {}: {peak}",
+                b.motion
+            );
+        }
     }
 }

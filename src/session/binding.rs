@@ -8,8 +8,8 @@
 //!   quantity on the most limiting joint (the k of min_k limit_k/|Δq_k| along the straight path)
 //!   when u_s = 100/nominal_pct_s, else the user's `max_scale`;
 //! - at its lower bound, the `min_scale`;
-//! - inside the box: a joint torque within [`LIMIT_BINDING_TOLERANCE`] of its limit (the
-//!   generator refuses faster settings), else the hottest thermal point when its scaled
+//! - inside the box: a joint torque within [`LIMIT_BINDING_TOLERANCE`] of its limit (faster
+//!   settings run stretched in time down to it), else the hottest thermal point when its scaled
 //!   constraint c̃_j = (T_pred − T_max)/(T_max − γ − T_amb) ≥ −[`THERMAL_BINDING_TOLERANCE`],
 //!   else nothing.
 //!

@@ -5,7 +5,7 @@ use super::error::SessionError;
 use super::measurement::{CycleEvaluation, Measurement, evaluate, fingerprint};
 use super::plan::{
     CellModel, CyclePurpose, CycleRequest, MotionRequest, PreparedMotion, bang_zero_bang_motion,
-    predicted_cycle_time, prepare, spline_motion,
+    bang_zero_bang_within_limits, predicted_cycle_time, prepare, spline_motion,
 };
 use super::spec::{SessionKind, SessionSpec};
 use crate::cell::TaskSpec;
@@ -334,7 +334,7 @@ impl Engine {
                     };
                     let duration = nominal[i].duration_s;
                     let scale = least_headroom * duration;
-                    let fastest = bang_zero_bang_motion(&cell, i, m, [100.0; 3])
+                    let (fastest, _) = bang_zero_bang_within_limits(&cell, i, m, [100.0; 3])
                         .map_err(|e| SessionError::task(format!("motions[{i}]"), e.to_string()))?;
                     // Budgets of problem (6) that reproduce the nominal and the fastest
                     // BANG-zero-BANG motion's heating, in units of H_min·d_i^nominal.
@@ -829,11 +829,13 @@ impl Engine {
     }
 
     /// Makes the first cycle of the new history row `row` pending, with the motions of its
-    /// parameters; when they cannot be generated, marks the row failed and returns false.
+    /// parameters (the row then holds the parameters the motions run, see [`Engine::plan`]);
+    /// when they cannot be generated, marks the row failed and returns false.
     fn propose(&mut self, row: usize, optimizer_seq: Option<u64>) -> bool {
-        let entry = &self.history[row];
-        match self.plan(&entry.parameters) {
-            Ok(motions) => {
+        match self.plan(&self.history[row].parameters) {
+            Ok((motions, ran)) => {
+                self.history[row].parameters = ran;
+                let entry = &self.history[row];
                 self.pending = Some(Pending {
                     request: CycleRequest {
                         cycle: self.next_cycle(),
@@ -1029,29 +1031,37 @@ impl Engine {
         self.pending = None;
     }
 
-    /// The motions of a parameter vector.
-    fn plan(&self, point: &[f64]) -> Result<Vec<MotionRequest>, String> {
+    /// The motions of a parameter vector and the parameters they run: a BANG-zero-BANG motion
+    /// whose settings exceed a joint limit the percentages do not cap (torque) runs them
+    /// stretched in time down to that limit ([`bang_zero_bang_within_limits`]); the optimizer
+    /// sees the cycle time and temperatures of what ran, a plateau beyond the limit.
+    fn plan(&self, point: &[f64]) -> Result<(Vec<MotionRequest>, Vec<f64>), String> {
         match &self.spec.generator {
-            SessionKind::BangZeroBang { .. } => self
-                .motions
-                .iter()
-                .enumerate()
-                .map(|(i, m)| {
+            SessionKind::BangZeroBang { .. } => {
+                let mut motions = Vec::with_capacity(self.motions.len());
+                let mut ran = Vec::with_capacity(point.len());
+                for (i, m) in self.motions.iter().enumerate() {
                     let s = [point[3 * i], point[3 * i + 1], point[3 * i + 2]];
-                    bang_zero_bang_motion(&self.cell, i, m, s)
-                        .map_err(|e| format!("motion {i}: {e}"))
-                })
-                .collect(),
-            SessionKind::Spline { knots, .. } => self
-                .motions
-                .iter()
-                .enumerate()
-                .map(|(i, m)| {
-                    let budget = point[i] * self.parameters.budget_unit[i];
-                    spline_motion(&self.cell, i, m, budget, *knots, self.spec.sample_period_s)
-                        .map_err(|e| format!("motion {i}: {e}"))
-                })
-                .collect(),
+                    let (request, scales) = bang_zero_bang_within_limits(&self.cell, i, m, s)
+                        .map_err(|e| format!("motion {i}: {e}"))?;
+                    motions.push(request);
+                    ran.extend(scales);
+                }
+                Ok((motions, ran))
+            }
+            SessionKind::Spline { knots, .. } => {
+                let motions = self
+                    .motions
+                    .iter()
+                    .enumerate()
+                    .map(|(i, m)| {
+                        let budget = point[i] * self.parameters.budget_unit[i];
+                        spline_motion(&self.cell, i, m, budget, *knots, self.spec.sample_period_s)
+                            .map_err(|e| format!("motion {i}: {e}"))
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                Ok((motions, point.to_vec()))
+            }
         }
     }
 }

@@ -15,7 +15,9 @@
 //! Parameters (`SessionKind`):
 //! - `bang_zero_bang`: p ∈ ℝ^{3N}, the acceleration, velocity and deceleration of each motion
 //!   as multiples of their nominal settings (§6.3), in [min_scale, min(max_scale, 100/nominal %)]:
-//!   by default (no `max_scale`) up to 100 % of the joint limits.
+//!   by default (no `max_scale`) up to 100 % of the joint limits. Settings whose motion would
+//!   exceed a torque limit run stretched in time (a, d × s², v × s) down to it, so that no
+//!   point of the box is lost to the limit; the history holds the scales that ran.
 //! - `spline`: p ∈ ℝ^N, the thermal budget p_i [K·s] of problem (6) for each motion, scaled by
 //!   H_min·d_i^nominal (least headroom times the nominal motion's duration); each motion is the
 //!   optimal spline for its p_i (§4.2), the complete algorithm of Fig. 3. The start is the

@@ -13,6 +13,9 @@ use crate::profile::{
 
 /// Most SQP iterations of one spline motion.
 const SPLINE_MAX_ITERATIONS: usize = 100;
+/// Bisection steps on the time stretch of a BANG-zero-BANG motion over a joint limit: the
+/// stretch is then known to 2⁻³⁰, its torque within about 1e-9 of the limit's reach.
+const LIMIT_STRETCH_BISECTIONS: usize = 30;
 
 /// A robot cell as the engine and the simulator use it: the robot's dynamics, its joint limits
 /// and its thermal model.
@@ -403,6 +406,59 @@ pub(crate) fn bang_zero_bang_motion(
             joint,
         },
     })
+}
+
+/// BANG-zero-BANG motion at `scales` × nominal, or, when that motion exceeds a joint limit the
+/// percentages do not cap (torque), the same settings stretched in time as little as needed:
+/// acceleration and deceleration × s², velocity × s, for the largest s ∈ (0, 1) found by
+/// bisection whose motion holds every limit, its exact torque peaks at most the limits without
+/// the verification's slack. Returns the motion and the scales it runs [-].
+pub(crate) fn bang_zero_bang_within_limits(
+    cell: &CellModel,
+    index: usize,
+    motion: &PreparedMotion,
+    scales: [f64; 3],
+) -> Result<(MotionRequest, [f64; 3]), ProfileError> {
+    let err = match bang_zero_bang_motion(cell, index, motion, scales) {
+        Ok(request) => return Ok((request, scales)),
+        Err(err @ ProfileError::LimitExceeded { .. }) => err,
+        Err(err) => return Err(err),
+    };
+    let torque_within = |request: &MotionRequest| {
+        let peaks = request.profile().joint_peaks(&motion.path);
+        peaks
+            .torque
+            .iter()
+            .zip(cell.limits())
+            .all(|(peak, limit)| peak.value <= limit.torque)
+    };
+    let stretched = |s: f64| [scales[0] * s * s, scales[1] * s, scales[2] * s * s];
+    let (mut fits, mut exceeds) = (0.0, 1.0);
+    let mut best = None;
+    for _ in 0..LIMIT_STRETCH_BISECTIONS {
+        let s = 0.5 * (fits + exceeds);
+        match bang_zero_bang_motion(cell, index, motion, stretched(s)) {
+            Ok(request) if torque_within(&request) => {
+                fits = s;
+                best = Some(request);
+            }
+            Ok(_) | Err(ProfileError::LimitExceeded { .. }) => exceeds = s,
+            Err(other) => return Err(other),
+        }
+    }
+    let request = best.ok_or(err)?;
+    let MotionSettings::BangZeroBang {
+        percent_of_nominal, ..
+    } = &request.settings
+    else {
+        unreachable!("a BANG-zero-BANG motion has BANG-zero-BANG settings")
+    };
+    let ran = [
+        percent_of_nominal.acceleration_pct / 100.0,
+        percent_of_nominal.velocity_pct / 100.0,
+        percent_of_nominal.deceleration_pct / 100.0,
+    ];
+    Ok((request, ran))
 }
 
 /// Optimal spline motion for the thermal budget `budget` [K·s] of problem (6).
