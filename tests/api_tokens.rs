@@ -279,40 +279,23 @@ async fn the_audit_trail_names_who_changed_what_and_filters_and_pages() {
         .await;
     assert_eq!(next.json["events"][0]["path"], "/v1/cells/1/tasks");
     assert_eq!(next.json["events"].as_array().unwrap().len(), 1);
-    let nobody = server
-        .send_as(admin, Method::GET, "/v1/audit?actor=test-viewer", None, &[])
-        .await;
-    assert_eq!(nobody.json["events"], json!([]));
-    let future = server
-        .send_as(
-            admin,
-            Method::GET,
-            "/v1/audit?since=2999-01-01T00:00:00Z",
-            None,
-            &[],
-        )
-        .await;
-    assert_eq!(future.json["events"], json!([]));
-    let past = server
-        .send_as(
-            admin,
-            Method::GET,
-            "/v1/audit?until=2000-01-01T00:00:00Z",
-            None,
-            &[],
-        )
-        .await;
-    assert_eq!(past.json["events"], json!([]));
-    let method = server
-        .send_as(
-            admin,
-            Method::GET,
-            "/v1/audit?method=post&since=2000-01-01T00:00:00.5Z",
-            None,
-            &[],
-        )
-        .await;
-    assert_eq!(method.json["events"].as_array().unwrap().len(), 4);
+    // Filters that select nothing, and one that selects every event.
+    for (query, count) in [
+        ("actor=test-viewer", 0),
+        ("since=2999-01-01T00:00:00Z", 0),
+        ("until=2000-01-01T00:00:00Z", 0),
+        ("method=post&since=2000-01-01T00:00:00.5Z", 4),
+    ] {
+        let reply = server
+            .send_as(admin, Method::GET, &format!("/v1/audit?{query}"), None, &[])
+            .await;
+        assert_eq!(reply.status, 200, "{query}: {}", reply.text);
+        assert_eq!(
+            reply.json["events"].as_array().unwrap().len(),
+            count,
+            "{query}"
+        );
+    }
     server.stop().await;
 }
 
