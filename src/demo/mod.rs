@@ -380,9 +380,14 @@ fn run_scenario(
             }
         };
         if options.progress != Progress::Silent {
+            // The reason as the API names it, in words: "no improvement", not Rust's debug text.
+            let reason = status
+                .stop_reason
+                .and_then(|reason| serde_json::to_value(reason).ok())
+                .and_then(|name| name.as_str().map(|name| name.replace('_', " ")))
+                .unwrap_or_else(|| "still running".to_owned());
             println!(
-                "  stopped: {:?} after {} cycles {}",
-                status.stop_reason,
+                "  stopped ({reason}) after {} cycles {}",
                 status.cycles_used,
                 status.message.clone().unwrap_or_default()
             );
