@@ -30,6 +30,17 @@ fn rx90(generator: Value, budget: f64) -> Value {
     })
 }
 
+/// `POST /v1/profiles` with `request` and `"joint_limits": "ignore"`.
+async fn ignoring_limits(server: &TestServer, request: Value) -> common::Reply {
+    server
+        .json(
+            Method::POST,
+            "/v1/profiles",
+            &with(request, "/joint_limits", json!("ignore")),
+        )
+        .await
+}
+
 fn f(value: &Value) -> f64 {
     value
         .as_f64()
@@ -55,13 +66,7 @@ async fn analytic_optimum_over_a_limit_is_a_422_naming_it_or_reported_when_ignor
     assert_eq!(f(&limit["limit"]), VELOCITY_LIMIT);
     assert!(f(&limit["peak"]) > VELOCITY_LIMIT);
 
-    let reply = server
-        .json(
-            Method::POST,
-            "/v1/profiles",
-            &with(request, "/joint_limits", json!("ignore")),
-        )
-        .await;
+    let reply = ignoring_limits(&server, request).await;
     assert_eq!(reply.status, 200, "{}", reply.text);
     let body = &reply.json;
     assert_eq!(body["joint_limits"]["mode"], "ignore");
@@ -121,13 +126,7 @@ async fn spline_meets_the_joint_limits_by_default_and_reports_them_when_ignored(
     let fastest = VELOCITY_LIMIT / ACCELERATION_LIMIT + 4.52 / VELOCITY_LIMIT;
     assert!(f(&body["duration"]) >= fastest, "{}", body["duration"]);
 
-    let reply = server
-        .json(
-            Method::POST,
-            "/v1/profiles",
-            &with(request, "/joint_limits", json!("ignore")),
-        )
-        .await;
+    let reply = ignoring_limits(&server, request).await;
     assert_eq!(reply.status, 200, "{}", reply.text);
     let body = &reply.json;
     let exceeded = body["joint_limits"]["exceeded"].as_array().unwrap();
@@ -202,13 +201,7 @@ async fn bang_zero_bang_over_a_cell_limit_is_a_422_and_ignore_reports_it() {
     assert_eq!(reply.json["limit"]["quantity"], "velocity");
     assert_eq!(f(&reply.json["limit"]["peak"]), 8.0);
 
-    let reply = server
-        .json(
-            Method::POST,
-            "/v1/profiles",
-            &with(request, "/joint_limits", json!("ignore")),
-        )
-        .await;
+    let reply = ignoring_limits(&server, request).await;
     assert_eq!(reply.status, 200, "{}", reply.text);
     let exceeded = &reply.json["joint_limits"]["exceeded"];
     assert_eq!(exceeded.as_array().unwrap().len(), 1, "{exceeded}");

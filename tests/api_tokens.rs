@@ -20,6 +20,19 @@ async fn running_session(server: &TestServer) -> i64 {
         .2
 }
 
+/// `POST /v1/tokens` with `body` as the server's admin.
+async fn post_token(server: &TestServer, body: Value) -> common::Reply {
+    server
+        .send_as(
+            Some(&server.tokens.admin),
+            Method::POST,
+            "/v1/tokens",
+            Some(&body),
+            &[],
+        )
+        .await
+}
+
 async fn state_of(server: &TestServer, session_id: i64) -> Value {
     server.get(&format!("/v1/sessions/{session_id}")).await.json["state"].clone()
 }
@@ -29,15 +42,11 @@ async fn an_admin_creates_a_token_whose_secret_is_shown_once_and_stored_as_a_has
     let server = TestServer::start().await;
     server.create("/v1/cells", &cell_example()).await;
     let admin = Some(server.tokens.admin.as_str());
-    let created = server
-        .send_as(
-            admin,
-            Method::POST,
-            "/v1/tokens",
-            Some(&json!({"name": "plc-line-2", "role": "gateway", "cell_id": 1})),
-            &[],
-        )
-        .await;
+    let created = post_token(
+        &server,
+        json!({"name": "plc-line-2", "role": "gateway", "cell_id": 1}),
+    )
+    .await;
     assert_eq!(created.status, 201, "{}", created.text);
     assert_eq!(created.headers["location"], "/v1/tokens/4");
     let secret = created.json["secret"].as_str().unwrap().to_owned();
@@ -81,15 +90,11 @@ async fn an_admin_creates_a_token_whose_secret_is_shown_once_and_stored_as_a_has
     assert_detail_contains(&refused, "revoked");
     assert!(!refused.text.contains(&secret));
     // The name is free again once revoked.
-    let again = server
-        .send_as(
-            admin,
-            Method::POST,
-            "/v1/tokens",
-            Some(&json!({"name": "plc-line-2", "role": "gateway", "cell_id": 1})),
-            &[],
-        )
-        .await;
+    let again = post_token(
+        &server,
+        json!({"name": "plc-line-2", "role": "gateway", "cell_id": 1}),
+    )
+    .await;
     assert_eq!(again.status, 201, "{}", again.text);
     server.stop().await;
 }
@@ -174,15 +179,11 @@ async fn bad_token_requests_are_refused_naming_the_field_and_change_nothing() {
 #[tokio::test]
 async fn a_token_stops_working_when_it_expires() {
     let server = TestServer::start().await;
-    let reply = server
-        .send_as(
-            Some(&server.tokens.admin),
-            Method::POST,
-            "/v1/tokens",
-            Some(&json!({"name": "visitor", "role": "viewer", "expires_in_s": 1})),
-            &[],
-        )
-        .await;
+    let reply = post_token(
+        &server,
+        json!({"name": "visitor", "role": "viewer", "expires_in_s": 1}),
+    )
+    .await;
     assert_eq!(reply.status, 201, "{}", reply.text);
     let secret = reply.json["secret"].as_str().unwrap().to_owned();
     assert!(reply.json["token"]["expires_at"].is_string());
