@@ -2298,10 +2298,48 @@ components:
           maximum: 1
           default: 0.004
           description: Sample period of the gateway, for the samples of spline motions [s].
+        safety:
+          $ref: "#/components/schemas/SafetySettings"
+    SafetySettings:
+      type: object
+      additionalProperties: false
+      description: |
+        How the session stays safe under measurement noise. A cycle counts as within the limits
+        only when an upper confidence bound of its stabilized temperature is under T_max; before a
+        cycle becomes the result, fresh cycles of it confirm the bound (Student t on the learnt
+        noise, normal on a told one). A motor temperature reading above the guard makes the session
+        hand out its safest known cycle until a reading is back under it.
+      properties:
+        confidence:
+          type: number
+          minimum: 0.5
+          maximum: 0.999999
+          default: 0.99
+          description: Confidence level of the upper bounds [-].
+        confirmations:
+          type: integer
+          minimum: 2
+          maximum: 20
+          default: 3
+          description: Fresh cycles that confirm a result, and cycles of the nominal settings at the start.
+        temperature_noise_k:
+          type: array
+          description: Standard deviation of one cycle's predicted stabilized temperature per point [K], when known; absent, it is learnt from repeated cycles.
+          items:
+            type: number
+            minimum: 0
+            maximum: 100
+        guard_c:
+          type: array
+          description: Live guard per point [°C]; absent, T_max.
+          items:
+            type: number
+            minimum: -60
+            maximum: 400
     SessionSpec:
       type: object
       description: The settings of a session, defaults filled in.
-      required: [generator, penalty, stop, rho_begin, cycles_per_evaluation, sample_period_s]
+      required: [generator, penalty, stop, rho_begin, cycles_per_evaluation, sample_period_s, safety]
       properties:
         generator:
           $ref: "#/components/schemas/SessionGenerator"
@@ -2315,6 +2353,8 @@ components:
           type: integer
         sample_period_s:
           type: number
+        safety:
+          $ref: "#/components/schemas/SafetySettings"
     SessionGenerator:
       description: How motions are generated and which parameters are optimized, tagged by `kind`.
       oneOf:
@@ -2487,7 +2527,7 @@ components:
             - type: "null"
         phase:
           type: string
-          enum: [nominal, start, retreat, optimize, ended]
+          enum: [nominal, start, retreat, optimize, confirm, ended]
         cycles_used:
           type: integer
           description: Cycles measured, aborted ones included.
@@ -2562,6 +2602,59 @@ components:
           description: Per motion, what keeps it from running faster at the best feasible evaluation (empty before one).
           items:
             $ref: "#/components/schemas/MotionBinding"
+        candidate_cycle_time_s:
+          type: [number, "null"]
+          description: Fastest cycle time screened within the limits but not yet confirmed by fresh cycles [s].
+        thermal_noise:
+          $ref: "#/components/schemas/ThermalNoise"
+        guard:
+          description: The live guard while a motor temperature reading holds the session on its safest known cycle; null otherwise.
+          oneOf:
+            - $ref: "#/components/schemas/GuardStatus"
+            - type: "null"
+        guard_cycles:
+          type: integer
+          description: Cycles handed out by the live guard so far.
+    ThermalNoise:
+      type: object
+      description: The noise of one cycle's predicted stabilized temperature, as the session knows it.
+      required: [source, degrees_of_freedom, relative, told_k]
+      properties:
+        source:
+          type: string
+          enum: [told, learnt, unknown]
+        degrees_of_freedom:
+          type: integer
+          description: Degrees of freedom of the learnt figure, Σ(n − 1) over groups of repeated cycles.
+        relative:
+          type: array
+          description: Learnt σ per point as a fraction of the duty part of the rise, T − T_amb − γ [-]; empty when told.
+          items:
+            type: number
+        told_k:
+          type: array
+          description: Told σ per point [K]; empty when learnt.
+          items:
+            type: number
+    GuardStatus:
+      type: object
+      required: [since_cycle, readings_c, guard_c, safe_evaluation]
+      properties:
+        since_cycle:
+          type: integer
+          description: Cycle whose reading went above the guard.
+        readings_c:
+          type: [array, "null"]
+          description: Last readings per point [°C]; null when the last measurement carried none.
+          items:
+            type: number
+        guard_c:
+          type: array
+          items:
+            type: number
+        safe_evaluation:
+          type: integer
+          description: Evaluation whose cycle is handed out meanwhile.
     MotionBinding:
       type: object
       description: |
@@ -2690,7 +2783,7 @@ components:
           description: Model-predicted cycle time, without unmodelled waits [s].
     CyclePurpose:
       type: string
-      enum: [nominal, start, retreat, optimize]
+      enum: [nominal, start, retreat, optimize, confirm, guard]
     CycleMotion:
       type: object
       required: [motion, start, end, dwell_s, duration_s, law, settings]
@@ -2900,6 +2993,13 @@ components:
           description: Measured cycle time, from the start of the first motion to the start of the next cycle, waits included [s].
         duty:
           $ref: "#/components/schemas/MeasuredDuty"
+        motor_temperature_c:
+          type: array
+          description: Motor temperatures read with the cycle, per thermal point [°C]; above the session's guard the session hands out its safest known cycle.
+          items:
+            type: number
+            minimum: -60
+            maximum: 400
     AbortedMeasurement:
       type: object
       description: The cycle did not run to its end (safety stop, operator); it counts as a failed evaluation.
@@ -2914,6 +3014,13 @@ components:
           minimum: 1
         reason:
           type: string
+        motor_temperature_c:
+          type: array
+          description: Motor temperatures read with the cycle, per thermal point [°C]; above the session's guard the session hands out its safest known cycle.
+          items:
+            type: number
+            minimum: -60
+            maximum: 400
     MeasuredDuty:
       description: Torques and velocities over the cycle, tagged by `kind`.
       oneOf:
@@ -3077,6 +3184,17 @@ components:
           type: [string, "null"]
         outer_iteration:
           type: [integer, "null"]
+        upper_bound_c:
+          type: array
+          description: Upper bound of the mean stabilized temperature per point the evaluation was judged on [°C] (the confirmation bound for nominal and confirmation rows, the screening bound otherwise).
+          items:
+            type: number
+        confirms:
+          type: [integer, "null"]
+          description: For a confirmation row, the evaluation it repeats.
+        confirmed:
+          type: [boolean, "null"]
+          description: Whether fresh cycles confirmed the cycle within the limits; null when not tried.
     SessionProfiles:
       type: object
       required: [session_id, samples, velocity_limit, torque_limit, current, best]
@@ -3207,3 +3325,19 @@ components:
           description: Per motion, what keeps it from running faster.
           items:
             $ref: "#/components/schemas/MotionBinding"
+        measurements:
+          type: integer
+          description: Fresh cycles the result was confirmed on (the nominal's own cycles for the nominal).
+        temperature_std_k:
+          type: array
+          description: Standard deviation of one cycle's predicted temperature per point at the result [K].
+          items:
+            type: number
+        upper_bound_c:
+          type: array
+          description: Upper confidence bound of the mean stabilized temperature per point [°C], at most T_max.
+          items:
+            type: number
+        confidence:
+          type: number
+          description: Confidence level of the bound [-].

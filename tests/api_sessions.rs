@@ -639,11 +639,10 @@ async fn pause_resume_cancel_and_sessions_keep_their_task() {
         .await;
     assert_eq!((repost.status, &repost.text), (200, &measured.text));
     assert_eq!(server.snapshot().await, ended);
-    // The nominal cycle was measured within the limits: it is the result, final.
+    // One nominal cycle is not a confirmation (the nominal is measured three times to learn
+    // the noise): the cancelled session has no result to deploy.
     let result = server.get(&session("result")).await;
-    assert_eq!(result.status, 200, "{}", result.text);
-    assert_eq!(result.json["is_final"], true);
-    assert_eq!(result.json["gain"], 0.0);
+    assert_problem(&result, 404, None);
     let history = server.get(&session("history")).await;
     assert_eq!(history.json["history"][0]["cycles"], json!([1]));
 

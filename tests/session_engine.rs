@@ -5,8 +5,8 @@
 mod session_support;
 
 use cycletune::session::{
-    CONSTRAINT_MARGIN, CyclePurpose, Engine, FEASIBILITY_TOLERANCE, PenaltyKind, SessionError,
-    SessionKind, SessionSpec, SessionState,
+    CONSTRAINT_MARGIN, CyclePurpose, DEFAULT_CONFIRMATIONS, Engine, FEASIBILITY_TOLERANCE,
+    PenaltyKind, SessionError, SessionKind, SessionSpec, SessionState,
 };
 use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
 use nalgebra::DVector;
@@ -153,9 +153,12 @@ fn infeasible_nominal_retreats_to_a_feasible_start() {
     spec.stop.max_cycles = 150;
     let mut engine = Engine::new(cell.clone(), &pick_and_place(), spec).unwrap();
     let mut sim = exact_sim(&cell);
-    let first = engine.pending().unwrap().clone();
-    assert_eq!(first.purpose, CyclePurpose::Nominal);
-    engine.record(&sim.run(&first).unwrap()).unwrap();
+    // The nominal settings are measured as often as a confirmation, to learn the noise.
+    for _ in 0..DEFAULT_CONFIRMATIONS {
+        let nominal = engine.pending().unwrap().clone();
+        assert_eq!(nominal.purpose, CyclePurpose::Nominal);
+        engine.record(&sim.run(&nominal).unwrap()).unwrap();
+    }
     let status = engine.status();
     assert_eq!(status.nominal_feasible, Some(false));
     assert!(
@@ -269,8 +272,13 @@ fn measurements_are_reused_across_penalty_updates() {
         .iter()
         .filter(|r| r.outer_iteration == Some(1))
         .count();
-    for (i, a) in rows.iter().enumerate() {
-        for b in &rows[i + 1..] {
+    // Confirmation rows repeat a candidate on purpose; no other point is measured twice.
+    let own: Vec<_> = rows
+        .iter()
+        .filter(|r| r.purpose != CyclePurpose::Confirm)
+        .collect();
+    for (i, a) in own.iter().enumerate() {
+        for b in &own[i + 1..] {
             assert!(
                 a.parameters != b.parameters || a.cycles.is_empty() || b.cycles.is_empty(),
                 "point measured twice: evaluations {} and {}",

@@ -123,6 +123,7 @@ fn traces_of(m: &Measurement) -> (u64, f64, SampledTrace) {
             cycle,
             cycle_time_s,
             duty: MeasuredDuty::Traces(t),
+            ..
         } => (*cycle, *cycle_time_s, t.clone()),
         other => panic!("expected traces, got {other:?}"),
     }
@@ -133,6 +134,7 @@ fn completed(cycle: u64, cycle_time_s: f64, trace: SampledTrace) -> Measurement 
         cycle,
         cycle_time_s,
         duty: MeasuredDuty::Traces(trace),
+        motor_temperature_c: None,
     }
 }
 
@@ -224,6 +226,7 @@ fn stale_out_of_order_and_malformed_measurements_change_nothing() {
                 mean_sq_torque: vec![1.0, 2.0],
                 mean_sq_velocity: vec![1.0, 2.0, 3.0],
             },
+            motor_temperature_c: None,
         },
         "duty.mean_sq_torque",
     ));
@@ -235,6 +238,7 @@ fn stale_out_of_order_and_malformed_measurements_change_nothing() {
                 mean_sq_torque: vec![1.0, 2.0, 3.0],
                 mean_sq_velocity: vec![1.0, -2.0, 3.0],
             },
+            motor_temperature_c: None,
         },
         "duty.mean_sq_velocity[1]",
     ));

@@ -28,8 +28,8 @@ use crate::jobs::{Control, JobError, NextCycle, SessionFeed, SessionProfiles, Se
 use crate::model::SampledTrace;
 use crate::session::{
     CycleRequest, DEFAULT_TRACE_SAMPLES, HistoryRow, MAX_TRACE_SAMPLES, MIN_TRACE_SAMPLES,
-    MeasuredDuty, Measurement, PenaltySpec, RecordOutcome, SessionKind, SessionResult, SessionSpec,
-    SessionStatus, StopReason, StopRule,
+    MeasuredDuty, Measurement, PenaltySpec, RecordOutcome, SafetySpec, SessionKind, SessionResult,
+    SessionSpec, SessionStatus, StopReason, StopRule,
 };
 use crate::store::sessions::{self, MeasurementOrigin, SessionLifecycle, SessionRecord};
 
@@ -173,6 +173,8 @@ impl<'de> Deserialize<'de> for StartInput {
             rho_begin: Option<f64>,
             cycles_per_evaluation: Option<u32>,
             sample_period_s: Option<f64>,
+            #[serde(default)]
+            safety: SafetySpec,
         }
         let members = Members::deserialize(deserializer)?;
         let defaults = SessionSpec::bang_zero_bang();
@@ -187,6 +189,7 @@ impl<'de> Deserialize<'de> for StartInput {
                     .cycles_per_evaluation
                     .unwrap_or(defaults.cycles_per_evaluation),
                 sample_period_s: members.sample_period_s.unwrap_or(defaults.sample_period_s),
+                safety: members.safety,
             },
         })
     }
@@ -229,12 +232,14 @@ fn read_measurement(body: Value) -> Result<Measurement, ApiError> {
         cycle: u64,
         cycle_time_s: f64,
         duty: Value,
+        motor_temperature_c: Option<Vec<f64>>,
     }
     #[derive(Deserialize)]
     #[serde(deny_unknown_fields)]
     struct Aborted {
         cycle: u64,
         reason: String,
+        motor_temperature_c: Option<Vec<f64>>,
     }
     #[derive(Deserialize)]
     #[serde(deny_unknown_fields)]
@@ -251,13 +256,22 @@ fn read_measurement(body: Value) -> Result<Measurement, ApiError> {
     }
     let (status, members) = tagged(body, "", "status", &["completed", "aborted"])?;
     if status == "aborted" {
-        let Aborted { cycle, reason } = members_as("", members)?;
-        return Ok(Measurement::Aborted { cycle, reason });
+        let Aborted {
+            cycle,
+            reason,
+            motor_temperature_c,
+        } = members_as("", members)?;
+        return Ok(Measurement::Aborted {
+            cycle,
+            reason,
+            motor_temperature_c,
+        });
     }
     let Completed {
         cycle,
         cycle_time_s,
         duty,
+        motor_temperature_c,
     } = members_as("", members)?;
     let (kind, members) = tagged(duty, "duty.", "kind", &["traces", "mean_squares"])?;
     let duty = if kind == "traces" {
@@ -285,6 +299,7 @@ fn read_measurement(body: Value) -> Result<Measurement, ApiError> {
         cycle,
         cycle_time_s,
         duty,
+        motor_temperature_c,
     })
 }
 

@@ -1,6 +1,9 @@
+use std::collections::BTreeMap;
+
 use serde::{Deserialize, Serialize};
 
 use super::binding::{MotionBinding, ScaleBox, bang_zero_bang_bindings, spline_bindings};
+use super::confidence::{MOTOR_TEMPERATURE_RANGE_C, ThermalNoise, upper_bounds};
 use super::error::SessionError;
 use super::measurement::{CycleEvaluation, Measurement, evaluate, fingerprint};
 use super::plan::{
@@ -35,6 +38,12 @@ pub const MIN_PATIENCE: usize = 20;
 /// Margin of the spline budgets above the fastest BANG-zero-BANG budget, as a fraction of the
 /// budget span [-].
 const SPLINE_UPPER_MARGIN: f64 = 0.25;
+/// Most candidates confirmed by fresh cycles when a session concludes.
+pub const MAX_CONFIRMATION_ATTEMPTS: u32 = 4;
+/// Extra σ of one cycle the optimizer aims under, and a candidate for confirmation must be
+/// read under, beyond the screening quantile [-]: the fastest of many noisy readings reads
+/// about one σ cool (the winner's curse), and fresh cycles must still confirm it.
+pub const SELECTION_ALLOWANCE: f64 = 1.0;
 
 /// Where a session is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -85,6 +94,8 @@ pub enum SessionPhase {
     Retreat,
     /// The optimizer runs.
     Optimize,
+    /// Fresh cycles confirm the fastest candidate before it becomes the result.
+    Confirm,
     /// Ended.
     Ended,
 }
@@ -114,6 +125,31 @@ pub struct HistoryRow {
     pub generation_error: Option<String>,
     /// Outer iteration of the penalty method, `None` before the optimizer starts.
     pub outer_iteration: Option<usize>,
+    /// Upper bound of the mean stabilized temperature per point [°C] the evaluation was judged
+    /// on: the confirmation bound on fresh cycles for nominal and confirmation rows, the
+    /// screening bound mean + z·σ/√n otherwise; empty while incomplete.
+    #[serde(default)]
+    pub upper_bound_c: Vec<f64>,
+    /// For a confirmation row, the evaluation it repeats.
+    #[serde(default)]
+    pub confirms: Option<usize>,
+    /// Whether fresh cycles confirmed this cycle within the limits (nominal, confirmation and
+    /// confirmed candidate rows); `None` when not tried.
+    #[serde(default)]
+    pub confirmed: Option<bool>,
+}
+
+/// The live guard while it holds the session on its safest known cycle.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GuardStatus {
+    /// Cycle whose motor temperature reading went above the guard.
+    pub since_cycle: u64,
+    /// Last readings per point [°C]; `None` when the last measurement carried none.
+    pub readings_c: Option<Vec<f64>>,
+    /// Guard per point [°C].
+    pub guard_c: Vec<f64>,
+    /// Evaluation whose cycle is handed out meanwhile.
+    pub safe_evaluation: usize,
 }
 
 /// What a dashboard shows.
@@ -167,6 +203,17 @@ pub struct SessionStatus {
     /// Per motion, the constraint that binds at the best feasible evaluation.
     #[serde(default)]
     pub best_limited_by: Vec<MotionBinding>,
+    /// Fastest cycle time screened within the limits but not yet confirmed [s].
+    #[serde(default)]
+    pub candidate_cycle_time_s: Option<f64>,
+    /// The noise of one cycle's temperature prediction, told or learnt.
+    pub thermal_noise: ThermalNoise,
+    /// The live guard, while a reading holds the session on its safest cycle.
+    #[serde(default)]
+    pub guard: Option<GuardStatus>,
+    /// Cycles handed out by the live guard so far.
+    #[serde(default)]
+    pub guard_cycles: u64,
 }
 
 /// The best feasible cycle found, ready to deploy.
@@ -195,6 +242,14 @@ pub struct SessionResult {
     /// Per motion, the constraint that keeps it from running faster.
     #[serde(default)]
     pub limited_by: Vec<MotionBinding>,
+    /// Fresh cycles the result was confirmed on (the nominal's own cycles for the nominal).
+    pub measurements: usize,
+    /// Standard deviation of one cycle's predicted temperature per point at the result [K].
+    pub temperature_std_k: Vec<f64>,
+    /// Upper confidence bound of the mean stabilized temperature per point [°C], ≤ T_max.
+    pub upper_bound_c: Vec<f64>,
+    /// Confidence level of the bound [-].
+    pub confidence: f64,
 }
 
 /// What recording a measurement did.
@@ -273,6 +328,18 @@ pub struct Engine {
     /// Request of the last optimizer point, for its repeated cycles.
     last_request: Option<CycleRequest>,
     message: Option<String>,
+    /// The nominal motions, the safest cycle before any is measured.
+    nominal_motions: Vec<MotionRequest>,
+    /// Fastest evaluation screened within the limits, not yet confirmed.
+    candidate: Option<usize>,
+    /// Noise of one cycle's temperature prediction.
+    noise: ThermalNoise,
+    /// State and reason the session ends with once its confirmation is done.
+    concluding: Option<(SessionState, StopReason)>,
+    confirm_attempts: u32,
+    /// The live guard and the request it holds back.
+    guard: Option<(GuardStatus, Option<Pending>)>,
+    guard_cycles: u64,
 }
 
 impl Engine {
@@ -354,6 +421,11 @@ impl Engine {
                 }
             }
         };
+        let points = cell.thermal().points();
+        spec.safety
+            .validate(points)
+            .map_err(|(field, reason)| SessionError::spec(field, reason))?;
+        let noise = ThermalNoise::new(spec.safety.temperature_noise_k.as_deref());
         let nominal_parameters = match spec.generator {
             SessionKind::BangZeroBang { .. } => vec![1.0; motions.len() * 3],
             SessionKind::Spline { .. } => Vec::new(),
@@ -365,7 +437,7 @@ impl Engine {
             purpose: CyclePurpose::Nominal,
             parameters: nominal_parameters.clone(),
             predicted_cycle_time_s: predicted_cycle_time(&nominal),
-            motions: nominal,
+            motions: nominal.clone(),
         };
         let mut engine = Self {
             cell,
@@ -392,6 +464,13 @@ impl Engine {
             progress: None,
             optimizer_evaluations: 0,
             message: None,
+            nominal_motions: nominal,
+            candidate: None,
+            noise,
+            concluding: None,
+            confirm_attempts: 0,
+            guard: None,
+            guard_cycles: 0,
         };
         engine.push_row(CyclePurpose::Nominal, nominal_parameters, None);
         engine.pending = Some(Pending {
@@ -490,6 +569,9 @@ impl Engine {
                 pending: pending.request.cycle,
             });
         }
+        if let Some(readings) = measurement.motor_temperatures() {
+            self.check_readings(readings)?;
+        }
         let measured = match measurement {
             Measurement::Completed {
                 cycle_time_s, duty, ..
@@ -499,12 +581,13 @@ impl Engine {
         // Validated: from here on the session moves.
         let pending = self.pending.take().expect("checked above");
         let row = pending.request.evaluation;
+        let purpose = self.history[row].purpose;
         self.history[row].cycles.push(cycle);
         let complete = match &measured {
             Some(evaluation) => {
                 self.aborted_in_a_row = 0;
                 self.samples[row].push(evaluation.clone());
-                let complete = self.samples[row].len() == self.spec.cycles_per_evaluation as usize;
+                let complete = self.samples[row].len() == self.required_samples(purpose);
                 if complete {
                     self.finish_row(row, &pending.request.motions);
                 }
@@ -515,12 +598,30 @@ impl Engine {
                 false
             }
         };
-        self.advance(pending, measured.as_ref(), complete);
-        if self.state == SessionState::Running
-            && self.recorded.len() as u64 + 1 >= self.spec.stop.max_cycles
-            && self.pending.is_some()
-        {
-            self.end(SessionState::Stopped, StopReason::MaxCycles);
+        if purpose == CyclePurpose::Guard {
+            if measured.is_none() {
+                self.history[row].failed = true;
+                if self.aborted_in_a_row >= MAX_ABORTED_IN_A_ROW {
+                    self.end(SessionState::Failed, StopReason::TooManyAbortedCycles);
+                }
+            }
+        } else {
+            self.advance(pending, measured.as_ref(), complete);
+        }
+        self.watch(cycle, measurement.motor_temperatures());
+        if self.state == SessionState::Running && self.pending.is_some() {
+            let used = self.recorded.len() as u64 + 1;
+            let max = self.spec.stop.max_cycles;
+            let reserve = u64::from(self.spec.safety.confirmations);
+            if used >= max {
+                self.end(SessionState::Stopped, StopReason::MaxCycles);
+            } else if used + reserve >= max
+                && self.guard.is_none()
+                && self.phase != SessionPhase::Confirm
+            {
+                // The last cycles confirm the fastest candidate.
+                self.conclude(SessionState::Stopped, StopReason::MaxCycles);
+            }
         }
         let outcome = RecordOutcome {
             cycle,
@@ -585,6 +686,10 @@ impl Engine {
             message: self.message.clone(),
             limited_by: self.last_bindings.clone(),
             best_limited_by: self.best_bindings.clone(),
+            candidate_cycle_time_s: self.candidate.and_then(|c| self.history[c].cycle_time_s),
+            thermal_noise: self.noise.clone(),
+            guard: self.guard.as_ref().map(|(g, _)| g.clone()),
+            guard_cycles: self.guard_cycles,
         }
     }
 
@@ -607,7 +712,315 @@ impl Engine {
             constraints: row.constraints.clone(),
             motions: self.best_motions.clone(),
             limited_by: self.best_bindings.clone(),
+            measurements: self.samples[index].len(),
+            temperature_std_k: self.temperature_std(&row.predicted_temperature_c),
+            upper_bound_c: row.upper_bound_c.clone(),
+            confidence: self.spec.safety.confidence,
         })
+    }
+
+    /// σ of one cycle's predicted temperature per point at mean temperatures `mean_c` [K].
+    fn temperature_std(&self, mean_c: &[f64]) -> Vec<f64> {
+        let duty = self.duty(mean_c);
+        (0..mean_c.len())
+            .map(|j| self.noise.std_k(j, duty[j]))
+            .collect()
+    }
+
+    /// Duty part of the rise per point, T_j − T_amb − γ_j [K].
+    fn duty(&self, temperature_c: &[f64]) -> Vec<f64> {
+        let thermal = self.cell.thermal();
+        let gamma = thermal.constant_rise();
+        temperature_c
+            .iter()
+            .enumerate()
+            .map(|(j, t)| t - thermal.ambient_c() - gamma[j])
+            .collect()
+    }
+
+    /// Guard per point [°C]: the session's, else T_max.
+    fn guard_c(&self) -> Vec<f64> {
+        self.spec
+            .safety
+            .guard_c
+            .clone()
+            .unwrap_or_else(|| self.max_temperatures())
+    }
+
+    /// Checks motor temperature readings; errors name the field.
+    fn check_readings(&self, readings: &[f64]) -> Result<(), SessionError> {
+        let points = self.cell.thermal().points();
+        if readings.len() != points {
+            return Err(SessionError::measurement(
+                "motor_temperature_c",
+                format!(
+                    "has {} entries, the cell has {points} thermal points",
+                    readings.len()
+                ),
+            ));
+        }
+        let (low, high) = MOTOR_TEMPERATURE_RANGE_C;
+        if let Some(j) = readings
+            .iter()
+            .position(|r| !(r.is_finite() && (low..=high).contains(r)))
+        {
+            return Err(SessionError::measurement(
+                format!("motor_temperature_c[{j}]"),
+                format!("{} °C must be in [{low}, {high}]", readings[j]),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Samples a row needs before it is complete: the nominal is measured as often as a
+    /// confirmation, so that the noise is known before the optimizer starts.
+    fn required_samples(&self, purpose: CyclePurpose) -> usize {
+        let k = self.spec.cycles_per_evaluation as usize;
+        let confirmations = self.spec.safety.confirmations as usize;
+        match purpose {
+            CyclePurpose::Nominal => k.max(confirmations),
+            CyclePurpose::Confirm => confirmations,
+            CyclePurpose::Guard => 1,
+            CyclePurpose::Start | CyclePurpose::Retreat | CyclePurpose::Optimize => k,
+        }
+    }
+
+    /// Learns the noise from every group of repeated cycles (rows with the same parameters).
+    fn refresh_noise(&mut self) {
+        let mut groups: BTreeMap<Vec<u64>, Vec<Vec<f64>>> = BTreeMap::new();
+        for (row, samples) in self.history.iter().zip(&self.samples) {
+            let key = row.parameters.iter().map(|p| p.to_bits()).collect();
+            let group = groups.entry(key).or_default();
+            group.extend(
+                samples
+                    .iter()
+                    .map(|s| self.duty(&s.predicted_temperature_c)),
+            );
+        }
+        let points = self.cell.thermal().points();
+        self.noise.learn(points, groups.values().map(Vec::as_slice));
+    }
+
+    /// Upper bound of the confirmation of a row measured on fresh cycles, `None` while the
+    /// noise is unknown.
+    fn confirmation_bound(&self, row: usize) -> Option<Vec<f64>> {
+        let q = self
+            .noise
+            .confirmation_quantile(self.spec.safety.confidence)?;
+        let entry = &self.history[row];
+        let duty = self.duty(&entry.predicted_temperature_c);
+        Some(upper_bounds(
+            &self.noise,
+            &entry.predicted_temperature_c,
+            &duty,
+            self.samples[row].len(),
+            q,
+        ))
+    }
+
+    /// Ends the optimization: confirms the fastest screened candidate faster than the
+    /// confirmed best by fresh cycles first, if the cycle budget allows, then ends with
+    /// `state` and `reason`.
+    fn conclude(&mut self, state: SessionState, reason: StopReason) {
+        if state == SessionState::Failed {
+            self.end(state, reason);
+            return;
+        }
+        let confirmations = u64::from(self.spec.safety.confirmations);
+        let best_time = self.best.and_then(|b| self.history[b].cycle_time_s);
+        let offset = self.confirmation_offset();
+        let max_c = self.max_temperatures();
+        let z = self.spec.safety.screening_quantile() + SELECTION_ALLOWANCE;
+        let k = self.spec.cycles_per_evaluation as usize;
+        let next = self
+            .history
+            .iter()
+            .filter(|r| {
+                matches!(
+                    r.purpose,
+                    CyclePurpose::Start | CyclePurpose::Retreat | CyclePurpose::Optimize
+                ) && r.feasible
+                    && !r.failed
+                    && r.confirmed.is_none()
+                    && r.cycle_time_s
+                        .is_some_and(|t| best_time.is_none_or(|b| t < b))
+                    && {
+                        let duty = self.duty(&r.predicted_temperature_c);
+                        upper_bounds(&self.noise, &r.predicted_temperature_c, &duty, k, z)
+                            .iter()
+                            .enumerate()
+                            .all(|(j, b)| b + offset[j] <= max_c[j])
+                    }
+            })
+            .min_by(|a, b| {
+                let (ta, tb) = (a.cycle_time_s.unwrap_or(0.0), b.cycle_time_s.unwrap_or(0.0));
+                ta.total_cmp(&tb)
+            })
+            .map(|r| r.evaluation);
+        let fits = self.recorded.len() as u64 + 1 + confirmations <= self.spec.stop.max_cycles;
+        match next {
+            Some(candidate) if fits && self.confirm_attempts < MAX_CONFIRMATION_ATTEMPTS => {
+                self.confirm_attempts += 1;
+                self.concluding = Some((state, reason));
+                self.phase = SessionPhase::Confirm;
+                let parameters = self.history[candidate].parameters.clone();
+                let row = self.push_row(CyclePurpose::Confirm, parameters, None);
+                self.history[row].confirms = Some(candidate);
+                if !self.propose(row, None) {
+                    self.history[candidate].confirmed = Some(false);
+                    self.conclude(state, reason);
+                }
+            }
+            _ => {
+                if self.best.is_none_or(|b| b == 0) && self.candidate.is_some() {
+                    self.message = Some(format!(
+                        "no cycle faster than the nominal one was confirmed under the \
+                         temperature limits at {} % confidence by {confirmations} fresh cycles",
+                        100.0 * self.spec.safety.confidence
+                    ));
+                }
+                self.end(state, reason);
+            }
+        }
+    }
+
+    /// Per point, the largest amount by which a failed confirmation's bound exceeded its
+    /// candidate's own reading plus allowance [K]: candidates after a failure must be read that
+    /// much cooler, so that the next attempt learns from the last (0 before any failure).
+    fn confirmation_offset(&self) -> Vec<f64> {
+        let points = self.cell.thermal().points();
+        let z = self.spec.safety.screening_quantile() + SELECTION_ALLOWANCE;
+        let k = self.spec.cycles_per_evaluation as usize;
+        let mut offset = vec![0.0_f64; points];
+        for row in &self.history {
+            let (Some(candidate), Some(false)) = (row.confirms, row.confirmed) else {
+                continue;
+            };
+            let c = &self.history[candidate];
+            if row.upper_bound_c.len() != points || c.predicted_temperature_c.len() != points {
+                continue;
+            }
+            let duty = self.duty(&c.predicted_temperature_c);
+            let aimed = upper_bounds(&self.noise, &c.predicted_temperature_c, &duty, k, z);
+            for j in 0..points {
+                offset[j] = offset[j].max(row.upper_bound_c[j] - aimed[j]);
+            }
+        }
+        offset
+    }
+
+    /// The live guard: after a reading above it, hands out the safest known cycle until a
+    /// reading is back under it, then the cycle it held back.
+    fn watch(&mut self, cycle: u64, readings: Option<&[f64]>) {
+        if self.state != SessionState::Running {
+            self.guard = None;
+            return;
+        }
+        let guard_c = self.guard_c();
+        let hot: Option<Vec<usize>> =
+            readings.map(|r| (0..r.len()).filter(|&j| r[j] > guard_c[j]).collect());
+        let describe = |r: &[f64], hot: &[usize]| {
+            hot.iter()
+                .map(|&j| {
+                    format!(
+                        "point {j}: {:.1} °C over a guard of {:.1} °C",
+                        r[j], guard_c[j]
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        match (self.guard.take(), hot) {
+            (None, Some(hot)) if !hot.is_empty() && self.pending.is_some() => {
+                let readings = readings.expect("hot points come from readings");
+                let deferred = self.pending.take();
+                let safe = self.safest_row();
+                self.message = Some(format!(
+                    "motor temperature read above the guard after cycle {cycle} ({}): handing \
+                     out the safest known cycle (evaluation {safe}) until the readings are back \
+                     under the guard",
+                    describe(readings, &hot)
+                ));
+                let status = GuardStatus {
+                    since_cycle: cycle,
+                    readings_c: Some(readings.to_vec()),
+                    guard_c,
+                    safe_evaluation: safe,
+                };
+                self.guard = Some((status, deferred));
+                self.propose_guard();
+            }
+            (None, _) => {}
+            (Some((status, deferred)), Some(hot)) if hot.is_empty() => {
+                self.message = Some(format!(
+                    "motor temperatures back under the guard after cycle {cycle}, {} cycles \
+                     after the reading of cycle {}; the session goes on",
+                    cycle - status.since_cycle,
+                    status.since_cycle
+                ));
+                if let Some(mut pending) = deferred {
+                    pending.request.cycle = self.next_cycle();
+                    self.pending = Some(pending);
+                }
+            }
+            (Some((mut status, deferred)), _) => {
+                status.readings_c = readings.map(<[f64]>::to_vec);
+                if readings.is_none() {
+                    self.message = Some(format!(
+                        "cycle {cycle} carried no motor temperature reading: the guard holds the \
+                         safest known cycle until a reading is under it"
+                    ));
+                }
+                self.guard = Some((status, deferred));
+                self.propose_guard();
+            }
+        }
+    }
+
+    /// The completed evaluation with the lowest worst-point temperature, else the nominal.
+    fn safest_row(&self) -> usize {
+        self.history
+            .iter()
+            .filter(|r| r.cycle_time_s.is_some() && !r.failed)
+            .map(|r| {
+                let worst = r
+                    .constraints
+                    .iter()
+                    .fold(f64::NEG_INFINITY, |a, c| a.max(*c));
+                (r.evaluation, worst)
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map_or(0, |(row, _)| row)
+    }
+
+    /// Makes a cycle of the safest known evaluation pending, as a guard row.
+    fn propose_guard(&mut self) {
+        let Some((status, _)) = &self.guard else {
+            return;
+        };
+        let safe = status.safe_evaluation;
+        let parameters = self.history[safe].parameters.clone();
+        let motions = if self.history[safe].purpose == CyclePurpose::Nominal {
+            self.nominal_motions.clone()
+        } else {
+            self.plan(&parameters)
+                .map(|(motions, _)| motions)
+                .unwrap_or_else(|_| self.nominal_motions.clone())
+        };
+        let row = self.push_row(CyclePurpose::Guard, parameters.clone(), None);
+        self.guard_cycles += 1;
+        self.pending = Some(Pending {
+            request: CycleRequest {
+                cycle: self.next_cycle(),
+                evaluation: row,
+                sample: 0,
+                purpose: CyclePurpose::Guard,
+                parameters,
+                predicted_cycle_time_s: predicted_cycle_time(&motions),
+                motions,
+            },
+            optimizer_seq: None,
+        });
     }
 
     /// Maximum authorized temperature per point [°C].
@@ -634,6 +1047,9 @@ impl Engine {
             failed: false,
             generation_error: None,
             outer_iteration,
+            upper_bound_c: Vec::new(),
+            confirms: None,
+            confirmed: None,
         });
         self.samples.push(Vec::new());
         index
@@ -650,22 +1066,56 @@ impl Engine {
         let temperature: Vec<f64> = (0..points)
             .map(|j| mean(&|s| s.predicted_temperature_c[j]))
             .collect();
-        let feasible = constraints.iter().all(|c| *c <= 0.0);
+        let n = samples.len();
+        self.refresh_noise();
+        // Screening: the mean plus z·σ/√n under T_max at every point.
+        let duty = self.duty(&temperature);
+        let z = self.spec.safety.screening_quantile();
+        let screen = upper_bounds(&self.noise, &temperature, &duty, n, z);
+        let max_c = self.max_temperatures();
+        let feasible = screen.iter().zip(&max_c).all(|(b, m)| b <= m);
         let entry = &mut self.history[row];
         entry.cycle_time_s = Some(cycle_time);
         entry.constraints = constraints;
         entry.predicted_temperature_c = temperature;
         entry.feasible = feasible;
+        entry.upper_bound_c = screen;
+        let purpose = entry.purpose;
         self.last_complete = Some(row);
         self.last_bindings = self.bindings(row, motions);
-        let better = self
-            .best
-            .and_then(|b| self.history[b].cycle_time_s)
-            .is_none_or(|b| cycle_time < b);
-        if feasible && better {
-            self.best = Some(row);
-            self.best_motions = motions.to_vec();
-            self.best_bindings = self.last_bindings.clone();
+        let faster_than = |other: Option<usize>| {
+            other
+                .and_then(|b| self.history[b].cycle_time_s)
+                .is_none_or(|b| cycle_time < b)
+        };
+        match purpose {
+            // Fresh cycles of a candidate, or the nominal's own repeats: the confirmation bound.
+            CyclePurpose::Nominal | CyclePurpose::Confirm => {
+                let bound = self.confirmation_bound(row);
+                let confirmed = bound
+                    .as_ref()
+                    .is_some_and(|b| b.iter().zip(&max_c).all(|(b, m)| b <= m));
+                let better = faster_than(self.best);
+                let entry = &mut self.history[row];
+                entry.confirmed = Some(confirmed);
+                if let Some(bound) = bound {
+                    entry.upper_bound_c = bound;
+                }
+                if let Some(candidate) = entry.confirms {
+                    self.history[candidate].confirmed = Some(confirmed);
+                }
+                if confirmed && better {
+                    self.best = Some(row);
+                    self.best_motions = motions.to_vec();
+                    self.best_bindings = self.last_bindings.clone();
+                }
+            }
+            CyclePurpose::Guard => {}
+            CyclePurpose::Start | CyclePurpose::Retreat | CyclePurpose::Optimize => {
+                if feasible && faster_than(self.candidate) {
+                    self.candidate = Some(row);
+                }
+            }
         }
     }
 
@@ -718,7 +1168,8 @@ impl Engine {
                 if complete || measured.is_none() {
                     self.check_progress();
                 }
-                if self.state == SessionState::Running {
+                // Not once the session concludes (confirmation) or ends.
+                if self.state == SessionState::Running && self.phase == SessionPhase::Optimize {
                     self.next_from_optimizer();
                 }
             }
@@ -773,6 +1224,23 @@ impl Engine {
                         self.propose_start(CyclePurpose::Start, start);
                     }
                 }
+            }
+            SessionPhase::Confirm => {
+                if measured.is_none() && self.aborted_in_a_row >= MAX_ABORTED_IN_A_ROW {
+                    // The candidate cannot be confirmed; the next one may.
+                    if let Some(candidate) = self.history[row].confirms {
+                        self.history[candidate].confirmed = Some(false);
+                    }
+                    self.history[row].failed = true;
+                } else if !complete {
+                    self.repeat(pending.request);
+                    return;
+                }
+                let (state, reason) = self
+                    .concluding
+                    .take()
+                    .unwrap_or((SessionState::Stopped, StopReason::MaxCycles));
+                self.conclude(state, reason);
             }
             SessionPhase::Ended => {}
         }
@@ -899,7 +1367,8 @@ impl Engine {
             .expect("optimizer settings are valid by construction");
         // The first point NEWUOA asks for is its start: the cycles already measured there are
         // told again, without running the robot.
-        let samples = self.samples[row].clone();
+        let per_point = self.spec.cycles_per_evaluation as usize;
+        let samples: Vec<_> = self.samples[row].iter().take(per_point).cloned().collect();
         for sample in &samples {
             if let ConstrainedAsk::Evaluate(q) = optimizer.ask() {
                 optimizer
@@ -914,8 +1383,13 @@ impl Engine {
     }
 
     /// The optimizer's evaluation of a measured cycle: t_c over the nominal t_c, and the scaled
-    /// constraints (eq. 7 divided by headroom·t_c).
+    /// constraints (eq. 7 divided by headroom·t_c), shifted by the margin and by the screening
+    /// bound z·σ_j/√k of the noise, so that the optimizer aims at cycles that pass screening.
     fn objective(&self, measured: &CycleEvaluation) -> Evaluation {
+        let z = self.spec.safety.screening_quantile() + SELECTION_ALLOWANCE;
+        let root = f64::from(self.spec.cycles_per_evaluation).sqrt();
+        let headroom = self.cell.thermal().headroom();
+        let duty = self.duty(&measured.predicted_temperature_c);
         Evaluation {
             objective: measured.cycle_time_s
                 / self
@@ -924,7 +1398,10 @@ impl Engine {
             constraints: measured
                 .constraints
                 .iter()
-                .map(|c| c + CONSTRAINT_MARGIN)
+                .enumerate()
+                .map(|(j, c)| {
+                    c + CONSTRAINT_MARGIN + z * self.noise.std_k(j, duty[j]) / (root * headroom[j])
+                })
                 .collect(),
         }
     }
@@ -932,7 +1409,7 @@ impl Engine {
     /// Stops the session when the best feasible cycle time has stalled within the noise.
     fn check_progress(&mut self) {
         self.optimizer_evaluations += 1;
-        let Some(best) = self.best.and_then(|b| self.history[b].cycle_time_s) else {
+        let Some(best) = self.candidate.and_then(|b| self.history[b].cycle_time_s) else {
             return;
         };
         let k = self.spec.cycles_per_evaluation as f64;
@@ -953,7 +1430,7 @@ impl Engine {
         if let Some((_, at)) = self.progress
             && self.optimizer_evaluations - at >= window
         {
-            self.end(SessionState::Converged, StopReason::NoImprovement);
+            self.conclude(SessionState::Converged, StopReason::NoImprovement);
         }
     }
 
@@ -1017,7 +1494,7 @@ impl Engine {
                         }
                         _ => (SessionState::Failed, StopReason::OptimizerFailed),
                     };
-                    self.end(state, reason);
+                    self.conclude(state, reason);
                     return;
                 }
             }

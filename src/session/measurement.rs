@@ -21,6 +21,10 @@ pub enum Measurement {
         cycle_time_s: f64,
         /// Torques and velocities measured during the cycle.
         duty: MeasuredDuty,
+        /// Motor temperatures read at the end of the cycle, per thermal point [°C], when the
+        /// cell has sensors there; above the session's guard the session slows down.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        motor_temperature_c: Option<Vec<f64>>,
     },
     /// The cycle was aborted (safety stop, operator); it counts as a failed evaluation.
     Aborted {
@@ -28,6 +32,9 @@ pub enum Measurement {
         cycle: u64,
         /// Why, in the operator's words.
         reason: String,
+        /// Motor temperatures read when the cycle stopped, per thermal point [°C].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        motor_temperature_c: Option<Vec<f64>>,
     },
 }
 
@@ -36,6 +43,20 @@ impl Measurement {
     pub fn cycle(&self) -> u64 {
         match self {
             Self::Completed { cycle, .. } | Self::Aborted { cycle, .. } => *cycle,
+        }
+    }
+
+    /// Motor temperatures read with the cycle, per thermal point [°C], if any.
+    pub fn motor_temperatures(&self) -> Option<&[f64]> {
+        match self {
+            Self::Completed {
+                motor_temperature_c,
+                ..
+            }
+            | Self::Aborted {
+                motor_temperature_c,
+                ..
+            } => motor_temperature_c.as_deref(),
         }
     }
 }

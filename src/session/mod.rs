@@ -40,6 +40,7 @@
 //! cycle's motions through the cell's dynamics.
 
 mod binding;
+mod confidence;
 mod engine;
 mod error;
 mod measurement;
@@ -51,10 +52,14 @@ pub use binding::{
     Binding, JointQuantity, LIMIT_BINDING_TOLERANCE, MotionBinding, SCALE_BINDING_TOLERANCE,
     ScaleBound, SettingBindings, THERMAL_BINDING_TOLERANCE,
 };
+pub use confidence::{
+    CONFIDENCE_RANGE, CONFIRMATIONS_RANGE, DEFAULT_CONFIDENCE, DEFAULT_CONFIRMATIONS,
+    MAX_TOLD_NOISE_K, MOTOR_TEMPERATURE_RANGE_C, NoiseSource, SafetySpec, ThermalNoise,
+};
 pub use engine::{
-    CONSTRAINT_MARGIN, Engine, FEASIBILITY_TOLERANCE, HistoryRow, IMPROVEMENT_FLOOR,
-    MAX_ABORTED_IN_A_ROW, MAX_RETREATS, MIN_PATIENCE, RETREAT_FRACTION, RecordOutcome,
-    SessionPhase, SessionResult, SessionState, SessionStatus, StopReason,
+    CONSTRAINT_MARGIN, Engine, FEASIBILITY_TOLERANCE, GuardStatus, HistoryRow, IMPROVEMENT_FLOOR,
+    MAX_ABORTED_IN_A_ROW, MAX_CONFIRMATION_ATTEMPTS, MAX_RETREATS, MIN_PATIENCE, RETREAT_FRACTION,
+    RecordOutcome, SessionPhase, SessionResult, SessionState, SessionStatus, StopReason,
 };
 pub use error::SessionError;
 pub use measurement::{CycleEvaluation, MeasuredDuty, Measurement, TRACE_COVERAGE_TOLERANCE};

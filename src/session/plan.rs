@@ -236,6 +236,10 @@ pub enum CyclePurpose {
     Retreat,
     /// A point asked by the optimizer.
     Optimize,
+    /// A fresh repeat of a measured cycle before it may become the result.
+    Confirm,
+    /// The safest known cycle, while a motor temperature reading is above the guard.
+    Guard,
 }
 
 /// The cycle the cell must run next.

@@ -1,5 +1,6 @@
 use serde::{Deserialize, Serialize};
 
+use super::confidence::SafetySpec;
 use super::error::SessionError;
 use crate::optim::PenaltyMethod;
 use crate::profile::{MAX_KNOTS, MIN_KNOTS};
@@ -159,6 +160,9 @@ pub struct SessionSpec {
     /// Sample period of the cell's gateway, for the samples of spline motions [s].
     #[serde(default = "default_sample_period")]
     pub sample_period_s: f64,
+    /// Confidence, confirmations, thermal noise and live guard.
+    #[serde(default)]
+    pub safety: SafetySpec,
 }
 
 fn default_rho_begin() -> f64 {
@@ -204,6 +208,7 @@ impl SessionSpec {
             rho_begin: default_rho_begin(),
             cycles_per_evaluation: default_cycles_per_evaluation(),
             sample_period_s: default_sample_period(),
+            safety: SafetySpec::default(),
         }
     }
 

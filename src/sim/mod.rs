@@ -285,6 +285,7 @@ impl SimulatedCell {
             return Ok(Measurement::Aborted {
                 cycle: request.cycle,
                 reason: "simulated safety stop".into(),
+                motor_temperature_c: None,
             });
         }
         let cycle_time: f64 = pieces.iter().map(Piece::duration).sum();
@@ -300,6 +301,7 @@ impl SimulatedCell {
             cycle: request.cycle,
             cycle_time_s: cycle_time,
             duty,
+            motor_temperature_c: None,
         })
     }
 
