@@ -16,6 +16,8 @@ fn noisy_sim(cell: &cycletune::session::CellModel, traces: bool, seed: u64) -> S
         plc_wait_s: 0.2,
         cycle_time_jitter_s: 0.005,
         torque_noise_std: 0.5,
+        torque_noise_relative: 0.01,
+        torque_gain_error: 0.01,
         velocity_noise_std: 0.01,
         abort_probability: 0.02,
     };

@@ -1,12 +1,22 @@
-//! The simulated cell: with no perturbation its measurement is the model's prediction,
-//! computed here independently in closed form; perturbations act as documented; everything is
-//! seeded.
+//! The simulated cell: with no perturbation its measurement is the model's prediction, computed
+//! by the service's profile code and here independently in closed form; closed forms of single
+//! axes (BANG-zero-BANG, a cubic spline law, a long analytic move); perturbations act as
+//! documented, the truth is free of measurement error; everything is seeded.
 
 mod session_support;
 
-use cycletune::profile::TimeLaw;
-use cycletune::session::{CycleRequest, Engine, MeasuredDuty, Measurement};
+use std::sync::Arc;
+
+use cycletune::model::{
+    AxisModel, IndependentAxes, JointLimits, LinearPath, ReducedPath, RobotDynamics, ThermalModel,
+};
+use cycletune::profile::{AnalyticLaw, BangZeroBang, CubicSplineLaw, TimeLaw};
+use cycletune::session::{
+    CellModel, CyclePurpose, CycleRequest, Engine, MeasuredDuty, Measurement, MotionRequest,
+    MotionSamples, MotionSettings,
+};
 use cycletune::sim::{Perturbation, SimOutput, SimulatedCell, SplitMix64};
+use nalgebra::{DMatrix, DVector};
 use session_support::*;
 
 fn nominal_request() -> CycleRequest {
@@ -354,4 +364,757 @@ fn invalid_perturbations_name_the_field() {
     };
     let err = SimulatedCell::new(&cell, bad, output, 1).err().unwrap();
     assert!(err.to_string().starts_with("abort_probability"), "{err}");
+}
+
+const MEAN_SQUARES: SimOutput = SimOutput::MeanSquares {
+    sample_period_s: 0.004,
+};
+
+/// The first request of a spline session whose motions follow spline laws.
+fn spline_request() -> CycleRequest {
+    let cell = cell();
+    let mut engine = Engine::new(cell.clone(), &pick_and_place(), spec(true)).unwrap();
+    let mut sim = exact_sim(&cell);
+    for _ in 0..10 {
+        let request = engine.pending().unwrap().clone();
+        if request
+            .motions
+            .iter()
+            .all(|m| matches!(m.law, TimeLaw::Spline(_)))
+        {
+            return request;
+        }
+        engine.record(&sim.run(&request).unwrap()).unwrap();
+    }
+    panic!("no spline request in the first cycles of a spline session");
+}
+
+/// Σ over motions of the model's `Profile::thermal_integrals` along each straight path, plus
+/// the torque held during the rests, divided by the cycle time: the service's prediction.
+fn model_mean_squares(
+    cell: &CellModel,
+    request: &CycleRequest,
+    wait: f64,
+) -> (f64, Vec<f64>, Vec<f64>) {
+    let axes = cell.axes();
+    let mut time = wait;
+    let mut torque = DVector::zeros(axes);
+    let mut velocity = DVector::zeros(axes);
+    let robot = cell.robot();
+    let hold = |q: &[f64]| {
+        let zero = DVector::zeros(axes);
+        robot.rigid_torque(&DVector::from_column_slice(q), &zero, &zero, true)
+    };
+    for motion in &request.motions {
+        let path = ReducedPath::new(
+            robot.clone(),
+            LinearPath::new(
+                DVector::from_column_slice(&motion.start),
+                DVector::from_column_slice(&motion.end),
+            )
+            .unwrap(),
+        )
+        .unwrap();
+        let profile = motion.profile();
+        let (t, v) = profile.thermal_integrals(&path);
+        torque += t;
+        velocity += v;
+        torque += hold(&motion.end).map(|x| x * x) * motion.dwell_s;
+        time += profile.duration() + motion.dwell_s;
+    }
+    if let Some(last) = request.motions.last() {
+        torque += hold(&last.end).map(|x| x * x) * wait;
+    }
+    (
+        time,
+        (torque / time).iter().copied().collect(),
+        (velocity / time).iter().copied().collect(),
+    )
+}
+
+fn largest_relative_gap(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| {
+            if x == y {
+                0.0
+            } else {
+                (x - y).abs() / x.abs().max(y.abs())
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn unperturbed_sim_agrees_with_the_profile_code_on_bang_zero_bang_and_spline_motions() {
+    // Two independent computations: the service's Gauss rule through its path reduction, and
+    // the sim's own law evaluation, inverse dynamics and adaptive quadrature.
+    let cell = cell();
+    for (kind, request) in [
+        ("bang-zero-bang", nominal_request()),
+        ("spline", spline_request()),
+    ] {
+        let (time, torque, velocity) = mean_squares(&exact_sim(&cell).run(&request).unwrap());
+        let (model_time, model_torque, model_velocity) = model_mean_squares(&cell, &request, 0.0);
+        let gap = largest_relative_gap(&torque, &model_torque)
+            .max(largest_relative_gap(&velocity, &model_velocity));
+        println!("{kind}: largest relative gap sim vs profile code {gap:.2e}");
+        assert!(
+            (time - model_time).abs() < 1e-12 * time,
+            "{kind}: {time} vs {model_time}"
+        );
+        assert!(
+            gap < 1e-9,
+            "{kind}: {torque:?} {velocity:?} vs {model_torque:?} {model_velocity:?}"
+        );
+    }
+}
+
+#[test]
+fn unperturbed_sim_agrees_with_the_profile_code_on_a_serial_arm_with_gravity() {
+    // Puma 560: coupled inertia, Coriolis and gravity terms, torque held at rest. The profile's
+    // fixed 4×5-point rule is not exact here, so the agreement measures both quadratures.
+    let arm = cycletune::model::puma560();
+    let limits = arm.limits().to_vec();
+    let cell = CellModel::new(Arc::new(arm), limits, cycletune::model::puma560_thermal()).unwrap();
+    let start = [0.1, -0.9, 0.4, 0.3, -0.5, 0.2];
+    let end = [1.4, -0.2, -0.6, -0.8, 0.7, 1.9];
+    let law = TimeLaw::BangZeroBang(BangZeroBang::new(1.2, 3.0, 2.0).unwrap());
+    let request = request_of(vec![
+        motion_request(&start, &end, 0.3, law.clone()),
+        motion_request(&end, &start, 0.2, law),
+    ]);
+    let wait = 0.25;
+    let sim = SimulatedCell::new(
+        &cell,
+        Perturbation {
+            plc_wait_s: wait,
+            ..Perturbation::default()
+        },
+        MEAN_SQUARES,
+        1,
+    )
+    .unwrap();
+    let truth = sim.true_mean_squares(&request).unwrap();
+    let (time, torque, velocity) = model_mean_squares(&cell, &request, wait);
+    let gap = largest_relative_gap(&truth.mean_sq_torque, &torque)
+        .max(largest_relative_gap(&truth.mean_sq_velocity, &velocity));
+    println!("puma 560: largest relative gap sim vs profile code {gap:.2e}");
+    assert!((truth.cycle_time_s - time).abs() < 1e-12 * time);
+    assert!(gap < 1e-7, "{gap}");
+}
+
+fn settings() -> MotionSettings {
+    MotionSettings::Spline {
+        budget_k_s: 0.0,
+        knots: Vec::new(),
+        knot_times_s: Vec::new(),
+        samples: MotionSamples {
+            period_s: 0.004,
+            time_s: Vec::new(),
+            position: Vec::new(),
+            velocity: Vec::new(),
+        },
+    }
+}
+
+fn motion_request(start: &[f64], end: &[f64], dwell_s: f64, law: TimeLaw) -> MotionRequest {
+    MotionRequest {
+        motion: 0,
+        start: start.to_vec(),
+        end: end.to_vec(),
+        dwell_s,
+        duration_s: law.duration(),
+        law,
+        settings: settings(),
+    }
+}
+
+fn request_of(mut motions: Vec<MotionRequest>) -> CycleRequest {
+    for (i, m) in motions.iter_mut().enumerate() {
+        m.motion = i;
+    }
+    CycleRequest {
+        cycle: 1,
+        evaluation: 0,
+        sample: 0,
+        purpose: CyclePurpose::Nominal,
+        parameters: Vec::new(),
+        predicted_cycle_time_s: motions.iter().map(|m| m.duration_s + m.dwell_s).sum(),
+        motions,
+    }
+}
+
+/// One independent axis (eq. 8) with a one-point thermal model.
+fn single_axis(inertia: f64, viscous: f64, coulomb: f64) -> CellModel {
+    let limits = JointLimits {
+        position_min: -1000.0,
+        position_max: 1000.0,
+        velocity: 1000.0,
+        acceleration: 1000.0,
+        torque: 1e6,
+    };
+    let robot = IndependentAxes::new(vec![AxisModel {
+        inertia,
+        viscous,
+        coulomb,
+        limits: limits.clone(),
+    }])
+    .unwrap();
+    let thermal = ThermalModel::new(
+        DMatrix::from_element(1, 1, 0.04),
+        DMatrix::from_element(1, 1, 0.3),
+        DVector::from_element(1, 2.0),
+        25.0,
+        DVector::from_element(1, 70.0),
+        1,
+    )
+    .unwrap();
+    CellModel::new(Arc::new(robot), vec![limits], thermal).unwrap()
+}
+
+fn truth(cell: &CellModel, request: &CycleRequest, wait: f64) -> cycletune::sim::TrueDuty {
+    SimulatedCell::new(
+        cell,
+        Perturbation {
+            plc_wait_s: wait,
+            ..Perturbation::default()
+        },
+        MEAN_SQUARES,
+        1,
+    )
+    .unwrap()
+    .true_mean_squares(request)
+    .unwrap()
+}
+
+#[test]
+fn an_inertia_only_axis_on_bang_zero_bang_matches_its_closed_form() {
+    // Γ = JΔqλ̈: ∫Γ² = J²Δq²(a²t_a + d²t_d); q̇ = Δqλ̇: ∫q̇² = Δq²v²(t_a/3 + t_c + t_d/3).
+    let (inertia, dq, dwell, wait) = (3.0, 2.2, 0.3, 0.2);
+    let law = BangZeroBang::new(0.8, 2.5, 1.5).unwrap();
+    assert!(law.cruise_time > 0.0);
+    let cell = single_axis(inertia, 0.0, 0.0);
+    let request = request_of(vec![motion_request(
+        &[-0.7],
+        &[-0.7 + dq],
+        dwell,
+        TimeLaw::BangZeroBang(law.clone()),
+    )]);
+    let duty = truth(&cell, &request, wait);
+    let tc = law.accel_time + law.cruise_time + law.decel_time + dwell + wait;
+    let torque = inertia.powi(2)
+        * dq.powi(2)
+        * (law.acceleration.powi(2) * law.accel_time + law.deceleration.powi(2) * law.decel_time);
+    let velocity = dq.powi(2)
+        * law.peak_speed.powi(2)
+        * (law.accel_time / 3.0 + law.cruise_time + law.decel_time / 3.0);
+    assert!((duty.cycle_time_s - tc).abs() < 1e-14 * tc);
+    let gaps = [
+        (duty.mean_sq_torque[0] - torque / tc).abs() / (torque / tc),
+        (duty.mean_sq_velocity[0] - velocity / tc).abs() / (velocity / tc),
+    ];
+    println!(
+        "inertia-only BANG-zero-BANG: relative gaps {:.1e} {:.1e}",
+        gaps[0], gaps[1]
+    );
+    assert!(gaps.iter().all(|g| *g < 1e-12), "{gaps:?}");
+}
+
+/// λ = 3s² − 2s³, s = t/T, as a spline law on uneven knot times, written from its own data:
+/// Λ_j = λ(t_j), A_j = λ̈(t_j) = 6(1 − 2s_j)/T².
+fn cubic_spline_law(duration: f64) -> CubicSplineLaw {
+    let fractions = [0.0, 0.13, 0.4, 0.52, 0.81, 1.0];
+    let times: Vec<f64> = fractions.iter().map(|s| s * duration).collect();
+    CubicSplineLaw {
+        knots: fractions.iter().map(|s| s * s * (3.0 - 2.0 * s)).collect(),
+        intervals: times.windows(2).map(|w| w[1] - w[0]).collect(),
+        start_speed: 0.0,
+        end_speed: 0.0,
+        knot_accelerations: fractions
+            .iter()
+            .map(|s| 6.0 * (1.0 - 2.0 * s) / (duration * duration))
+            .collect(),
+        times,
+    }
+}
+
+#[test]
+fn a_spline_law_that_is_a_cubic_matches_its_closed_form() {
+    // λ̇ = 6s(1−s)/T, λ̈ = 6(1−2s)/T²: ∫λ̇² = 6/(5T), ∫λ̈² = 12/T³, ∫λ̇ = 1, ∫λ̈ = ∫λ̇λ̈ = 0, so
+    // with Γ = JΔqλ̈ + F_vΔqλ̇ + F_s sign(Δq):
+    // ∫Γ² = J²Δq²·12/T³ + F_v²Δq²·6/(5T) + F_s²T + 2F_vF_s|Δq|, ∫q̇² = Δq²·6/(5T).
+    let (j, fv, fs) = (2.5, 1.5, 4.0);
+    let (duration, start, dq) = (1.3, 0.9, -2.4);
+    let cell = single_axis(j, fv, fs);
+    let law = TimeLaw::Spline(cubic_spline_law(duration));
+    let request = request_of(vec![motion_request(&[start], &[start + dq], 0.0, law)]);
+    let duty = truth(&cell, &request, 0.0);
+    let torque = j * j * dq * dq * 12.0 / duration.powi(3)
+        + fv * fv * dq * dq * 6.0 / (5.0 * duration)
+        + fs * fs * duration
+        + 2.0 * fv * fs * dq.abs();
+    let velocity = dq * dq * 6.0 / (5.0 * duration);
+    let gaps = [
+        (duty.mean_sq_torque[0] * duration - torque).abs() / torque,
+        (duty.mean_sq_velocity[0] * duration - velocity).abs() / velocity,
+    ];
+    println!(
+        "cubic spline law: relative gaps {:.1e} {:.1e}",
+        gaps[0], gaps[1]
+    );
+    assert!(gaps.iter().all(|g| *g < 1e-12), "{gaps:?}");
+
+    // The traces sample the same state: q̇ = Δqλ̇ and Γ of eq. (8) at every sample.
+    let mut sim = SimulatedCell::new(
+        &cell,
+        Perturbation::default(),
+        SimOutput::Traces {
+            sample_period_s: 0.01,
+        },
+        1,
+    )
+    .unwrap();
+    let Measurement::Completed {
+        duty: MeasuredDuty::Traces(trace),
+        ..
+    } = sim.run(&request).unwrap()
+    else {
+        panic!()
+    };
+    for (i, &t) in trace.timestamps.iter().enumerate() {
+        let s = t / duration;
+        let speed = 6.0 * s * (1.0 - s) / duration;
+        let accel = 6.0 * (1.0 - 2.0 * s) / (duration * duration);
+        let qd = dq * speed;
+        let coulomb = if qd == 0.0 { 0.0 } else { fs * qd.signum() };
+        let gamma = j * dq * accel + fv * qd + coulomb;
+        assert!((trace.velocity[0][i] - qd).abs() < 1e-12, "t = {t}");
+        assert!(
+            (trace.torque[0][i] - gamma).abs() < 1e-11 * (1.0 + gamma.abs()),
+            "t = {t}"
+        );
+    }
+}
+
+#[test]
+fn an_analytic_move_with_thin_boundary_layers_is_integrated_to_its_closed_form() {
+    // 24 turns in 2 s on the analytic law of eq. (21–22) with y = u t_f/2 = 60: the speed rises
+    // and falls in boundary layers of width 1/u = t_f/120, where ∫λ̈² lives, so the quadrature
+    // must adapt. With z = ut − y, λ̇ = u(cosh y − cosh z)/(2E₁), λ̈ = −u² sinh z/(2E₁),
+    // E₁ = y cosh y − sinh y, integrating over z ∈ [−y, y]:
+    // ∫λ̇² = u(2y cosh²y − 3 sinh y cosh y + y)/(4E₁²), ∫λ̈² = u³(sinh y cosh y − y)/(4E₁²),
+    // and ∫λ̇ = 1, ∫λ̈ = ∫λ̇λ̈ = 0 as for the cubic above. Divided through by cosh²y here.
+    let (j, fv, fs) = (3.5, 1.2, 6.0);
+    let (duration, y) = (2.0, 60.0_f64);
+    let rate = 2.0 * y / duration;
+    let dq = 24.0 * std::f64::consts::TAU;
+    let cell = single_axis(j, fv, fs);
+    let law = TimeLaw::Analytic(AnalyticLaw { duration, rate });
+    let request = request_of(vec![motion_request(&[-80.0], &[-80.0 + dq], 0.0, law)]);
+    let duty = truth(&cell, &request, 0.0);
+    let th = y.tanh();
+    let e1 = y - th; // E₁/cosh y
+    let speed_sq = rate * (2.0 * y - 3.0 * th + y * (1.0 - th * th)) / (4.0 * e1 * e1);
+    let accel_sq = rate.powi(3) * (th - y * (1.0 - th * th)) / (4.0 * e1 * e1);
+    let torque = j * j * dq * dq * accel_sq
+        + fv * fv * dq * dq * speed_sq
+        + fs * fs * duration
+        + 2.0 * fv * fs * dq;
+    let velocity = dq * dq * speed_sq;
+    let gaps = [
+        (duty.mean_sq_torque[0] * duration - torque).abs() / torque,
+        (duty.mean_sq_velocity[0] * duration - velocity).abs() / velocity,
+    ];
+    println!(
+        "long analytic move (24 turns, y = 60): relative gaps {:.1e} {:.1e}",
+        gaps[0], gaps[1]
+    );
+    assert!(gaps.iter().all(|g| *g < 1e-9), "{gaps:?}");
+}
+
+#[test]
+fn a_long_move_of_a_gravity_loaded_link_is_integrated_to_its_closed_form() {
+    // One revolute link in a vertical plane (standard DH, a = L, point mass m at the link end,
+    // gravity along −y) turning 24 times at the constant speed ω = Δq/T of a spline law with zero
+    // knot accelerations: Γ = mgL cos(q) + F_v ω + F_s, and over whole turns
+    // ∫Γ² = (mgL)² T/2 + (F_v ω + F_s)² T, ∫q̇² = ω² T. Γ² oscillates 48 times.
+    let (mass, length, viscous, coulomb) = (4.0, 0.5, 0.8, 2.0);
+    let limits = JointLimits {
+        position_min: -1000.0,
+        position_max: 1000.0,
+        velocity: 1000.0,
+        acceleration: 1000.0,
+        torque: 1e6,
+    };
+    let spec: cycletune::model::SerialArmSpec = serde_json::from_value(serde_json::json!({
+        "gravity": [0.0, -cycletune::model::STANDARD_GRAVITY, 0.0],
+        "links": [{
+            "a": length, "alpha": 0.0, "d": 0.0,
+            "body": {
+                "mass": mass,
+                "center_of_mass": [0.0, 0.0, 0.0],
+                "inertia": {"ixx": 0.01, "iyy": 0.01, "izz": 0.01}
+            },
+            "viscous": viscous,
+            "coulomb": coulomb,
+            "limits": serde_json::to_value(&limits).unwrap()
+        }]
+    }))
+    .unwrap();
+    let arm = cycletune::model::SerialArm::new(&spec).unwrap();
+    let thermal = single_axis(1.0, 0.0, 0.0).thermal().clone();
+    let cell = CellModel::new(Arc::new(arm), vec![limits], thermal).unwrap();
+    let (duration, start) = (3.0, 0.4);
+    let dq = 24.0 * std::f64::consts::TAU;
+    let law = CubicSplineLaw {
+        knots: vec![0.0, 0.5, 1.0],
+        intervals: vec![0.5 * duration; 2],
+        start_speed: 1.0 / duration,
+        end_speed: 1.0 / duration,
+        knot_accelerations: vec![0.0; 3],
+        times: vec![0.0, 0.5 * duration, duration],
+    };
+    let request = request_of(vec![motion_request(
+        &[start],
+        &[start + dq],
+        0.0,
+        TimeLaw::Spline(law),
+    )]);
+    let duty = truth(&cell, &request, 0.0);
+    let omega = dq / duration;
+    let weight = mass * cycletune::model::STANDARD_GRAVITY * length;
+    let friction = viscous * omega + coulomb;
+    let torque = weight * weight * duration / 2.0 + friction * friction * duration;
+    let velocity = omega * omega * duration;
+    let gaps = [
+        (duty.mean_sq_torque[0] * duration - torque).abs() / torque,
+        (duty.mean_sq_velocity[0] * duration - velocity).abs() / velocity,
+    ];
+    // A fixed rule (the profile module's 4 panels of 5 Gauss points per knot interval) cannot
+    // follow 48 oscillations: the case needs error control.
+    let (_, fixed, _) = model_mean_squares(&cell, &request, 0.0);
+    let fixed_gap = (fixed[0] * duration - torque).abs() / torque;
+    println!(
+        "long move (24 turns, gravity): relative gaps {:.1e} {:.1e}; fixed rule {fixed_gap:.1e}",
+        gaps[0], gaps[1]
+    );
+    assert!(fixed_gap > 1e-3, "{fixed_gap}");
+    assert!(gaps.iter().all(|g| *g < 1e-9), "{gaps:?}");
+}
+
+/// Seed of the statistical tests (`CYCLETUNE_TEST_SEED`, default 1).
+fn seed() -> u64 {
+    std::env::var("CYCLETUNE_TEST_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1)
+}
+
+/// Cycles of a statistical test: `CYCLETUNE_SIM_CYCLES`, or the suite's default.
+fn cycles(default: u64) -> u64 {
+    std::env::var("CYCLETUNE_SIM_CYCLES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+/// Measured mean square torques of `cycles` successive nominal cycles of one seeded sim.
+fn noisy_runs(perturbation: Perturbation, cycles: u64) -> Vec<Vec<f64>> {
+    let request = nominal_request();
+    let mut sim = SimulatedCell::new(&cell(), perturbation, MEAN_SQUARES, seed()).unwrap();
+    (0..cycles)
+        .map(|_| mean_squares(&sim.run(&request).unwrap()).1)
+        .collect()
+}
+
+#[test]
+fn a_torque_gain_error_scales_the_measured_mean_squares_but_not_the_truth() {
+    // Measured I = (1 + g)²I_true, g ~ N(0, σ) per cycle: mean 1 + σ², standard deviation
+    // √(4σ² + 2σ⁴), relative to the mean ≈ 2σ for small σ.
+    let sigma = 0.2;
+    let count = cycles(8000);
+    let request = nominal_request();
+    let cell = cell();
+    let perturbation = Perturbation {
+        torque_gain_error: sigma,
+        ..Perturbation::default()
+    };
+    let exact = truth(&cell, &request, 0.0).mean_sq_torque;
+    let gained = SimulatedCell::new(&cell, perturbation.clone(), MEAN_SQUARES, 5).unwrap();
+    assert_eq!(
+        gained.true_mean_squares(&request).unwrap().mean_sq_torque,
+        exact
+    );
+    let runs = noisy_runs(perturbation, count);
+    let ratios: Vec<f64> = runs.iter().map(|i| i[0] / exact[0]).collect();
+    for i in &runs {
+        // One gain per cycle, on every axis alike.
+        for k in 1..3 {
+            assert!((i[k] / exact[k] - i[0] / exact[0]).abs() < 1e-12);
+        }
+    }
+    let n = count as f64;
+    let mean = ratios.iter().sum::<f64>() / n;
+    let std = (ratios.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    let expected_std = (4.0 * sigma.powi(2) + 2.0 * sigma.powi(4)).sqrt();
+    let stderr = expected_std / n.sqrt();
+    println!(
+        "gain error σ = {sigma}, {count} cycles: mean ratio {mean:.5} (1 + σ² = {:.5}, ± {stderr:.5}), \
+         std {std:.4} (√(4σ² + 2σ⁴) = {expected_std:.4}), relative std {:.4} (2σ = {:.4})",
+        1.0 + sigma * sigma,
+        std / mean,
+        2.0 * sigma
+    );
+    assert!(
+        (mean - (1.0 + sigma * sigma)).abs() < 4.0 * stderr,
+        "{mean}"
+    );
+    assert!((std - expected_std).abs() < 0.05 * expected_std, "{std}");
+    assert!(
+        (std / mean - 2.0 * sigma).abs() < 0.1 * 2.0 * sigma,
+        "{std}"
+    );
+    // The velocities are not affected.
+    let velocity = truth(&cell, &request, 0.0).mean_sq_velocity;
+    let mut sim = SimulatedCell::new(
+        &cell,
+        Perturbation {
+            torque_gain_error: sigma,
+            ..Perturbation::default()
+        },
+        MEAN_SQUARES,
+        3,
+    )
+    .unwrap();
+    let (_, first, v) = mean_squares(&sim.run(&request).unwrap());
+    let (_, second, _) = mean_squares(&sim.run(&request).unwrap());
+    assert_eq!(v, velocity);
+    assert_ne!(first, second, "each cycle draws its own gain");
+}
+
+#[test]
+fn a_torque_gain_error_scales_every_traced_torque_of_a_cycle_alike() {
+    let request = nominal_request();
+    let cell = cell();
+    let traces = |gain_error: f64| {
+        let mut sim = SimulatedCell::new(
+            &cell,
+            Perturbation {
+                torque_gain_error: gain_error,
+                ..Perturbation::default()
+            },
+            SimOutput::Traces {
+                sample_period_s: 0.01,
+            },
+            7,
+        )
+        .unwrap();
+        match sim.run(&request).unwrap() {
+            Measurement::Completed {
+                duty: MeasuredDuty::Traces(trace),
+                ..
+            } => trace,
+            other => panic!("{other:?}"),
+        }
+    };
+    let (exact, gained) = (traces(0.0), traces(0.05));
+    assert_eq!(exact.velocity, gained.velocity);
+    let mut factor = None;
+    for k in 0..3 {
+        for (x, y) in exact.torque[k].iter().zip(&gained.torque[k]) {
+            if x.abs() > 1e-9 {
+                let f = *factor.get_or_insert(y / x);
+                assert!((y / x - f).abs() < 1e-12, "{x} {y} {f}");
+            }
+        }
+    }
+    assert!(factor.is_some_and(|f| f != 1.0));
+}
+
+#[test]
+fn relative_torque_noise_biases_mean_squares_by_its_variance() {
+    // σ_k² = σ_abs² + (ρ√I_k)²; E[measured I_k] = I_k + σ_k².
+    let (absolute, relative) = (1.0, 0.05);
+    let request = nominal_request();
+    let cell = cell();
+    let exact = truth(&cell, &request, 0.0).mean_sq_torque;
+    let cycles = cycles(400);
+    let runs = noisy_runs(
+        Perturbation {
+            torque_noise_std: absolute,
+            torque_noise_relative: relative,
+            ..Perturbation::default()
+        },
+        cycles,
+    );
+    let samples = (truth(&cell, &request, 0.0).cycle_time_s / 0.004).round();
+    for k in 0..3 {
+        let variance = absolute * absolute + relative * relative * exact[k];
+        let mean = runs.iter().map(|i| i[k]).sum::<f64>() / cycles as f64;
+        let bias = mean - exact[k];
+        // Standard error of the cross term 2√I·(1/N)Σe' over the cycles.
+        let stderr = 2.0 * exact[k].sqrt() * variance.sqrt() / (samples * cycles as f64).sqrt();
+        println!("axis {k}: bias {bias:.4} vs variance {variance:.4} (± {stderr:.4})");
+        assert!(
+            (bias - variance).abs() < 5.0 * stderr + 0.02 * variance,
+            "axis {k}"
+        );
+    }
+}
+
+#[test]
+fn relative_torque_noise_on_traces_has_the_combined_variance() {
+    let (absolute, relative) = (0.5, 0.08);
+    let request = nominal_request();
+    let cell = cell();
+    let exact = truth(&cell, &request, 0.0).mean_sq_torque;
+    let run = |perturbation: Perturbation| {
+        let mut sim = SimulatedCell::new(
+            &cell,
+            perturbation,
+            SimOutput::Traces {
+                sample_period_s: 0.002,
+            },
+            11,
+        )
+        .unwrap();
+        match sim.run(&request).unwrap() {
+            Measurement::Completed {
+                duty: MeasuredDuty::Traces(trace),
+                ..
+            } => trace,
+            other => panic!("{other:?}"),
+        }
+    };
+    let clean = run(Perturbation::default());
+    let noisy = run(Perturbation {
+        torque_noise_std: absolute,
+        torque_noise_relative: relative,
+        ..Perturbation::default()
+    });
+    for (k, mean_sq) in exact.iter().enumerate() {
+        let n = clean.torque[k].len() as f64;
+        let variance = clean.torque[k]
+            .iter()
+            .zip(&noisy.torque[k])
+            .map(|(x, y)| (y - x).powi(2))
+            .sum::<f64>()
+            / n;
+        let expected = absolute * absolute + relative * relative * mean_sq;
+        // The sample variance of n normals has relative standard deviation √(2/n).
+        assert!(
+            (variance / expected - 1.0).abs() < 5.0 * (2.0 / n).sqrt(),
+            "axis {k}: {variance} vs {expected}"
+        );
+    }
+}
+
+#[test]
+fn the_true_temperature_is_the_noise_free_measurement_at_the_mean_wait() {
+    let request = nominal_request();
+    let cell = cell();
+    let common = Perturbation {
+        load_factor: 1.3,
+        friction_factor: 0.8,
+        extra_dwell_s: vec![0.1, 0.0, 0.2],
+        plc_wait_s: 0.35,
+        ..Perturbation::default()
+    };
+    let noisy = Perturbation {
+        cycle_time_jitter_s: 0.05,
+        torque_noise_std: 1.0,
+        torque_noise_relative: 0.02,
+        torque_gain_error: 0.05,
+        velocity_noise_std: 0.01,
+        abort_probability: 0.2,
+        ..common.clone()
+    };
+    let mut clean = SimulatedCell::new(&cell, common, MEAN_SQUARES, 1).unwrap();
+    let (time, torque, velocity) = mean_squares(&clean.run(&request).unwrap());
+    let expected = cell.thermal().stabilized_temperature(
+        &DVector::from_vec(torque.clone()),
+        &DVector::from_vec(velocity.clone()),
+    );
+    let mut sim = SimulatedCell::new(&cell, noisy.clone(), MEAN_SQUARES, 21).unwrap();
+    let temperature = sim.true_temperature(&request).unwrap();
+    let duty = sim.true_mean_squares(&request).unwrap();
+    assert_eq!(duty.cycle_time_s, time);
+    assert!(largest_relative_gap(&duty.mean_sq_torque, &torque) < 1e-15);
+    assert!(largest_relative_gap(&duty.mean_sq_velocity, &velocity) < 1e-15);
+    for (j, t) in temperature.iter().enumerate() {
+        assert!(
+            (t - expected[j]).abs() < 1e-12 * t,
+            "point {j}: {t} vs {}",
+            expected[j]
+        );
+    }
+    // The truth draws no randomness: the noisy runs are those of a sim never asked for it.
+    let mut fresh = SimulatedCell::new(&cell, noisy, MEAN_SQUARES, 21).unwrap();
+    for _ in 0..5 {
+        assert_eq!(sim.run(&request).unwrap(), fresh.run(&request).unwrap());
+        assert_eq!(sim.true_temperature(&request).unwrap(), temperature);
+    }
+}
+
+#[test]
+fn invalid_new_perturbations_name_the_field() {
+    let cell = cell();
+    for (field, bad) in [
+        (
+            "torque_gain_error",
+            Perturbation {
+                torque_gain_error: -0.1,
+                ..Perturbation::default()
+            },
+        ),
+        (
+            "torque_noise_relative",
+            Perturbation {
+                torque_noise_relative: f64::NAN,
+                ..Perturbation::default()
+            },
+        ),
+    ] {
+        let err = SimulatedCell::new(&cell, bad, MEAN_SQUARES, 1)
+            .err()
+            .unwrap();
+        assert!(err.to_string().starts_with(field), "{err}");
+    }
+    let parsed: Perturbation =
+        serde_json::from_str(r#"{"torque_gain_error": 0.02, "torque_noise_relative": 0.1}"#)
+            .unwrap();
+    assert_eq!(parsed.torque_gain_error, 0.02);
+    assert_eq!(parsed.torque_noise_relative, 0.1);
+    assert_eq!(parsed.load_factor, 1.0);
+    let default: Perturbation = serde_json::from_str("{}").unwrap();
+    assert_eq!(default, Perturbation::default());
+}
+
+#[test]
+fn a_malformed_law_names_its_field() {
+    let cell = cell();
+    let mut law = cubic_spline_law(1.0);
+    law.times.pop();
+    let request = request_of(vec![motion_request(
+        &[0.0, 0.0, 0.0],
+        &[1.0, 0.5, -0.2],
+        0.0,
+        TimeLaw::Spline(law),
+    )]);
+    let err = exact_sim(&cell).run(&request).err().unwrap();
+    assert!(err.to_string().starts_with("motions[0].law.times"), "{err}");
+    let mut law = BangZeroBang::new(1.0, 2.0, 2.0).unwrap();
+    law.cruise_time = -1.0;
+    let request = request_of(vec![motion_request(
+        &[0.0, 0.0, 0.0],
+        &[1.0, 0.5, -0.2],
+        0.0,
+        TimeLaw::BangZeroBang(law),
+    )]);
+    let err = exact_sim(&cell).true_temperature(&request).err().unwrap();
+    assert!(
+        err.to_string().starts_with("motions[0].law.cruise_time"),
+        "{err}"
+    );
 }

@@ -1,24 +1,54 @@
 //! A simulated robot cell: runs a [`CycleRequest`] with the "true" dynamics and returns the
-//! [`Measurement`] a PLC gateway would post.
+//! [`Measurement`] a PLC gateway would post. It serves as the truth in tests, benches, the demo
+//! and `cycletune sim`, so it computes its physics on its own, not through the service's profile
+//! code: a wrong law there would otherwise be copied here and never caught.
 //!
-//! The true robot is the cell's model with an optional perturbation the service does not know:
-//! a load factor κ on the rigid-body torques (payload: inertia, Coriolis and gravity terms of
-//! eq. 23 × κ), a friction factor on F_v and F_s, extra dwell per motion and a PLC wait per
-//! cycle, jitter on that wait (cycle time), Gaussian sensor noise on torque [N·m] and velocity
-//! [rad/s] samples, and aborted cycles. Each motion follows the request's time law λ(t) along
-//! its straight path; between motions the robot rests at the end position, holding gravity.
+//! **Motions.** Each motion i of the request runs its time law λ(t) on [0, d_i] along the
+//! straight joint-space line from `start` to `end`. The sim reads λ, λ̇, λ̈ off the law's data
+//! fields itself (`law.rs`: BANG-zero-BANG phases, the cubic pieces of eq. 33 between knot times,
+//! the closed form of eq. 21–22), with its own smooth segments (phases, knot intervals, the
+//! boundary layers of the analytic law). With Δq = end − start:
+//! q = start + λΔq, q̇ = λ̇Δq, q̈ = λ̈Δq, and the true torque is
+//! Γ = κ·Γ_rigid(q, q̇, q̈) + φ·(F_v∘q̇ + F_s∘sign(q̇)), sign(0) = 0 (eq. 8 and 23),
+//! with Γ_rigid the cell's inverse dynamics (gravity included), κ the load factor and φ the
+//! friction factor. After a motion the robot rests at its end for the task's dwell plus the
+//! extra dwell, holding κ·G(q) (Coulomb friction is 0 at rest); after the last, for the PLC wait.
 //!
-//! The cycle time is t_c = Σ_i (d_i + dwell_i + extra_i) + wait. The measurement is either
-//! - traces sampled every `sample_period_s` from 0 to t_c (the last sample at t_c), or
-//! - mean squares I_k = (1/t_c)∫Γ_k² dt, V_k = (1/t_c)∫q̇_k² dt, integrated exactly per piece
-//!   (Gauss–Legendre per smooth piece of the law, as the profile module does) plus, with sensor
-//!   noise, the contribution of the noise of N = t_c/period samples averaged by the gateway:
-//!   (1/N)Σ e_i² + 2·√I·(1/N)Σ e'_i, the second term having the variance of (2/N)Σ x_i e_i.
+//! **Cycle time.** t_c = Σ_i (d_i + dwell_i + extra_i) + wait, with
+//! wait = max(0, `plc_wait_s` + `cycle_time_jitter_s`·ξ), ξ ~ N(0, 1).
 //!
-//! With no perturbation the mean squares equal the model's prediction exactly.
-//! All randomness comes from a SplitMix64 generator seeded by the caller (Steele, Lea, Flood,
-//! "Fast splittable pseudorandom number generators", OOPSLA 2014), normal deviates by
-//! Box–Muller; nothing depends on a clock.
+//! **True mean squares.** I_k = (1/t_c)∫Γ_k² dt and V_k = (1/t_c)∫q̇_k² dt, integrated per smooth
+//! segment by the sim's own adaptive Gauss–Kronrod quadrature (`quadrature.rs`, relative
+//! tolerance 1e-10 per axis, interval and depth limits); rests add Γ_hold²·duration. With no
+//! perturbation they equal the model's prediction (`Profile::thermal_integrals`), computed
+//! independently. [`SimulatedCell::true_mean_squares`] and [`SimulatedCell::true_temperature`]
+//! (eq. 1: T_j = T_amb + γ_j + Σ_k A_jk I_k + B_jk V_k) give them for a cycle at wait =
+//! `plc_wait_s`, with no jitter, gain error, noise or abort, and draw no randomness.
+//!
+//! **Measurement.** Every measured torque of a cycle is (1 + g)·Γ + e, g ~ N(0,
+//! `torque_gain_error`) drawn once per cycle (a calibration error or a load that varies from cycle
+//! to cycle), e per sample ~ N(0, σ_k) with σ_k² = `torque_noise_std`² +
+//! (`torque_noise_relative`·√I_k)², I_k the true mean square of the cycle; every measured
+//! velocity is q̇ + e_v, e_v ~ N(0, `velocity_noise_std`). The gateway posts either
+//! - traces sampled every `sample_period_s` from 0 to t_c (the last sample at t_c; a sample on a
+//!   piece boundary belongs to the later piece), or
+//! - mean squares (1 + g)²I_k plus the effect of the noise of the N = t_c/period samples the
+//!   gateway averages: (1/N)Σe_i² + 2(1 + g)√I_k·(1/N)Σe'_i, the second term having the variance
+//!   of (2/N)Σ(1 + g)Γ_i e_i; V_k likewise with e_v and no gain. A cycle may be aborted instead.
+//!
+//! **Randomness.** All of it comes from a SplitMix64 generator seeded by the caller (Steele, Lea,
+//! Flood, "Fast splittable pseudorandom number generators", OOPSLA 2014), normal deviates by
+//! Box–Muller; nothing depends on a clock. Per cycle, in this order: one normal for the wait
+//! jitter (drawn even for a jitter of 0, so that setting one does not shift the other draws); one
+//! uniform for the abort if `abort_probability` > 0 (an aborted cycle draws nothing more); one
+//! normal for the gain if `torque_gain_error` > 0; then the noise. Mean squares: for each axis
+//! whose σ_k > 0, 2N normals (e_i, e'_i alternating), then the same for each velocity axis if
+//! `velocity_noise_std` > 0. Traces: per sample, per axis, one torque normal if σ_k > 0 then one
+//! velocity normal if `velocity_noise_std` > 0. A request that does not fit the cell is an error
+//! before any draw.
+
+mod law;
+mod quadrature;
 
 use std::sync::Arc;
 
@@ -26,9 +56,9 @@ use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::model::{Friction, LinearPath, ReducedPath, RobotDynamics, SampledTrace, ThermalModel};
-use crate::profile::Profile;
+use crate::model::{RobotDynamics, SampledTrace, ThermalModel};
 use crate::session::{CellModel, CycleRequest, MeasuredDuty, Measurement};
+use law::{LawPoint, MotionLaw};
 
 /// Why a simulation could not run; messages name the field.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -68,6 +98,12 @@ pub struct Perturbation {
     pub cycle_time_jitter_s: f64,
     /// Standard deviation of the torque sensor noise per sample [N·m].
     pub torque_noise_std: f64,
+    /// Standard deviation of the torque sensor noise per sample, as a fraction of the axis's
+    /// true RMS torque over the cycle, combined with `torque_noise_std` by variances [-].
+    pub torque_noise_relative: f64,
+    /// Standard deviation of a relative gain error on every measured torque, drawn once per
+    /// cycle (calibration error, load varying from cycle to cycle); not part of the truth [-].
+    pub torque_gain_error: f64,
     /// Standard deviation of the velocity sensor noise per sample [rad/s].
     pub velocity_noise_std: f64,
     /// Probability that a cycle is aborted [-].
@@ -83,6 +119,8 @@ impl Default for Perturbation {
             plc_wait_s: 0.0,
             cycle_time_jitter_s: 0.0,
             torque_noise_std: 0.0,
+            torque_noise_relative: 0.0,
+            torque_gain_error: 0.0,
             velocity_noise_std: 0.0,
             abort_probability: 0.0,
         }
@@ -117,6 +155,12 @@ impl Perturbation {
             false,
         )?;
         check("torque_noise_std".into(), self.torque_noise_std, false)?;
+        check(
+            "torque_noise_relative".into(),
+            self.torque_noise_relative,
+            false,
+        )?;
+        check("torque_gain_error".into(), self.torque_gain_error, false)?;
         check("velocity_noise_std".into(), self.velocity_noise_std, false)?;
         check("abort_probability".into(), self.abort_probability, false)?;
         if self.abort_probability >= 1.0 {
@@ -179,38 +223,67 @@ impl SplitMix64 {
     }
 }
 
-/// The true robot: the model with its rigid-body torques and friction scaled.
+/// What the true robot does over one cycle, free of any measurement error.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrueDuty {
+    /// Cycle time t_c, waits included [s].
+    pub cycle_time_s: f64,
+    /// I_k = (1/t_c)∫Γ_k² dt per axis [N²·m²].
+    pub mean_sq_torque: Vec<f64>,
+    /// V_k = (1/t_c)∫q̇_k² dt per axis [rad²/s²].
+    pub mean_sq_velocity: Vec<f64>,
+}
+
+/// Sign of a joint velocity for Coulomb friction, 0 at rest (eq. 8).
+fn velocity_sign(v: f64) -> f64 {
+    if v > 0.0 {
+        1.0
+    } else if v < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// The true robot: the cell's inverse dynamics with its rigid-body torques and friction scaled.
 struct TrueRobot {
     model: Arc<dyn RobotDynamics>,
     load_factor: f64,
-    friction: Friction,
+    /// φ·F_v per axis [N·m·s/rad].
+    viscous: DVector<f64>,
+    /// φ·F_s per axis [N·m].
+    coulomb: DVector<f64>,
 }
 
-impl RobotDynamics for TrueRobot {
+impl TrueRobot {
     fn axes(&self) -> usize {
         self.model.axes()
     }
 
-    fn rigid_torque(
-        &self,
-        q: &DVector<f64>,
-        qd: &DVector<f64>,
-        qdd: &DVector<f64>,
-        with_gravity: bool,
-    ) -> DVector<f64> {
-        self.model.rigid_torque(q, qd, qdd, with_gravity) * self.load_factor
+    /// Γ = κ·Γ_rigid(q, q̇, q̈) + φ·(F_v∘q̇ + F_s∘sign(q̇)) [N·m].
+    fn torque(&self, q: &DVector<f64>, qd: &DVector<f64>, qdd: &DVector<f64>) -> DVector<f64> {
+        let rigid = self.model.rigid_torque(q, qd, qdd, true) * self.load_factor;
+        DVector::from_fn(q.len(), |k, _| {
+            rigid[k] + self.viscous[k] * qd[k] + self.coulomb[k] * velocity_sign(qd[k])
+        })
     }
 
-    fn friction(&self) -> &Friction {
-        &self.friction
+    /// Torque held at rest at `q`: gravity only (Coulomb friction is 0 at rest, eq. 8) [N·m].
+    fn holding(&self, q: &DVector<f64>) -> DVector<f64> {
+        let zero = DVector::zeros(q.len());
+        self.model.rigid_torque(q, &zero, &zero, true) * self.load_factor
     }
 }
 
-/// One piece of a cycle: a motion, or a rest at a position.
+/// One piece of a cycle: a motion along a straight line, or a rest.
 enum Piece {
     Motion {
-        path: ReducedPath<Arc<TrueRobot>, LinearPath>,
-        profile: Profile,
+        /// Start configuration [rad].
+        start: DVector<f64>,
+        /// Δq = end − start [rad].
+        delta: DVector<f64>,
+        law: MotionLaw,
+        duration: f64,
     },
     Rest {
         torque: DVector<f64>,
@@ -221,15 +294,34 @@ enum Piece {
 impl Piece {
     fn duration(&self) -> f64 {
         match self {
-            Self::Motion { profile, .. } => profile.duration(),
-            Self::Rest { duration, .. } => *duration,
+            Self::Motion { duration, .. } | Self::Rest { duration, .. } => *duration,
         }
     }
 }
 
+/// Joint velocity and torque of the true robot at one instant.
+struct JointSample {
+    velocity: DVector<f64>,
+    torque: DVector<f64>,
+}
+
+/// q = start + λΔq, q̇ = λ̇Δq, q̈ = λ̈Δq and the true torque.
+fn motion_sample(
+    robot: &TrueRobot,
+    start: &DVector<f64>,
+    delta: &DVector<f64>,
+    point: LawPoint,
+) -> JointSample {
+    let q = start + delta * point.position;
+    let velocity = delta * point.speed;
+    let acceleration = delta * point.acceleration;
+    let torque = robot.torque(&q, &velocity, &acceleration);
+    JointSample { velocity, torque }
+}
+
 /// A simulated robot cell with its own seeded randomness.
 pub struct SimulatedCell {
-    robot: Arc<TrueRobot>,
+    robot: TrueRobot,
     thermal: ThermalModel,
     perturbation: Perturbation,
     output: SimOutput,
@@ -258,15 +350,13 @@ impl SimulatedCell {
             });
         }
         let model = cell.robot().clone();
-        let friction = Friction {
-            viscous: &model.friction().viscous * perturbation.friction_factor,
-            coulomb: &model.friction().coulomb * perturbation.friction_factor,
-        };
-        let robot = Arc::new(TrueRobot {
-            model,
+        let friction = model.friction();
+        let robot = TrueRobot {
+            viscous: &friction.viscous * perturbation.friction_factor,
+            coulomb: &friction.coulomb * perturbation.friction_factor,
             load_factor: perturbation.load_factor,
-            friction,
-        });
+            model,
+        };
         Ok(Self {
             robot,
             thermal: cell.thermal().clone(),
@@ -278,7 +368,10 @@ impl SimulatedCell {
 
     /// Runs the cycle and returns what the gateway posts.
     pub fn run(&mut self, request: &CycleRequest) -> Result<Measurement, SimError> {
-        let pieces = self.pieces(request)?;
+        let (mut pieces, end) = self.motion_pieces(request)?;
+        let jitter = self.perturbation.cycle_time_jitter_s * self.rng.normal();
+        self.push_wait(&mut pieces, &end, self.perturbation.plc_wait_s + jitter);
+        let cycle_time: f64 = pieces.iter().map(Piece::duration).sum();
         if self.perturbation.abort_probability > 0.0
             && self.rng.uniform() < self.perturbation.abort_probability
         {
@@ -287,13 +380,17 @@ impl SimulatedCell {
                 reason: "simulated safety stop".into(),
             });
         }
-        let cycle_time: f64 = pieces.iter().map(Piece::duration).sum();
+        let gain = if self.perturbation.torque_gain_error > 0.0 {
+            1.0 + self.perturbation.torque_gain_error * self.rng.normal()
+        } else {
+            1.0
+        };
         let duty = match self.output {
             SimOutput::MeanSquares { sample_period_s } => {
-                self.mean_squares(&pieces, cycle_time, sample_period_s)
+                self.mean_squares(&pieces, cycle_time, sample_period_s, gain)
             }
             SimOutput::Traces { sample_period_s } => {
-                MeasuredDuty::Traces(self.traces(&pieces, cycle_time, sample_period_s))
+                MeasuredDuty::Traces(self.traces(&pieces, cycle_time, sample_period_s, gain))
             }
         };
         Ok(Measurement::Completed {
@@ -303,47 +400,84 @@ impl SimulatedCell {
         })
     }
 
+    /// Mean squares of the cycle as the true robot runs it with the PLC wait at its mean
+    /// `plc_wait_s`: no jitter, gain error, sensor noise or abort; draws no randomness.
+    pub fn true_mean_squares(&self, request: &CycleRequest) -> Result<TrueDuty, SimError> {
+        let (mut pieces, end) = self.motion_pieces(request)?;
+        self.push_wait(&mut pieces, &end, self.perturbation.plc_wait_s);
+        let cycle_time: f64 = pieces.iter().map(Piece::duration).sum();
+        Ok(self.true_duty(&pieces, cycle_time))
+    }
+
+    /// Stabilized temperature per thermal point [°C] of the cycle as the true robot runs it,
+    /// eq. (1) on [`Self::true_mean_squares`]: T_j = T_amb + γ_j + Σ_k A_jk I_k + B_jk V_k.
+    pub fn true_temperature(&self, request: &CycleRequest) -> Result<Vec<f64>, SimError> {
+        let duty = self.true_mean_squares(request)?;
+        let (a, b) = (
+            self.thermal.torque_resistance(),
+            self.thermal.velocity_resistance(),
+        );
+        let gamma = self.thermal.constant_rise();
+        Ok((0..self.thermal.points())
+            .map(|j| {
+                let heating: f64 = (0..self.robot.axes())
+                    .map(|k| {
+                        a[(j, k)] * duty.mean_sq_torque[k] + b[(j, k)] * duty.mean_sq_velocity[k]
+                    })
+                    .sum();
+                self.thermal.ambient_c() + gamma[j] + heating
+            })
+            .collect())
+    }
+
     /// The thermal model of the cell.
     pub fn thermal(&self) -> &ThermalModel {
         &self.thermal
     }
 
-    /// Motions and rests of the cycle, with the unknown waits and the jitter drawn.
-    fn pieces(&mut self, request: &CycleRequest) -> Result<Vec<Piece>, SimError> {
+    /// Motions and rests after them, checked against the cell, and the last end position.
+    fn motion_pieces(
+        &self,
+        request: &CycleRequest,
+    ) -> Result<(Vec<Piece>, DVector<f64>), SimError> {
         let axes = self.robot.axes();
+        if request.motions.is_empty() {
+            return Err(SimError::InvalidRequest {
+                field: "motions".into(),
+                reason: format!("cycle {} has no motion", request.cycle),
+            });
+        }
         let mut pieces = Vec::with_capacity(2 * request.motions.len() + 1);
-        let mut last_end = None;
+        let mut last_end = DVector::zeros(axes);
         for (i, motion) in request.motions.iter().enumerate() {
+            let invalid = |field: String, reason: String| SimError::InvalidRequest {
+                field: format!("motions[{i}].{field}"),
+                reason,
+            };
             for (side, q) in [("start", &motion.start), ("end", &motion.end)] {
                 if q.len() != axes {
-                    return Err(SimError::InvalidRequest {
-                        field: format!("motions[{i}].{side}"),
-                        reason: format!("has {} positions, the cell has {axes} axes", q.len()),
-                    });
+                    return Err(invalid(
+                        side.into(),
+                        format!("has {} positions, the cell has {axes} axes", q.len()),
+                    ));
+                }
+                if let Some(k) = q.iter().position(|v| !v.is_finite()) {
+                    return Err(invalid(
+                        format!("{side}[{k}]"),
+                        format!("{} rad must be finite", q[k]),
+                    ));
                 }
             }
-            let invalid = |e: crate::model::ModelError| SimError::InvalidRequest {
-                field: format!("motions[{i}].{}", e.field()),
-                reason: e.to_string(),
-            };
-            let path = LinearPath::new(
-                DVector::from_column_slice(&motion.start),
-                DVector::from_column_slice(&motion.end),
-            )
-            .map_err(invalid)?;
-            let path = ReducedPath::new(self.robot.clone(), path).map_err(invalid)?;
-            let profile = Profile {
-                active_limit: crate::profile::ActiveLimit::None,
-                law: motion.law.clone(),
-            };
-            let duration = profile.duration();
-            if !(duration.is_finite() && duration > 0.0) {
-                return Err(SimError::InvalidRequest {
-                    field: format!("motions[{i}].law"),
-                    reason: format!("duration {duration} s must be finite and > 0"),
-                });
-            }
-            pieces.push(Piece::Motion { path, profile });
+            let law =
+                MotionLaw::read(&motion.law).map_err(|(field, reason)| invalid(field, reason))?;
+            let start = DVector::from_column_slice(&motion.start);
+            let end = DVector::from_column_slice(&motion.end);
+            pieces.push(Piece::Motion {
+                delta: &end - &start,
+                start,
+                duration: law.duration(),
+                law,
+            });
             let rest = motion.dwell_s
                 + self
                     .perturbation
@@ -351,41 +485,82 @@ impl SimulatedCell {
                     .get(i)
                     .copied()
                     .unwrap_or(0.0);
-            let end = DVector::from_column_slice(&motion.end);
+            if !(rest.is_finite() && rest >= 0.0) {
+                return Err(invalid(
+                    "dwell_s".into(),
+                    format!("{} s must be finite and >= 0", motion.dwell_s),
+                ));
+            }
             if rest > 0.0 {
                 pieces.push(Piece::Rest {
-                    torque: self.rest_torque(&end),
+                    torque: self.robot.holding(&end),
                     duration: rest,
                 });
             }
-            last_end = Some(end);
+            last_end = end;
         }
-        let jitter = self.perturbation.cycle_time_jitter_s * self.rng.normal();
-        let wait = (self.perturbation.plc_wait_s + jitter).max(0.0);
+        Ok((pieces, last_end))
+    }
+
+    /// Appends the PLC wait, truncated at 0, resting at `end`.
+    fn push_wait(&self, pieces: &mut Vec<Piece>, end: &DVector<f64>, wait: f64) {
+        let wait = wait.max(0.0);
         if wait > 0.0 {
-            let end = last_end.unwrap_or_else(|| DVector::zeros(axes));
             pieces.push(Piece::Rest {
-                torque: self.rest_torque(&end),
+                torque: self.robot.holding(end),
                 duration: wait,
             });
         }
-        Ok(pieces)
     }
 
-    /// Torque held at rest at `q`: gravity only (Coulomb friction is 0 at rest, eq. 8).
-    fn rest_torque(&self, q: &DVector<f64>) -> DVector<f64> {
-        let zero = DVector::zeros(q.len());
-        self.robot.rigid_torque(q, &zero, &zero, true)
+    /// ∫Γ_k² dt and ∫q̇_k² dt over one motion, by adaptive quadrature per smooth segment.
+    fn motion_integrals(
+        &self,
+        start: &DVector<f64>,
+        delta: &DVector<f64>,
+        law: &MotionLaw,
+    ) -> (DVector<f64>, DVector<f64>) {
+        let axes = self.robot.axes();
+        let mut torque = DVector::zeros(axes);
+        let mut velocity = DVector::zeros(axes);
+        for segment in law.segments() {
+            let mut integrand = |t: f64, out: &mut [f64]| {
+                let sample =
+                    motion_sample(&self.robot, start, delta, law.state_on(segment.formula, t));
+                for k in 0..axes {
+                    out[k] = sample.torque[k] * sample.torque[k];
+                    out[axes + k] = sample.velocity[k] * sample.velocity[k];
+                }
+            };
+            let integral =
+                quadrature::integrate(&mut integrand, 2 * axes, axes, segment.start, segment.end);
+            if !integral.converged {
+                tracing::warn!(
+                    start = segment.start,
+                    end = segment.end,
+                    intervals = integral.intervals,
+                    "simulated cell: a thermal integral missed its tolerance"
+                );
+            }
+            for k in 0..axes {
+                torque[k] += integral.value[k];
+                velocity[k] += integral.value[axes + k];
+            }
+        }
+        (torque, velocity)
     }
 
-    fn mean_squares(&mut self, pieces: &[Piece], cycle_time: f64, period: f64) -> MeasuredDuty {
+    /// True mean squares of a cycle's pieces.
+    fn true_duty(&self, pieces: &[Piece], cycle_time: f64) -> TrueDuty {
         let axes = self.robot.axes();
         let mut torque = DVector::zeros(axes);
         let mut velocity = DVector::zeros(axes);
         for piece in pieces {
             match piece {
-                Piece::Motion { path, profile } => {
-                    let (t, v) = profile.thermal_integrals(path);
+                Piece::Motion {
+                    start, delta, law, ..
+                } => {
+                    let (t, v) = self.motion_integrals(start, delta, law);
                     torque += t;
                     velocity += v;
                 }
@@ -397,17 +572,52 @@ impl SimulatedCell {
                 }
             }
         }
-        let mut mean_sq_torque: Vec<f64> = (torque / cycle_time).iter().copied().collect();
-        let mut mean_sq_velocity: Vec<f64> = (velocity / cycle_time).iter().copied().collect();
+        TrueDuty {
+            cycle_time_s: cycle_time,
+            mean_sq_torque: (torque / cycle_time).iter().copied().collect(),
+            mean_sq_velocity: (velocity / cycle_time).iter().copied().collect(),
+        }
+    }
+
+    /// Torque noise per axis [N·m]: absolute and relative to the true RMS torque, by variances.
+    fn torque_noise(&self, true_mean_sq_torque: Option<&[f64]>) -> Vec<f64> {
+        let absolute = self.perturbation.torque_noise_std;
+        let relative = self.perturbation.torque_noise_relative;
+        (0..self.robot.axes())
+            .map(|k| match true_mean_sq_torque {
+                Some(i) if relative > 0.0 => {
+                    (absolute * absolute + relative * relative * i[k]).sqrt()
+                }
+                _ => absolute,
+            })
+            .collect()
+    }
+
+    fn mean_squares(
+        &mut self,
+        pieces: &[Piece],
+        cycle_time: f64,
+        period: f64,
+        gain: f64,
+    ) -> MeasuredDuty {
+        let truth = self.true_duty(pieces, cycle_time);
+        let torque_std = self.torque_noise(Some(&truth.mean_sq_torque));
+        let velocity_std = vec![self.perturbation.velocity_noise_std; self.robot.axes()];
+        let mut mean_sq_torque: Vec<f64> = truth
+            .mean_sq_torque
+            .iter()
+            .map(|i| gain * gain * i)
+            .collect();
+        let mut mean_sq_velocity = truth.mean_sq_velocity;
         let samples = ((cycle_time / period).round() as usize).max(1);
-        for (values, std) in [
-            (&mut mean_sq_torque, self.perturbation.torque_noise_std),
-            (&mut mean_sq_velocity, self.perturbation.velocity_noise_std),
+        for (values, stds) in [
+            (&mut mean_sq_torque, &torque_std),
+            (&mut mean_sq_velocity, &velocity_std),
         ] {
-            if std == 0.0 {
-                continue;
-            }
-            for value in values.iter_mut() {
+            for (value, &std) in values.iter_mut().zip(stds) {
+                if std == 0.0 {
+                    continue;
+                }
                 let (mut squares, mut plain) = (0.0, 0.0);
                 for _ in 0..samples {
                     let e = std * self.rng.normal();
@@ -424,8 +634,21 @@ impl SimulatedCell {
         }
     }
 
-    fn traces(&mut self, pieces: &[Piece], cycle_time: f64, period: f64) -> SampledTrace {
+    fn traces(
+        &mut self,
+        pieces: &[Piece],
+        cycle_time: f64,
+        period: f64,
+        gain: f64,
+    ) -> SampledTrace {
         let axes = self.robot.axes();
+        let torque_std = if self.perturbation.torque_noise_relative > 0.0 {
+            let truth = self.true_duty(pieces, cycle_time);
+            self.torque_noise(Some(&truth.mean_sq_torque))
+        } else {
+            self.torque_noise(None)
+        };
+        let velocity_std = self.perturbation.velocity_noise_std;
         let mut timestamps = Vec::new();
         let mut k = 0usize;
         loop {
@@ -447,28 +670,34 @@ impl SimulatedCell {
                 piece_start += pieces[piece].duration();
                 piece += 1;
             }
-            let (tau, qd) = match &pieces[piece] {
-                Piece::Motion { path, profile } => {
-                    let state = profile.joint_state(path, t - piece_start);
-                    (state.torque, state.velocity)
+            let sample = match &pieces[piece] {
+                Piece::Motion {
+                    start,
+                    delta,
+                    law,
+                    duration,
+                } => {
+                    let local = (t - piece_start).clamp(0.0, *duration);
+                    motion_sample(&self.robot, start, delta, law.state(local))
                 }
-                Piece::Rest { torque, .. } => (torque.iter().copied().collect(), vec![0.0; axes]),
+                Piece::Rest { torque, .. } => JointSample {
+                    velocity: DVector::zeros(axes),
+                    torque: torque.clone(),
+                },
             };
             for a in 0..axes {
-                let noise_t = self.perturbation.torque_noise_std;
-                let noise_v = self.perturbation.velocity_noise_std;
-                let et = if noise_t > 0.0 {
-                    noise_t * self.rng.normal()
+                let et = if torque_std[a] > 0.0 {
+                    torque_std[a] * self.rng.normal()
                 } else {
                     0.0
                 };
-                let ev = if noise_v > 0.0 {
-                    noise_v * self.rng.normal()
+                let ev = if velocity_std > 0.0 {
+                    velocity_std * self.rng.normal()
                 } else {
                     0.0
                 };
-                torque[a].push(tau[a] + et);
-                velocity[a].push(qd[a] + ev);
+                torque[a].push(gain * sample.torque[a] + et);
+                velocity[a].push(sample.velocity[a] + ev);
             }
         }
         SampledTrace {
