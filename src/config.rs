@@ -156,6 +156,13 @@ pub struct SimArgs {
     /// Standard deviation of the torque sensor noise [N·m].
     #[arg(long, default_value_t = 0.0)]
     pub torque_noise: f64,
+    /// Torque sensor noise per sample as a fraction of the axis's RMS torque, added to
+    /// `--torque-noise` by variances [-].
+    #[arg(long, default_value_t = 0.0)]
+    pub torque_noise_relative: f64,
+    /// Standard deviation of a relative torque gain error drawn once per cycle [-].
+    #[arg(long, default_value_t = 0.0)]
+    pub torque_gain_error: f64,
     /// Standard deviation of the velocity sensor noise [rad/s].
     #[arg(long, default_value_t = 0.0)]
     pub velocity_noise: f64,
@@ -173,6 +180,8 @@ impl SimArgs {
             plc_wait_s: self.plc_wait,
             cycle_time_jitter_s: self.jitter,
             torque_noise_std: self.torque_noise,
+            torque_noise_relative: self.torque_noise_relative,
+            torque_gain_error: self.torque_gain_error,
             velocity_noise_std: self.velocity_noise,
             ..Perturbation::default()
         }
@@ -330,5 +339,29 @@ mod tests {
                 .log_format,
             LogFormat::Json
         );
+    }
+
+    #[test]
+    fn sim_flags_reach_the_perturbation() {
+        let cli = Cli::try_parse_from([
+            "cycletune",
+            "sim",
+            "--session",
+            "3",
+            "--torque-gain-error",
+            "0.02",
+            "--torque-noise-relative",
+            "0.05",
+            "--torque-noise",
+            "0.5",
+        ])
+        .unwrap();
+        let Command::Sim(args) = cli.command else {
+            panic!("sim parses as sim");
+        };
+        let perturbation = args.perturbation();
+        assert_eq!(perturbation.torque_gain_error, 0.02);
+        assert_eq!(perturbation.torque_noise_relative, 0.05);
+        assert_eq!(perturbation.torque_noise_std, 0.5);
     }
 }
