@@ -932,6 +932,9 @@ paths:
                 cycle_time_noise_s: 0.002
               cycles_per_evaluation: 1
               sample_period_s: 0.004
+              safety:
+                confidence: 0.99
+                confirmations: 3
       responses:
         "201":
           description: The session runs; `Location` gives its URL. Its first cycle is pending.

@@ -4,7 +4,10 @@
 //! The figure of merit is robot time: the number of measured cycles before the best feasible
 //! cycle time comes within 1 % of the session's final one (the paper's Table 6: 600 cycles for
 //! the 12-parameter pick-and-place, 400 with a load), printed per session kind over several
-//! seeds of a noisy cell (median and worst). Criterion then times one whole session of each
+//! seeds of a noisy cell (median and worst), with the result's true margin to T_max (the
+//! simulated cell's own noise-free physics at the mean wait), per noise setting: the sensor
+//! noise of the earlier benches, and a plant's (2 % per-cycle torque gain error, 2 % per-sample
+//! torque noise, 5 ms jitter, 0.2 s PLC wait). Criterion then times one whole session of each
 //! kind in process (engine + simulator), which is the CPU cost per session.
 
 #[path = "../tests/session_support/mod.rs"]
@@ -30,15 +33,26 @@ fn spec(spline: bool) -> SessionSpec {
     spec
 }
 
-fn noisy(load_factor: f64, seed: u64) -> SimulatedCell {
-    let perturbation = Perturbation {
-        load_factor,
-        extra_dwell_s: vec![0.05, 0.0, 0.05, 0.0],
-        plc_wait_s: 0.1,
-        cycle_time_jitter_s: 2e-3,
-        torque_noise_std: 0.5,
-        velocity_noise_std: 0.005,
-        ..Perturbation::default()
+fn noisy(load_factor: f64, seed: u64, plant: bool) -> SimulatedCell {
+    let perturbation = if plant {
+        Perturbation {
+            load_factor,
+            plc_wait_s: 0.2,
+            cycle_time_jitter_s: 5e-3,
+            torque_gain_error: 0.02,
+            torque_noise_relative: 0.02,
+            ..Perturbation::default()
+        }
+    } else {
+        Perturbation {
+            load_factor,
+            extra_dwell_s: vec![0.05, 0.0, 0.05, 0.0],
+            plc_wait_s: 0.1,
+            cycle_time_jitter_s: 2e-3,
+            torque_noise_std: 0.5,
+            velocity_noise_std: 0.005,
+            ..Perturbation::default()
+        }
     };
     SimulatedCell::new(
         &cell(),
@@ -59,41 +73,44 @@ struct Run {
     worst_margin_k: f64,
 }
 
-fn run(spline: bool, load_factor: f64, seed: u64) -> Run {
-    run_with(spec(spline), load_factor, seed)
+fn run(spline: bool, load_factor: f64, seed: u64, plant: bool) -> Run {
+    run_with(spec(spline), load_factor, seed, plant)
 }
 
-fn run_with(spec: SessionSpec, load_factor: f64, seed: u64) -> Run {
+fn run_with(spec: SessionSpec, load_factor: f64, seed: u64, plant: bool) -> Run {
     let mut engine = Engine::new(cell(), &pick_and_place(), spec).unwrap();
-    let mut sim = noisy(load_factor, seed);
-    // Best feasible cycle time after each cycle.
+    let mut sim = noisy(load_factor, seed, plant);
+    // Fastest screened (or confirmed) cycle time after each cycle.
     let mut best_after = Vec::new();
     while let Some(request) = engine.pending().cloned() {
         let m = sim.run(&request).unwrap();
         engine.record(&m).unwrap();
-        best_after.push(engine.status().best_cycle_time_s.unwrap_or(f64::INFINITY));
+        let status = engine.status();
+        let best = status.candidate_cycle_time_s.or(status.best_cycle_time_s);
+        best_after.push(best.unwrap_or(f64::INFINITY));
     }
-    let result = engine.result().expect("a feasible result");
+    let result = engine.result().expect("a confirmed result");
     let target = 1.01 * result.cycle_time_s;
-    let reached = best_after.iter().position(|t| *t <= target).unwrap() as u64 + 1;
-    // Over all accepted (best-so-far) evaluations, the smallest margin to the limit.
-    let mut best = f64::INFINITY;
-    let mut worst_margin = f64::INFINITY;
-    for row in engine.history() {
-        if let Some(t) = row.cycle_time_s
-            && row.feasible
-            && t < best
-        {
-            best = t;
-            for (p, m) in row
-                .predicted_temperature_c
-                .iter()
-                .zip(&result.max_temperature_c)
-            {
-                worst_margin = worst_margin.min(m - p);
-            }
-        }
-    }
+    let reached = best_after
+        .iter()
+        .position(|t| *t <= target)
+        .map_or(engine.cycles_used(), |k| k as u64 + 1);
+    // The result's true margin to the limit, from the simulated cell's own physics.
+    let request = cycletune::session::CycleRequest {
+        cycle: 1,
+        evaluation: result.evaluation,
+        sample: 0,
+        purpose: cycletune::session::CyclePurpose::Confirm,
+        parameters: result.parameters.clone(),
+        predicted_cycle_time_s: result.cycle_time_s,
+        motions: result.motions.clone(),
+    };
+    let truth = sim.true_temperature(&request).unwrap();
+    let worst_margin = truth
+        .iter()
+        .zip(&result.max_temperature_c)
+        .map(|(t, m)| m - t)
+        .fold(f64::INFINITY, f64::min);
     Run {
         cycles_to_one_percent: reached,
         cycles: engine.cycles_used(),
@@ -108,16 +125,20 @@ fn report() {
         "\nsimulated pick-and-place, {SEEDS} seeds; paper Table 6: 600 cycles (12 parameters), 400 with load"
     );
     println!(
-        "{:<26} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>10}",
-        "session", "to 1% med", "to 1% max", "cycles", "nominal", "final", "gain", "margin K"
+        "{:<34} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>12}",
+        "session", "to 1% med", "to 1% max", "cycles", "nominal", "final", "gain", "true margin K"
     );
-    for (name, spline, load) in [
-        ("bang_zero_bang (12 p)", false, 1.0),
-        ("bang_zero_bang, load 1.3", false, 1.3),
-        ("spline (4 budgets)", true, 1.0),
-        ("spline, load 1.3", true, 1.3),
+    for (name, spline, load, plant) in [
+        ("bang_zero_bang (12 p)", false, 1.0, false),
+        ("bang_zero_bang, load 1.3", false, 1.3, false),
+        ("bang_zero_bang, plant noise", false, 1.0, true),
+        ("spline (4 budgets)", true, 1.0, false),
+        ("spline, load 1.3", true, 1.3, false),
+        ("spline, plant noise", true, 1.0, true),
     ] {
-        let mut runs: Vec<Run> = (0..SEEDS).map(|s| run(spline, load, 100 + s)).collect();
+        let mut runs: Vec<Run> = (0..SEEDS)
+            .map(|s| run(spline, load, 100 + s, plant))
+            .collect();
         runs.sort_by_key(|r| r.cycles_to_one_percent);
         let median = &runs[runs.len() / 2];
         let worst = runs.last().unwrap();
@@ -127,7 +148,7 @@ fn report() {
             .map(|r| r.worst_margin_k)
             .fold(f64::INFINITY, f64::min);
         println!(
-            "{:<26} {:>9} {:>9} {:>9} {:>8.3}s {:>8.3}s {:>7.1}% {:>10.3}",
+            "{:<34} {:>9} {:>9} {:>9} {:>8.3}s {:>8.3}s {:>7.1}% {:>12.3}",
             name,
             median.cycles_to_one_percent,
             worst.cycles_to_one_percent,
@@ -165,7 +186,9 @@ fn report() {
             engine.record(&sim.run(&request).unwrap()).unwrap();
         }
         let reference = engine.result().unwrap().cycle_time_s;
-        let sessions: Vec<Run> = (0..SEEDS).map(|s| run(spline, 1.0, 100 + s)).collect();
+        let sessions: Vec<Run> = (0..SEEDS)
+            .map(|s| run(spline, 1.0, 100 + s, false))
+            .collect();
         let worst = sessions
             .iter()
             .map(|r| r.final_time)
@@ -191,7 +214,7 @@ fn sessions(c: &mut Criterion) {
                     *knots = 16;
                 }
                 let mut engine = Engine::new(cell(), &pick_and_place(), spec).unwrap();
-                let mut sim = noisy(1.0, 7);
+                let mut sim = noisy(1.0, 7, false);
                 while let Some(request) = engine.pending().cloned() {
                     engine.record(&sim.run(&request).unwrap()).unwrap();
                 }
