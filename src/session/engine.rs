@@ -617,9 +617,10 @@ impl Engine {
                 self.end(SessionState::Stopped, StopReason::MaxCycles);
             } else if used + reserve >= max
                 && self.guard.is_none()
-                && self.phase != SessionPhase::Confirm
+                && !matches!(self.phase, SessionPhase::Confirm | SessionPhase::Nominal)
             {
-                // The last cycles confirm the fastest candidate.
+                // The last cycles confirm the fastest candidate (the nominal's repeats are its
+                // own confirmation).
                 self.conclude(SessionState::Stopped, StopReason::MaxCycles);
             }
         }
