@@ -2468,7 +2468,7 @@ components:
         optimizer; cancelled: ended by an operator.
     StopReason:
       type: string
-      enum: [converged, max_cycles, outer_iterations_exhausted, penalty_too_weak, infeasible_start, too_many_aborted_cycles, optimizer_failed, no_improvement]
+      enum: [converged, max_cycles, outer_iterations_exhausted, penalty_too_weak, infeasible_start, too_many_aborted_cycles, optimizer_failed, no_improvement, trust_region_exhausted]
     Fleet:
       type: object
       required: [cells]

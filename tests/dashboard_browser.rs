@@ -205,7 +205,8 @@ async fn a_point_near_its_limit_is_marked_in_words_not_only_in_colour() {
     )
     .await;
     let mut sim = common::exact_sim(&cell, 1);
-    common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 1).await;
+    // The nominal settings are measured three times (to learn the noise) before they count.
+    common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 3).await;
     let status = server.get(&format!("/v1/sessions/{session_id}")).await;
     let margins: Vec<f64> = status.json["progress"]["constraints"]
         .as_array()

@@ -19,6 +19,7 @@ struct Outcome {
     excess_k: f64,
     cycles: u64,
     gain: f64,
+    converged: bool,
 }
 
 fn perturbation(noisy: bool) -> Perturbation {
@@ -68,10 +69,22 @@ fn run(spline: bool, seed: u64, noisy: bool) -> Outcome {
         .zip(max.iter())
         .map(|(t, m)| t - m)
         .fold(f64::NEG_INFINITY, f64::max);
+    // Honest stops: converged only with every motion bound by something.
+    let status = engine.status();
+    let converged = status.state == cycletune::session::SessionState::Converged;
+    if converged {
+        assert!(
+            status
+                .best_limited_by
+                .iter()
+                .all(|m| m.binding != cycletune::session::Binding::None)
+        );
+    }
     Outcome {
         excess_k,
         cycles: engine.cycles_used(),
         gain: result.gain,
+        converged,
     }
 }
 
@@ -95,7 +108,8 @@ fn matrix(spline: bool, seeds: std::ops::RangeInclusive<u64>) {
     println!(
         "{}: noise-free {} cycles, gain {:.2} %, true margin {:+.3} K; noisy (seeds {seeds:?}): \
          over by > 0.05 K in {over}, worst true margin {worst:+.3} K, best {:+.3} K, median \
-         {cycles} cycles ({:.2}× noise-free), median gain {:.2} % (min {:.2} %)",
+         {cycles} cycles ({:.2}× noise-free), median gain {:.2} % (min {:.2} %), converged \
+         {} (noise-free: {})",
         if spline { "spline" } else { "bang_zero_bang" },
         exact.cycles,
         100.0 * exact.gain,
@@ -106,6 +120,8 @@ fn matrix(spline: bool, seeds: std::ops::RangeInclusive<u64>) {
         cycles / exact.cycles as f64,
         100.0 * gain,
         100.0 * runs.iter().map(|o| o.gain).fold(f64::INFINITY, f64::min),
+        runs.iter().filter(|o| o.converged).count(),
+        exact.converged,
     );
     assert!(exact.excess_k <= 1e-9, "noise-free result over the limit");
     assert_eq!(over, 0, "results over the limit by more than 0.05 K");

@@ -233,3 +233,52 @@ fn bad_safety_settings_and_readings_name_the_field_and_change_nothing() {
     }
     engine.record(&good).unwrap();
 }
+
+#[test]
+fn a_session_without_evidence_of_no_more_gain_stops_instead_of_converging() {
+    // A small first trust region and no patience: the session stops near the nominal
+    // settings, far from every limit.
+    let cell = cell();
+    let mut spec = SessionSpec::bang_zero_bang();
+    spec.rho_begin = 0.02;
+    spec.stop.rho_end = 0.02;
+    spec.stop.patience = Some(1);
+    let mut engine = Engine::new(cell.clone(), &pick_and_place(), spec).unwrap();
+    drive(&mut engine, &mut exact_sim(&cell), 1000);
+    let status = engine.status();
+    let free = status
+        .best_limited_by
+        .iter()
+        .filter(|m| m.binding == cycletune::session::Binding::None)
+        .count();
+    assert!(free > 0, "{:?}", status.best_limited_by);
+    assert_eq!(status.state, cycletune::session::SessionState::Stopped);
+    assert!(matches!(
+        status.stop_reason,
+        Some(
+            cycletune::session::StopReason::TrustRegionExhausted
+                | cycletune::session::StopReason::NoImprovement
+        )
+    ));
+    assert!(
+        status
+            .message
+            .unwrap()
+            .contains("without evidence that no more gain is available")
+    );
+    // The default session on the same cell ends with every motion bound, and says converged.
+    let mut engine = Engine::new(cell.clone(), &pick_and_place(), spec_default()).unwrap();
+    drive(&mut engine, &mut exact_sim(&cell), 1000);
+    let status = engine.status();
+    assert_eq!(status.state, cycletune::session::SessionState::Converged);
+    assert!(
+        status
+            .best_limited_by
+            .iter()
+            .all(|m| m.binding != cycletune::session::Binding::None)
+    );
+}
+
+fn spec_default() -> SessionSpec {
+    SessionSpec::bang_zero_bang()
+}

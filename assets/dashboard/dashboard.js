@@ -294,6 +294,42 @@ function drawProfiles(profiles) {
 
 // ---- session page -----------------------------------------------------------------------
 
+/** What keeps one motion from running faster, in words. */
+function describeBinding(binding) {
+  if (!binding) return "—";
+  switch (binding.kind) {
+    case "thermal_limit": return `thermal limit P${binding.point + 1}`;
+    case "joint_limit": return `joint ${binding.joint + 1} ${binding.quantity} limit`;
+    case "user_bound": return `${binding.bound} ${fmt(binding.scale, 2)}`;
+    default: return "nothing (could go faster)";
+  }
+}
+
+/** Per motion of the best cycle, what binds it. */
+function describeBindings(bindings) {
+  if (!Array.isArray(bindings) || bindings.length === 0) return "—";
+  return bindings.map((m) => `M${m.motion + 1}: ${describeBinding(m.binding)}`).join("; ");
+}
+
+/** The noise of one cycle's temperature prediction: told in K, or learnt relative to the rise. */
+function describeNoise(noise) {
+  if (!noise) return "—";
+  if (noise.source === "told") return `told σ ${noise.told_k.map((k) => fmt(k, 2)).join(", ")} K`;
+  if (noise.source === "learnt") {
+    return `learnt ${noise.relative.map((r) => pct(r)).join(", ")} of the rise (${noise.degrees_of_freedom} dof)`;
+  }
+  return "not yet known";
+}
+
+/** Whether a hot motor reading holds the session on its safest cycle. */
+function describeGuard(guard, cycles) {
+  if (guard) {
+    const readings = guard.readings_c ? guard.readings_c.map((t) => fmt(t, 1)).join(", ") : "no reading";
+    return `holding evaluation ${guard.safe_evaluation} since cycle ${guard.since_cycle} (${readings} °C)`;
+  }
+  return cycles ? `idle (${cycles} guard cycles so far)` : "idle";
+}
+
 function summaryItem(term, value) {
   return el("div", {}, el("dt", {}, term), el("dd", {}, value));
 }
@@ -351,6 +387,10 @@ async function refreshSession(id) {
     summaryItem("Current tc [s]", fmt(status.current_cycle_time_s, 3)),
     summaryItem("Best tc [s]", fmt(status.best_cycle_time_s, 3)),
     summaryItem("Gain", pct(status.gain)),
+    summaryItem("Candidate tc [s]", fmt(status.candidate_cycle_time_s, 3)),
+    summaryItem("Thermal noise", describeNoise(status.thermal_noise)),
+    summaryItem("Live guard", describeGuard(status.guard, status.guard_cycles)),
+    summaryItem("Limited by", describeBindings(status.best_limited_by)),
     summaryItem("Outer iteration", status.outer_iteration ?? "—"),
     summaryItem("Trust radius", fmt(status.trust_radius, 4)),
   );

@@ -51,7 +51,8 @@ pub const SELECTION_ALLOWANCE: f64 = 1.0;
 pub enum SessionState {
     /// Waiting for the measurement of the pending cycle.
     Running,
-    /// The optimizer converged; the result is final.
+    /// The optimizer converged with evidence that no more gain is available: at the result,
+    /// every motion is bound by a thermal point, a joint limit or a scale bound.
     Converged,
     /// Stopped by the stop rule before convergence (cycle budget, outer iterations).
     Stopped,
@@ -80,6 +81,9 @@ pub enum StopReason {
     /// The best feasible cycle time improved by less than the measured noise (or
     /// [`IMPROVEMENT_FLOOR`]) over the last `stop.patience` evaluations.
     NoImprovement,
+    /// The trust region reached rho_end (or steps fell below the measured noise), but at the
+    /// best cycle some motion is bound by nothing: more gain may be available.
+    TrustRegionExhausted,
 }
 
 /// Which stage of the algorithm the session is in.
@@ -873,6 +877,7 @@ impl Engine {
                 }
             }
             _ => {
+                let (state, reason) = self.with_evidence(state, reason);
                 if self.best.is_none_or(|b| b == 0) && self.candidate.is_some() {
                     self.message = Some(format!(
                         "no cycle faster than the nominal one was confirmed under the \
@@ -883,6 +888,42 @@ impl Engine {
                 self.end(state, reason);
             }
         }
+    }
+
+    /// `Converged` only with evidence that no more gain is available: every motion of the
+    /// result is bound by something (issue: honest stops); otherwise stopped, saying what ran
+    /// out.
+    fn with_evidence(
+        &mut self,
+        state: SessionState,
+        reason: StopReason,
+    ) -> (SessionState, StopReason) {
+        if state != SessionState::Converged {
+            return (state, reason);
+        }
+        let free: Vec<String> = self
+            .best_bindings
+            .iter()
+            .filter(|m| m.binding == super::binding::Binding::None)
+            .map(|m| m.motion.to_string())
+            .collect();
+        if self.best.is_some() && !self.best_bindings.is_empty() && free.is_empty() {
+            return (state, reason);
+        }
+        self.message = Some(if self.best.is_none_or(|b| b == 0) {
+            "stopped without a confirmed cycle faster than the nominal one".to_owned()
+        } else {
+            format!(
+                "stopped without evidence that no more gain is available: at the result, \
+                 motion(s) {} are bound by no thermal point, joint limit or scale bound",
+                free.join(", ")
+            )
+        });
+        let reason = match reason {
+            StopReason::Converged => StopReason::TrustRegionExhausted,
+            other => other,
+        };
+        (SessionState::Stopped, reason)
     }
 
     /// Per point, the largest amount by which a failed confirmation's bound exceeded its
@@ -1120,6 +1161,23 @@ impl Engine {
         }
     }
 
+    /// The scaled constraints of a completed row as the optimizer is held to them under noise,
+    /// c̃_j + (z + allowance)·σ_j/(√k·headroom_j): a thermal point binds when this reaches 0,
+    /// whatever the backoff the noise demands (the plain c̃_j when noise-free).
+    fn aimed_constraints(&self, row: usize) -> Vec<f64> {
+        let entry = &self.history[row];
+        let z = self.spec.safety.screening_quantile() + SELECTION_ALLOWANCE;
+        let root = f64::from(self.spec.cycles_per_evaluation).sqrt();
+        let headroom = self.cell.thermal().headroom();
+        let duty = self.duty(&entry.predicted_temperature_c);
+        entry
+            .constraints
+            .iter()
+            .enumerate()
+            .map(|(j, c)| c + z * self.noise.std_k(j, duty[j]) / (root * headroom[j]))
+            .collect()
+    }
+
     /// What binds each motion of the completed evaluation `row`, run as `motions`.
     fn bindings(&self, row: usize, motions: &[MotionRequest]) -> Vec<MotionBinding> {
         let entry = &self.history[row];
@@ -1137,10 +1195,15 @@ impl Engine {
                 motions,
                 &entry.parameters,
                 &scales,
-                &entry.constraints,
+                &self.aimed_constraints(row),
             )
         } else {
-            spline_bindings(&self.cell, &self.motions, motions, &entry.constraints)
+            spline_bindings(
+                &self.cell,
+                &self.motions,
+                motions,
+                &self.aimed_constraints(row),
+            )
         }
     }
 
