@@ -2468,6 +2468,12 @@ components:
         optimizer; cancelled: ended by an operator.
     StopReason:
       type: string
+      description: |
+        Why a session ended. `converged` and `no_improvement` with state `converged` come with
+        evidence (every motion of the result bound by a thermal point, a joint limit or a scale
+        bound); without it the state is `stopped` and the reason says what ran out:
+        `no_improvement` (patience), `trust_region_exhausted` (NEWUOA at rho_end), `max_cycles`,
+        `outer_iterations_exhausted`, `penalty_too_weak`.
       enum: [converged, max_cycles, outer_iterations_exhausted, penalty_too_weak, infeasible_start, too_many_aborted_cycles, optimizer_failed, no_improvement, trust_region_exhausted]
     Fleet:
       type: object
