@@ -166,6 +166,14 @@ pub struct SimArgs {
     /// Standard deviation of the velocity sensor noise [rad/s].
     #[arg(long, default_value_t = 0.0)]
     pub velocity_noise: f64,
+    /// Thermal time constant of the motors [s]: with it, every measurement carries motor
+    /// temperature readings (the session's live guard acts on them); 0 for none.
+    #[arg(long, default_value_t = 0.0)]
+    pub motor_time_constant: f64,
+    /// Motor temperatures before the first cycle, one per thermal point, comma-separated
+    /// [°C]; absent for ambient.
+    #[arg(long, value_delimiter = ',')]
+    pub motor_initial: Vec<f64>,
     /// Stop after this many cycles even if the session goes on.
     #[arg(long)]
     pub max_cycles: Option<u64>,
@@ -183,6 +191,8 @@ impl SimArgs {
             torque_noise_relative: self.torque_noise_relative,
             torque_gain_error: self.torque_gain_error,
             velocity_noise_std: self.velocity_noise,
+            motor_time_constant_s: self.motor_time_constant,
+            motor_initial_c: self.motor_initial.clone(),
             ..Perturbation::default()
         }
     }
@@ -354,6 +364,10 @@ mod tests {
             "0.05",
             "--torque-noise",
             "0.5",
+            "--motor-time-constant",
+            "900",
+            "--motor-initial",
+            "50,45.5",
         ])
         .unwrap();
         let Command::Sim(args) = cli.command else {
@@ -363,5 +377,7 @@ mod tests {
         assert_eq!(perturbation.torque_gain_error, 0.02);
         assert_eq!(perturbation.torque_noise_relative, 0.05);
         assert_eq!(perturbation.torque_noise_std, 0.5);
+        assert_eq!(perturbation.motor_time_constant_s, 900.0);
+        assert_eq!(perturbation.motor_initial_c, vec![50.0, 45.5]);
     }
 }

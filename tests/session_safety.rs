@@ -282,3 +282,49 @@ fn a_session_without_evidence_of_no_more_gain_stops_instead_of_converging() {
 fn spec_default() -> SessionSpec {
     SessionSpec::bang_zero_bang()
 }
+
+#[test]
+fn a_cell_that_starts_hot_is_held_on_its_safest_cycle_until_it_cools() {
+    // The motors start at 45 °C, over the 38 °C limits; they cool toward the nominal cycle's
+    // stabilized temperature with a time constant of 60 s.
+    let cell = cell();
+    let perturbation = cycletune::sim::Perturbation {
+        motor_time_constant_s: 60.0,
+        motor_initial_c: vec![45.0, 45.0],
+        ..cycletune::sim::Perturbation::default()
+    };
+    let output = cycletune::sim::SimOutput::MeanSquares {
+        sample_period_s: 0.004,
+    };
+    let mut sim = cycletune::sim::SimulatedCell::new(&cell, perturbation, output, 1).unwrap();
+    let mut engine = Engine::new(cell.clone(), &pick_and_place(), spec(false)).unwrap();
+    let first = engine.pending().unwrap().clone();
+    let m = sim.run(&first).unwrap();
+    engine.record(&m).unwrap();
+    let mut log = vec![m];
+    assert!(engine.status().guard.is_some());
+    // While held, every cycle is a guard cycle of the nominal settings, until a reading is
+    // under the guard.
+    while engine.status().guard.is_some() {
+        let request = engine.pending().unwrap().clone();
+        assert_eq!(request.purpose, CyclePurpose::Guard);
+        assert_eq!(request.motions, first.motions);
+        let m = sim.run(&request).unwrap();
+        engine.record(&m).unwrap();
+        log.push(m);
+        assert!(log.len() < 100, "the motors never cooled");
+    }
+    let readings = sim.motor_temperatures().unwrap().to_vec();
+    assert!(readings.iter().all(|t| *t <= 38.0), "{readings:?}");
+    let held = engine.status().guard_cycles;
+    assert!(held >= 5, "{held} guard cycles");
+    // The nominal's second cycle comes next, then the session runs to a confirmed result.
+    let next = engine.pending().unwrap();
+    assert_eq!((next.purpose, next.sample), (CyclePurpose::Nominal, 1));
+    log.extend(drive(&mut engine, &mut sim, 1000));
+    assert!(engine.is_finished());
+    let result = engine.result().unwrap();
+    assert!(result.gain > 0.05, "{result:?}");
+    let replayed = Engine::replay(cell, &pick_and_place(), spec(false), &log).unwrap();
+    assert_eq!(replayed.status(), engine.status());
+}

@@ -1118,3 +1118,66 @@ fn a_malformed_law_names_its_field() {
         "{err}"
     );
 }
+
+#[test]
+fn motor_readings_follow_the_first_order_response_to_the_stabilized_temperature() {
+    let request = nominal_request();
+    let tau = 120.0;
+    let start = vec![50.0, 20.0];
+    let reading = Perturbation {
+        plc_wait_s: 0.3,
+        motor_time_constant_s: tau,
+        motor_initial_c: start.clone(),
+        ..Perturbation::default()
+    };
+    let output = SimOutput::MeanSquares {
+        sample_period_s: 0.004,
+    };
+    let mut sim = SimulatedCell::new(&cell(), reading.clone(), output, 3).unwrap();
+    let mut plain = SimulatedCell::new(
+        &cell(),
+        Perturbation {
+            motor_time_constant_s: 0.0,
+            motor_initial_c: Vec::new(),
+            ..reading
+        },
+        output,
+        3,
+    )
+    .unwrap();
+    let stabilized = sim.true_temperature(&request).unwrap();
+    for n in 1..=40 {
+        let m = sim.run(&request).unwrap();
+        let Measurement::Completed {
+            cycle_time_s,
+            motor_temperature_c: Some(read),
+            ..
+        } = &m
+        else {
+            panic!("a completed measurement with readings: {m:?}")
+        };
+        // Closed form of n identical cycles: T_n = T_ss + (T_0 − T_ss)·exp(−n·t_c/τ).
+        let decay = (-(n as f64) * cycle_time_s / tau).exp();
+        for j in 0..2 {
+            let expected = stabilized[j] + (start[j] - stabilized[j]) * decay;
+            assert!((read[j] - expected).abs() < 1e-9, "cycle {n}, point {j}");
+        }
+        // Readings draw no randomness: the measured duty is the same as without them.
+        let other = plain.run(&request).unwrap();
+        let (Measurement::Completed { duty: a, .. }, Measurement::Completed { duty: b, .. }) =
+            (&m, &other)
+        else {
+            panic!("both complete")
+        };
+        assert_eq!(a, b);
+    }
+    let bad = Perturbation {
+        motor_time_constant_s: 60.0,
+        motor_initial_c: vec![40.0],
+        ..Perturbation::default()
+    };
+    let Err(err) = SimulatedCell::new(&cell(), bad, output, 1) else {
+        panic!("one initial temperature for two points accepted")
+    };
+    assert!(err.to_string().starts_with("motor_initial_c"), "{err}");
+}

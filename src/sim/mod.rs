@@ -108,6 +108,12 @@ pub struct Perturbation {
     pub velocity_noise_std: f64,
     /// Probability that a cycle is aborted [-].
     pub abort_probability: f64,
+    /// Thermal time constant of the motors [s]: with it, every measurement carries the motor
+    /// temperatures, which move each cycle toward that cycle's stabilized temperature,
+    /// T ← T_ss + (T − T_ss)·exp(−t_c/τ); 0 for no readings.
+    pub motor_time_constant_s: f64,
+    /// Motor temperatures before the first cycle, per thermal point [°C]; empty for ambient.
+    pub motor_initial_c: Vec<f64>,
 }
 
 impl Default for Perturbation {
@@ -123,6 +129,8 @@ impl Default for Perturbation {
             torque_gain_error: 0.0,
             velocity_noise_std: 0.0,
             abort_probability: 0.0,
+            motor_time_constant_s: 0.0,
+            motor_initial_c: Vec::new(),
         }
     }
 }
@@ -163,6 +171,19 @@ impl Perturbation {
         check("torque_gain_error".into(), self.torque_gain_error, false)?;
         check("velocity_noise_std".into(), self.velocity_noise_std, false)?;
         check("abort_probability".into(), self.abort_probability, false)?;
+        check(
+            "motor_time_constant_s".into(),
+            self.motor_time_constant_s,
+            false,
+        )?;
+        for (j, t) in self.motor_initial_c.iter().enumerate() {
+            if !(t.is_finite() && (-60.0..=400.0).contains(t)) {
+                return Err(SimError::InvalidPerturbation {
+                    field: format!("motor_initial_c[{j}]"),
+                    reason: format!("{t} °C must be in [-60, 400]"),
+                });
+            }
+        }
         if self.abort_probability >= 1.0 {
             return Err(SimError::InvalidPerturbation {
                 field: "abort_probability".into(),
@@ -326,6 +347,8 @@ pub struct SimulatedCell {
     perturbation: Perturbation,
     output: SimOutput,
     rng: SplitMix64,
+    /// Motor temperatures now, per point [°C], when the cell reports them.
+    motors: Option<Vec<f64>>,
 }
 
 impl SimulatedCell {
@@ -349,6 +372,24 @@ impl SimulatedCell {
                 reason: format!("{period} s must be finite and > 0"),
             });
         }
+        let points = cell.thermal().points();
+        let initial = &perturbation.motor_initial_c;
+        if !initial.is_empty() && initial.len() != points {
+            return Err(SimError::InvalidPerturbation {
+                field: "motor_initial_c".into(),
+                reason: format!(
+                    "has {} entries, the cell has {points} thermal points",
+                    initial.len()
+                ),
+            });
+        }
+        let motors = (perturbation.motor_time_constant_s > 0.0).then(|| {
+            if initial.is_empty() {
+                vec![cell.thermal().ambient_c(); points]
+            } else {
+                initial.clone()
+            }
+        });
         let model = cell.robot().clone();
         let friction = model.friction();
         let robot = TrueRobot {
@@ -363,6 +404,7 @@ impl SimulatedCell {
             perturbation,
             output,
             rng: SplitMix64::new(seed),
+            motors,
         })
     }
 
@@ -378,7 +420,7 @@ impl SimulatedCell {
             return Ok(Measurement::Aborted {
                 cycle: request.cycle,
                 reason: "simulated safety stop".into(),
-                motor_temperature_c: None,
+                motor_temperature_c: self.motors.clone(),
             });
         }
         let gain = if self.perturbation.torque_gain_error > 0.0 {
@@ -394,12 +436,33 @@ impl SimulatedCell {
                 MeasuredDuty::Traces(self.traces(&pieces, cycle_time, sample_period_s, gain))
             }
         };
+        let motor_temperature_c = self.warm_motors(&pieces, cycle_time);
         Ok(Measurement::Completed {
             cycle: request.cycle,
             cycle_time_s: cycle_time,
             duty,
-            motor_temperature_c: None,
+            motor_temperature_c,
         })
+    }
+
+    /// Moves the motor temperatures one cycle toward the cycle's stabilized temperature, by
+    /// the first-order response of eq. (1)'s model with time constant τ; `None` without
+    /// readings. Draws no randomness.
+    fn warm_motors(&mut self, pieces: &[Piece], cycle_time: f64) -> Option<Vec<f64>> {
+        let tau = self.perturbation.motor_time_constant_s;
+        self.motors.as_ref()?;
+        let stabilized = self.stabilized(&self.true_duty(pieces, cycle_time));
+        let decay = (-cycle_time / tau).exp();
+        let motors = self.motors.as_mut()?;
+        for (t, ss) in motors.iter_mut().zip(&stabilized) {
+            *t = ss + (*t - ss) * decay;
+        }
+        Some(motors.clone())
+    }
+
+    /// The motor temperatures now, per point [°C], when the cell reports them.
+    pub fn motor_temperatures(&self) -> Option<&[f64]> {
+        self.motors.as_deref()
     }
 
     /// Mean squares of the cycle as the true robot runs it with the PLC wait at its mean
@@ -414,13 +477,17 @@ impl SimulatedCell {
     /// Stabilized temperature per thermal point [°C] of the cycle as the true robot runs it,
     /// eq. (1) on [`Self::true_mean_squares`]: T_j = T_amb + γ_j + Σ_k A_jk I_k + B_jk V_k.
     pub fn true_temperature(&self, request: &CycleRequest) -> Result<Vec<f64>, SimError> {
-        let duty = self.true_mean_squares(request)?;
+        Ok(self.stabilized(&self.true_mean_squares(request)?))
+    }
+
+    /// Eq. (1) on true mean squares, per point [°C].
+    fn stabilized(&self, duty: &TrueDuty) -> Vec<f64> {
         let (a, b) = (
             self.thermal.torque_resistance(),
             self.thermal.velocity_resistance(),
         );
         let gamma = self.thermal.constant_rise();
-        Ok((0..self.thermal.points())
+        (0..self.thermal.points())
             .map(|j| {
                 let heating: f64 = (0..self.robot.axes())
                     .map(|k| {
@@ -429,7 +496,7 @@ impl SimulatedCell {
                     .sum();
                 self.thermal.ambient_c() + gamma[j] + heating
             })
-            .collect())
+            .collect()
     }
 
     /// The thermal model of the cell.
