@@ -806,6 +806,13 @@ paths:
         gives the stabilized temperature of each point, the margin T_max − T [K], and, when the
         cycle time is known, the constraint of eq. (7), −margin·t_c [K·s] (≤ 0 is admissible).
         Give `trace` or `mean_squares`, not both.
+
+        A trace is read as samples of signals that are linear between samples; the default
+        quadrature, `linear_interpolant`, integrates their squares exactly on any spacing and is
+        never negative. `simpson` is accepted for evenly spaced timestamps only (every step within
+        1e-6 of the mean step), a 422 on `quadrature` otherwise. Plausible magnitudes, a 422
+        naming the field outside them: trace span and `duration` ≤ 1e6 s, |torque| ≤ 1e6 N·m,
+        |velocity| ≤ 1e6 rad/s, mean squares ≤ 1e12 (N²·m² or rad²/s²).
       requestBody:
         required: true
         content:
@@ -817,7 +824,7 @@ paths:
                 timestamps: [0.0, 0.2, 0.45, 0.7, 0.9, 1.1, 1.36, 1.6, 1.8, 2.0]
                 torque: [[95.0, 60.0, 22.0, 18.0, 15.0, -70.0, -110.0, -40.0, -20.0, 0.0]]
                 velocity: [[0.0, 1.8, 3.4, 3.9, 4.0, 3.6, 2.1, 0.9, 0.3, 0.0]]
-              quadrature: simpson
+              quadrature: linear_interpolant
       responses:
         "200":
           description: Temperatures, margins and the limiting point.
@@ -2047,27 +2054,31 @@ components:
             timestamps:
               type: array
               items: {type: number}
-              description: Sample times, strictly increasing, at most 200000 [s].
+              description: Sample times, strictly increasing, at most 200000, spanning at most 1e6 [s].
             torque:
               type: array
-              description: Torque per axis and sample [N·m].
-              items: {type: array, items: {type: number}}
+              description: Torque per axis and sample, linear between samples [N·m].
+              items: {type: array, items: {type: number, minimum: -1.0e6, maximum: 1.0e6}}
             velocity:
               type: array
-              description: Velocity per axis and sample [rad/s].
-              items: {type: array, items: {type: number}}
+              description: Velocity per axis and sample, linear between samples [rad/s].
+              items: {type: array, items: {type: number, minimum: -1.0e6, maximum: 1.0e6}}
         quadrature:
           type: string
           enum: [trapezoid, linear_interpolant, simpson]
-          default: simpson
+          default: linear_interpolant
+          description: |
+            `linear_interpolant`: exact ∫x² of the signal linear between samples, Σ h(a² + ab +
+            b²)/3. `trapezoid`: eq. (36), Σ h(a² + b²)/2. `simpson`: composite Simpson on x²,
+            evenly spaced timestamps only (steps within 1e-6 of the mean step), else a 422.
         mean_squares:
           type: object
           additionalProperties: false
           required: [mean_sq_torque, mean_sq_velocity]
           properties:
-            mean_sq_torque: {type: array, items: {type: number}, description: "I_k per axis [N²·m²]."}
-            mean_sq_velocity: {type: array, items: {type: number}, description: "V_k per axis [rad²/s²]."}
-            duration: {type: [number, "null"], description: "Cycle time [s]."}
+            mean_sq_torque: {type: array, items: {type: number, minimum: 0, maximum: 1.0e12}, description: "I_k per axis [N²·m²]."}
+            mean_sq_velocity: {type: array, items: {type: number, minimum: 0, maximum: 1.0e12}, description: "V_k per axis [rad²/s²]."}
+            duration: {type: [number, "null"], exclusiveMinimum: 0, maximum: 1.0e6, description: "Cycle time [s]."}
     Prediction:
       type: object
       properties:

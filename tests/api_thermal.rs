@@ -473,3 +473,98 @@ fn torque_of(trace: &Value, axis: usize) -> Value {
 fn f64_of(value: &Value) -> f64 {
     value.as_f64().unwrap()
 }
+
+#[tokio::test]
+async fn uneven_traces_and_implausible_magnitudes() {
+    let server = TestServer::start().await;
+    let cell = server.create("/v1/cells", &two_axis_cell()).await;
+    let url = format!("/v1/cells/{}/thermal-prediction", cell["cell_id"]);
+    let trace = |timestamps: Value, torque: Value| {
+        let zeros = json!(vec![0.0; timestamps.as_array().unwrap().len()]);
+        json!({"trace": {"timestamps": timestamps, "torque": [torque, zeros.clone()],
+                         "velocity": [zeros.clone(), zeros]}})
+    };
+    // The spike: linear between samples, ∫x² = 100·0.001/3 over 0.021 s = 100/63.
+    let spike = trace(
+        json!([0.0, 0.001, 0.011, 0.021]),
+        json!([10.0, 0.0, 0.0, 0.0]),
+    );
+    // The ramp: (1 + 5 + 25)/3 over the 1 s interval, the 1e-300 s one negligible.
+    let ramp = trace(json!([0.0, 1e-300, 1.0]), json!([1.0, 5.0, 1.0]));
+    for (body, exact) in [(&spike, 100.0 / 63.0), (&ramp, 31.0 / 3.0)] {
+        let reply = server.json(Method::POST, &url, body).await;
+        assert_eq!(reply.status, 200, "{}", reply.text);
+        let got = f64_of(&reply.json["mean_sq_torque"][0]);
+        assert!((got - exact).abs() < 1e-12, "{got} vs {exact}");
+        let simpson = with(body.clone(), "/quadrature", json!("simpson"));
+        let reply = server.json(Method::POST, &url, &simpson).await;
+        assert_problem(&reply, 422, Some("quadrature"));
+    }
+    // Evenly spaced samples: Simpson is accepted and exact on a linear torque (x² quadratic).
+    let even = trace(
+        json!([0.0, 0.5, 1.0, 1.5, 2.0]),
+        json!([0.0, 1.0, 2.0, 3.0, 4.0]),
+    );
+    let reply = server
+        .json(
+            Method::POST,
+            &url,
+            &with(even, "/quadrature", json!("simpson")),
+        )
+        .await;
+    assert_eq!(reply.status, 200, "{}", reply.text);
+    // x = 2t on [0, 2]: ∫x² = 32/3 over 2 s.
+    assert!((f64_of(&reply.json["mean_sq_torque"][0]) - 16.0 / 3.0).abs() < 1e-12);
+
+    let squares = json!({"mean_squares": {"mean_sq_torque": [100.0, 100.0],
+                                          "mean_sq_velocity": [1.0, 1.0], "duration": 2.0}});
+    let cases: Vec<(Value, &str)> = vec![
+        (
+            with(squares.clone(), "/mean_squares/duration", json!(1e308)),
+            "mean_squares.duration",
+        ),
+        (
+            with(squares.clone(), "/mean_squares/duration", json!(1.5e6)),
+            "mean_squares.duration",
+        ),
+        (
+            with(
+                squares.clone(),
+                "/mean_squares/mean_sq_torque/0",
+                json!(1e308),
+            ),
+            "mean_squares.mean_sq_torque[0]",
+        ),
+        (
+            with(
+                squares.clone(),
+                "/mean_squares/mean_sq_velocity/1",
+                json!(2e12),
+            ),
+            "mean_squares.mean_sq_velocity[1]",
+        ),
+        (
+            trace(json!([0.0, 1.0]), json!([1e200, 0.0])),
+            "trace.torque[0][0]",
+        ),
+        (
+            trace(json!([0.0, 1e308]), json!([1.0, 1.0])),
+            "trace.timestamps[1]",
+        ),
+    ];
+    for (body, field) in cases {
+        let reply = server.json(Method::POST, &url, &body).await;
+        assert_problem(&reply, 422, Some(field));
+    }
+    // The largest plausible values still answer with finite numbers only.
+    let largest = json!({"mean_squares": {"mean_sq_torque": [1e12, 1e12],
+                                          "mean_sq_velocity": [1e12, 1e12], "duration": 1e6}});
+    let reply = server.json(Method::POST, &url, &largest).await;
+    assert_eq!(reply.status, 200, "{}", reply.text);
+    for key in ["stabilized_temperature_c", "margin_k", "constraint"] {
+        for v in reply.json[key].as_array().unwrap() {
+            assert!(v.as_f64().is_some_and(f64::is_finite), "{key}: {v}");
+        }
+    }
+    server.stop().await;
+}

@@ -87,7 +87,7 @@ pub struct PredictionRequest {
     /// Sampled traces of one cycle, as a PLC records them.
     #[serde(default)]
     pub trace: Option<SampledTrace>,
-    /// Quadrature of the traces; Simpson by default.
+    /// Quadrature of the traces; the exact rule of the linear-between-samples model by default.
     #[serde(default)]
     pub quadrature: Option<Quadrature>,
     /// Mean squares of one cycle instead of traces.

@@ -35,5 +35,8 @@ pub use serial_arm::{
 };
 pub use spline_path::{KnotSpacing, SplineEnds, SplinePath};
 pub use thermal::{ThermalModel, ThermalModelSpec};
-pub use trace::{CycleDuty, CycleIntegrals, Quadrature, SampledTrace, ThermalPrediction};
+pub use trace::{
+    CycleDuty, CycleIntegrals, EVEN_STEP_TOLERANCE, MAX_DURATION, MAX_MEAN_SQUARE,
+    MAX_SAMPLE_MAGNITUDE, Quadrature, SampledTrace, ThermalPrediction,
+};
 pub use urdf::{CONTINUOUS_JOINT_RANGE, UrdfOptions};

@@ -4,22 +4,42 @@
 //! q̇_k(t_i) [rad/s] per axis k), then the stabilized temperature of each point, its margin to
 //! T_max and the constraint of eq. (7): ∫(AΓ² + Bq̇²)dt − (T_max − γ − T_amb)·t_c.
 //!
-//! Quadrature rules for ∫x(t)² dt on the samples, h_i = t_{i+1} − t_i, h = max h_i:
+//! Signal model: each trace holds samples of a signal that is linear between samples (a PLC's
+//! sample-and-ramp record); its exact ∫x(t)² dt is what the default rule computes.
+//!
+//! Quadrature rules for ∫x(t)² dt on the samples, h_i = t_{i+1} − t_i:
+//! - [`Quadrature::LinearInterpolant`] (default): Σ h_i (x_i² + x_i x_{i+1} + x_{i+1}²)/3, the
+//!   exact integral of the square of the piecewise-linear interpolant; never negative (each term
+//!   is h_i·((x_i + x_{i+1})² + x_i² + x_{i+1}²)/6), exact for the signal model above, error
+//!   O(h²) for a smooth signal.
 //! - [`Quadrature::Trapezoid`]: Σ h_i (x_i² + x_{i+1}²)/2, the paper's eq. (36); error O(h²),
 //!   exact only when x² is piecewise linear.
-//! - [`Quadrature::LinearInterpolant`]: Σ h_i (x_i² + x_i x_{i+1} + x_{i+1}²)/3, the exact
-//!   integral of the square of the piecewise-linear interpolant; exact for signals that are
-//!   linear between samples (a PLC's ramped set-points), error O(h²) otherwise.
-//! - [`Quadrature::Simpson`] (default): composite Simpson for uneven spacing on x², the exact
-//!   integral of the parabola through each pair of intervals (the last interval of an odd count
-//!   by the parabola through the last three samples). Exact when x² is piecewise quadratic
-//!   (x linear) on each pair, error O(h⁴) for smooth traces on smoothly varying or jittered grids
-//!   (O(h³) in the worst case of arbitrarily uneven spacing).
+//! - [`Quadrature::Simpson`]: composite Simpson on x² for evenly spaced timestamps only (every
+//!   step within [`EVEN_STEP_TOLERANCE`] of the mean step; the last interval of an odd count by
+//!   the parabola through the last three samples). Its weights are then all positive, so it is
+//!   never negative; error O(h⁴) for smooth signals. On uneven spacing the parabola weights
+//!   (2 − h_{i+1}/h_i) turn negative and the sum can be (−69.84 for a 10 N·m spike sampled at
+//!   1 ms before two 10 ms steps), so an uneven trace is refused on `quadrature`.
+//!
+//! Plausible magnitudes, refused outside so that nothing overflows downstream: cycle times and
+//! trace spans up to [`MAX_DURATION`], torque and velocity samples up to [`MAX_SAMPLE_MAGNITUDE`]
+//! in absolute value, mean squares up to [`MAX_MEAN_SQUARE`].
 
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 
 use super::error::{ModelError, finite, positive, shape};
+
+/// Longest cycle time or trace span accepted [s] (about 11.6 days).
+pub const MAX_DURATION: f64 = 1e6;
+/// Largest |torque| [N·m] or |velocity| [rad/s] sample accepted in a trace.
+pub const MAX_SAMPLE_MAGNITUDE: f64 = 1e6;
+/// Largest mean square accepted, torque [N²·m²] or velocity [rad²/s²]: [`MAX_SAMPLE_MAGNITUDE`]².
+pub const MAX_MEAN_SQUARE: f64 = 1e12;
+/// Simpson's rule applies when every step is within this fraction of the mean step [-]; far
+/// below the ratio at which a parabola weight turns negative (2), far above the rounding of
+/// timestamps written as multiples of a period.
+pub const EVEN_STEP_TOLERANCE: f64 = 1e-6;
 use super::thermal::ThermalModel;
 
 /// Rule used to integrate a squared signal over sampled timestamps.
@@ -28,11 +48,38 @@ use super::thermal::ThermalModel;
 pub enum Quadrature {
     /// Trapezoid on the squared samples (paper eq. 36), second order.
     Trapezoid,
-    /// Exact integral of the squared piecewise-linear interpolant, second order.
-    LinearInterpolant,
-    /// Composite Simpson for uneven spacing on the squared samples, fourth order.
+    /// Exact integral of the squared piecewise-linear interpolant (the documented signal model),
+    /// second order for other signals.
     #[default]
+    LinearInterpolant,
+    /// Composite Simpson on the squared samples, fourth order; evenly spaced timestamps only.
     Simpson,
+}
+
+impl Quadrature {
+    /// Checks that the rule applies to `timestamps` (strictly increasing, at least two):
+    /// Simpson needs evenly spaced samples, refused on `quadrature` otherwise.
+    pub fn check(self, timestamps: &[f64]) -> Result<(), ModelError> {
+        if self != Self::Simpson || timestamps.len() < 2 {
+            return Ok(());
+        }
+        let n = timestamps.len();
+        let mean = (timestamps[n - 1] - timestamps[0]) / (n - 1) as f64;
+        for (i, w) in timestamps.windows(2).enumerate() {
+            let step = w[1] - w[0];
+            if (step - mean).abs() > EVEN_STEP_TOLERANCE * mean {
+                return Err(ModelError::Invalid {
+                    field: "quadrature".into(),
+                    reason: format!(
+                        "simpson needs evenly spaced timestamps, but step {i} is {step} s and \
+                         the mean step {mean} s; use linear_interpolant (the default) for \
+                         uneven traces"
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
 }
 
 /// One measured cycle as a PLC records it: shared timestamps, torque and velocity per axis.
@@ -75,18 +122,39 @@ impl CycleIntegrals {
     }
 
     fn validate(&self, axes: usize) -> Result<(), ModelError> {
-        positive("duration", self.duration)?;
-        check_values("int_sq_torque", &self.int_sq_torque, axes)?;
-        check_values("int_sq_velocity", &self.int_sq_velocity, axes)
+        check_duration("duration", self.duration)?;
+        let largest = MAX_MEAN_SQUARE * self.duration;
+        check_values("int_sq_torque", &self.int_sq_torque, axes, largest)?;
+        check_values("int_sq_velocity", &self.int_sq_velocity, axes, largest)
     }
 }
 
-fn check_values(field: &str, values: &[f64], axes: usize) -> Result<(), ModelError> {
+/// Checks that a cycle time is in (0, [`MAX_DURATION`]].
+fn check_duration(field: &str, value: f64) -> Result<(), ModelError> {
+    positive(field, value)?;
+    at_most(field, value, MAX_DURATION)
+}
+
+fn check_values(field: &str, values: &[f64], axes: usize, largest: f64) -> Result<(), ModelError> {
     shape(field, axes, values.len())?;
     for (k, v) in values.iter().enumerate() {
-        super::error::non_negative(format!("{field}[{k}]"), *v)?;
+        let name = format!("{field}[{k}]");
+        super::error::non_negative(name.clone(), *v)?;
+        at_most(name, *v, largest)?;
     }
     Ok(())
+}
+
+/// Refuses `value` above `largest`, naming the field and the bound.
+fn at_most(field: impl Into<String>, value: f64, largest: f64) -> Result<(), ModelError> {
+    if value <= largest {
+        Ok(())
+    } else {
+        Err(ModelError::Invalid {
+            field: field.into(),
+            reason: format!("{value} is above the plausible maximum {largest:e}"),
+        })
+    }
 }
 
 /// ∫x(t)² dt over the samples by `rule`; `timestamps` strictly increasing, same length as `x`.
@@ -156,6 +224,15 @@ impl SampledTrace {
                 });
             }
         }
+        let span = self.timestamps[n - 1] - self.timestamps[0];
+        if span > MAX_DURATION {
+            return Err(ModelError::Invalid {
+                field: format!("timestamps[{}]", n - 1),
+                reason: format!(
+                    "the trace spans {span} s, more than the plausible maximum {MAX_DURATION:e} s"
+                ),
+            });
+        }
         if self.torque.is_empty() {
             return Err(ModelError::Invalid {
                 field: "torque".into(),
@@ -167,18 +244,28 @@ impl SampledTrace {
             for (k, samples) in signal.iter().enumerate() {
                 shape(format!("{name}[{k}]"), n, samples.len())?;
                 for (i, v) in samples.iter().enumerate() {
-                    finite(format!("{name}[{k}][{i}]"), *v)?;
+                    let field = format!("{name}[{k}][{i}]");
+                    finite(field.clone(), *v)?;
+                    at_most(field, v.abs(), MAX_SAMPLE_MAGNITUDE)?;
                 }
             }
         }
         Ok(())
     }
 
-    /// Integrals of squared torque and velocity over the trace by `rule`, after validation.
+    /// Integrals of squared torque and velocity over the trace by `rule`, after validation (the
+    /// trace, then the rule on its timestamps). Sessions and the thermal prediction both take
+    /// their mean squares from here, with [`Quadrature::default`] unless the caller chose.
     pub fn integrals(&self, rule: Quadrature) -> Result<CycleIntegrals, ModelError> {
         self.validate()?;
+        rule.check(&self.timestamps)?;
+        Ok(self.integrals_unchecked(rule))
+    }
+
+    /// [`Self::integrals`] of a trace already validated and checked against `rule`.
+    fn integrals_unchecked(&self, rule: Quadrature) -> CycleIntegrals {
         let t = &self.timestamps;
-        Ok(CycleIntegrals {
+        CycleIntegrals {
             duration: t[t.len() - 1] - t[0],
             int_sq_torque: self
                 .torque
@@ -190,7 +277,7 @@ impl SampledTrace {
                 .iter()
                 .map(|x| integrate_squared(t, x, rule))
                 .collect(),
-        })
+        }
     }
 }
 
@@ -202,7 +289,7 @@ pub enum CycleDuty {
     Trace {
         /// The traces.
         trace: SampledTrace,
-        /// Quadrature rule; Simpson by default.
+        /// Quadrature rule; the linear interpolant by default.
         #[serde(default)]
         quadrature: Quadrature,
     },
@@ -249,9 +336,9 @@ impl ThermalModel {
         let (mean_sq_torque, mean_sq_velocity, duration) = match duty {
             CycleDuty::Trace { trace, quadrature } => {
                 shape("trace.torque", axes, trace.torque.len())?;
-                let integrals = trace
-                    .integrals(*quadrature)
-                    .map_err(|e| prefixed("trace", e))?;
+                trace.validate().map_err(|e| prefixed("trace", e))?;
+                quadrature.check(&trace.timestamps)?;
+                let integrals = trace.integrals_unchecked(*quadrature);
                 (
                     integrals.mean_sq_torque(),
                     integrals.mean_sq_velocity(),
@@ -271,10 +358,10 @@ impl ThermalModel {
                 mean_sq_velocity,
                 duration,
             } => {
-                check_values("mean_sq_torque", mean_sq_torque, axes)?;
-                check_values("mean_sq_velocity", mean_sq_velocity, axes)?;
+                check_values("mean_sq_torque", mean_sq_torque, axes, MAX_MEAN_SQUARE)?;
+                check_values("mean_sq_velocity", mean_sq_velocity, axes, MAX_MEAN_SQUARE)?;
                 if let Some(d) = duration {
-                    positive("duration", *d)?;
+                    check_duration("duration", *d)?;
                 }
                 (mean_sq_torque.clone(), mean_sq_velocity.clone(), *duration)
             }
@@ -284,10 +371,28 @@ impl ThermalModel {
             &DVector::from_column_slice(&mean_sq_velocity),
         );
         let margin = self.max_c() - &temperature;
+        let constraint: Option<Vec<f64>> =
+            duration.map(|d| margin.iter().map(|m| -m * d).collect());
+        // Bounded inputs keep this finite unless the cell's own coefficients are extreme; an
+        // answer with a non-finite number is refused rather than sent as `null`.
+        let finite_answer = margin.iter().all(|m| m.is_finite())
+            && constraint.iter().flatten().all(|c| c.is_finite());
+        if !finite_answer {
+            return Err(ModelError::Invalid {
+                field: match duty {
+                    CycleDuty::Trace { .. } => "trace",
+                    CycleDuty::Integrals(_) => "int_sq_torque",
+                    CycleDuty::MeanSquares { .. } => "mean_sq_torque",
+                }
+                .into(),
+                reason: "the cell's thermal model gives a non-finite temperature for this duty"
+                    .into(),
+            });
+        }
         let limiting_point = margin.argmin().0;
         Ok(ThermalPrediction {
             within_limits: margin.iter().all(|m| *m >= 0.0),
-            constraint: duration.map(|d| margin.iter().map(|m| -m * d).collect()),
+            constraint,
             mean_sq_torque,
             mean_sq_velocity,
             duration,
@@ -344,16 +449,24 @@ mod tests {
             .collect()
     }
 
+    /// Evenly spaced timestamps on [0, 1], n intervals.
+    fn even(n: usize) -> Vec<f64> {
+        (0..=n).map(|i| i as f64 / n as f64).collect()
+    }
+
     #[test]
-    fn simpson_is_exact_for_linear_signals_on_uneven_grids() {
+    fn linear_signals_are_exact_on_uneven_grids_and_simpson_on_even_ones() {
         // x = 2 − 3t ⇒ ∫₀¹ x² dt = [−(2 − 3t)³/9]₀¹ = (8 + 1)/9 = 1.
         for n in [2, 3, 7, 10] {
             let t = jittered(n);
             let x: Vec<f64> = t.iter().map(|t| 2.0 - 3.0 * t).collect();
-            let got = integrate_squared(&t, &x, Quadrature::Simpson);
-            assert!((got - 1.0).abs() < 1e-13, "n={n}: {got}");
             let exact = integrate_squared(&t, &x, Quadrature::LinearInterpolant);
             assert!((exact - 1.0).abs() < 1e-13, "n={n}: {exact}");
+            let t = even(n);
+            let x: Vec<f64> = t.iter().map(|t| 2.0 - 3.0 * t).collect();
+            assert!(Quadrature::Simpson.check(&t).is_ok());
+            let got = integrate_squared(&t, &x, Quadrature::Simpson);
+            assert!((got - 1.0).abs() < 1e-13, "n={n}: {got}");
         }
     }
 
@@ -372,19 +485,39 @@ mod tests {
         //   = 1/2 − sin(6)/12 + (1 − cos 3)/3 + 1/4.
         let exact = 0.5 - 6f64.sin() / 12.0 + (1.0 - 3f64.cos()) / 3.0 + 0.25;
         let error = |n: usize, rule| {
-            let t = jittered(n);
+            // Simpson applies to even grids only; the others are run on jittered ones.
+            let t = if rule == Quadrature::Simpson {
+                even(n)
+            } else {
+                jittered(n)
+            };
             let x: Vec<f64> = t.iter().map(|t| (3.0 * t).sin() + 0.5).collect();
             (integrate_squared(&t, &x, rule) - exact).abs()
         };
         for (rule, order) in [
             (Quadrature::Trapezoid, 2.0),
             (Quadrature::LinearInterpolant, 2.0),
-            (Quadrature::Simpson, 3.0),
+            (Quadrature::Simpson, 4.0),
         ] {
             let observed = (error(40, rule) / error(320, rule)).log2() / 3.0;
             assert!(observed > order - 0.3, "{rule:?}: order {observed}");
         }
         assert!(error(320, Quadrature::Simpson) < 1e-8);
+    }
+
+    #[test]
+    fn simpson_refuses_uneven_timestamps_by_name() {
+        let err = Quadrature::Simpson
+            .check(&[0.0, 0.001, 0.011, 0.021])
+            .unwrap_err();
+        assert_eq!(err.field(), "quadrature");
+        assert!(Quadrature::Simpson.check(&[0.0, 1e-300, 1.0]).is_err());
+        // Multiples of a 4 ms period far from the origin stay even within rounding.
+        let t: Vec<f64> = (0..1000).map(|i| 3600.0 + 0.004 * i as f64).collect();
+        assert!(Quadrature::Simpson.check(&t).is_ok());
+        for rule in [Quadrature::Trapezoid, Quadrature::LinearInterpolant] {
+            assert!(rule.check(&[0.0, 1e-300, 1.0]).is_ok());
+        }
     }
 
     #[test]

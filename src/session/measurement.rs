@@ -118,7 +118,7 @@ pub(crate) fn evaluate(
                     ));
                 }
             }
-            let integrals = trace.integrals(Quadrature::Simpson).map_err(|e| {
+            let integrals = trace.integrals(Quadrature::default()).map_err(|e| {
                 SessionError::measurement(format!("duty.{}", e.field()), e.to_string())
             })?;
             let span = integrals.duration;
