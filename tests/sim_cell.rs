@@ -201,7 +201,7 @@ fn traces_converge_to_the_exact_mean_squares_as_the_period_shrinks() {
         };
         assert_eq!(*trace.timestamps.last().unwrap(), *cycle_time_s);
         let integrals = trace
-            .integrals(cycletune::model::Quadrature::Simpson)
+            .integrals(cycletune::model::Quadrature::default())
             .unwrap();
         let got = integrals.mean_sq_torque();
         let error = (0..3)
@@ -472,8 +472,8 @@ fn unperturbed_sim_agrees_with_the_profile_code_on_bang_zero_bang_and_spline_mot
 
 #[test]
 fn unperturbed_sim_agrees_with_the_profile_code_on_a_serial_arm_with_gravity() {
-    // Puma 560: coupled inertia, Coriolis and gravity terms, torque held at rest. The profile's
-    // fixed 4×5-point rule is not exact here, so the agreement measures both quadratures.
+    // Puma 560: coupled inertia, Coriolis and gravity terms, torque held at rest. Neither
+    // quadrature is exact here (both adapt), so the agreement measures both.
     let arm = cycletune::model::puma560();
     let limits = arm.limits().to_vec();
     let cell = CellModel::new(Arc::new(arm), limits, cycletune::model::puma560_thermal()).unwrap();
@@ -733,13 +733,10 @@ fn an_analytic_move_with_thin_boundary_layers_is_integrated_to_its_closed_form()
     assert!(gaps.iter().all(|g| *g < 1e-9), "{gaps:?}");
 }
 
-#[test]
-fn a_long_move_of_a_gravity_loaded_link_is_integrated_to_its_closed_form() {
-    // One revolute link in a vertical plane (standard DH, a = L, point mass m at the link end,
-    // gravity along −y) turning 24 times at the constant speed ω = Δq/T of a spline law with zero
-    // knot accelerations: Γ = mgL cos(q) + F_v ω + F_s, and over whole turns
-    // ∫Γ² = (mgL)² T/2 + (F_v ω + F_s)² T, ∫q̇² = ω² T. Γ² oscillates 48 times.
-    let (mass, length, viscous, coulomb) = (4.0, 0.5, 0.8, 2.0);
+/// One revolute link in a vertical plane (standard DH, a = `length`, point mass `mass` at the
+/// link end, off the joint axis; gravity along −y), a continuous joint with viscous and Coulomb
+/// friction and a one-point thermal model.
+fn gravity_link(mass: f64, length: f64, viscous: f64, coulomb: f64) -> CellModel {
     let limits = JointLimits {
         position_min: -1000.0,
         position_max: 1000.0,
@@ -764,7 +761,17 @@ fn a_long_move_of_a_gravity_loaded_link_is_integrated_to_its_closed_form() {
     .unwrap();
     let arm = cycletune::model::SerialArm::new(&spec).unwrap();
     let thermal = single_axis(1.0, 0.0, 0.0).thermal().clone();
-    let cell = CellModel::new(Arc::new(arm), vec![limits], thermal).unwrap();
+    CellModel::new(Arc::new(arm), vec![limits], thermal).unwrap()
+}
+
+#[test]
+fn a_long_move_of_a_gravity_loaded_link_is_integrated_to_its_closed_form() {
+    // One revolute link in a vertical plane (standard DH, a = L, point mass m at the link end,
+    // gravity along −y) turning 24 times at the constant speed ω = Δq/T of a spline law with zero
+    // knot accelerations: Γ = mgL cos(q) + F_v ω + F_s, and over whole turns
+    // ∫Γ² = (mgL)² T/2 + (F_v ω + F_s)² T, ∫q̇² = ω² T. Γ² oscillates 48 times.
+    let (mass, length, viscous, coulomb) = (4.0, 0.5, 0.8, 2.0);
+    let cell = gravity_link(mass, length, viscous, coulomb);
     let (duration, start) = (3.0, 0.4);
     let dq = 24.0 * std::f64::consts::TAU;
     let law = CubicSplineLaw {
@@ -791,16 +798,40 @@ fn a_long_move_of_a_gravity_loaded_link_is_integrated_to_its_closed_form() {
         (duty.mean_sq_torque[0] * duration - torque).abs() / torque,
         (duty.mean_sq_velocity[0] * duration - velocity).abs() / velocity,
     ];
-    // A fixed rule (the profile module's 4 panels of 5 Gauss points per knot interval) cannot
-    // follow 48 oscillations: the case needs error control.
-    let (_, fixed, _) = model_mean_squares(&cell, &request, 0.0);
-    let fixed_gap = (fixed[0] * duration - torque).abs() / torque;
+    // The profile module's rule (4 panels of 5 Gauss points per knot interval at first, missing
+    // by 24 % here) refines until it follows the 48 oscillations.
+    let (_, profile, _) = model_mean_squares(&cell, &request, 0.0);
+    let profile_gap = (profile[0] * duration - torque).abs() / torque;
     println!(
-        "long move (24 turns, gravity): relative gaps {:.1e} {:.1e}; fixed rule {fixed_gap:.1e}",
+        "long move (24 turns, gravity): relative gaps {:.1e} {:.1e}; profile rule {profile_gap:.1e}",
         gaps[0], gaps[1]
     );
-    assert!(fixed_gap > 1e-3, "{fixed_gap}");
+    assert!(profile_gap < 1e-8, "{profile_gap}");
     assert!(gaps.iter().all(|g| *g < 1e-9), "{gaps:?}");
+}
+
+#[test]
+fn long_bang_zero_bang_moves_of_an_off_axis_payload_agree_with_the_sim() {
+    // A BANG-zero-BANG move turning the gravity-loaded link 1 to 40 times: Γ = J q̈ + mgL cos q
+    // + F_v q̇ + F_s, so Γ² oscillates twice per turn on every phase. The sim's adaptive
+    // Gauss–Kronrod on its own law evaluation and dynamics is the truth.
+    let cell = gravity_link(4.0, 0.5, 0.8, 2.0);
+    let law = TimeLaw::BangZeroBang(BangZeroBang::new(0.5, 2.0, 1.5).unwrap());
+    for turns in [1.0, 5.0, 20.0, 40.0] {
+        let start = 0.4;
+        let end = start + turns * std::f64::consts::TAU;
+        let request = request_of(vec![
+            motion_request(&[start], &[end], 0.1, law.clone()),
+            motion_request(&[end], &[start], 0.2, law.clone()),
+        ]);
+        let sim = truth(&cell, &request, 0.0);
+        let (time, torque, velocity) = model_mean_squares(&cell, &request, 0.0);
+        let gap = largest_relative_gap(&sim.mean_sq_torque, &torque)
+            .max(largest_relative_gap(&sim.mean_sq_velocity, &velocity));
+        println!("bang-zero-bang, {turns} turns, off-axis payload: relative gap {gap:.1e}");
+        assert!((sim.cycle_time_s - time).abs() < 1e-12 * time);
+        assert!(gap < 1e-8, "{turns} turns: {gap:e}");
+    }
 }
 
 /// Seed of the statistical tests (`CYCLETUNE_TEST_SEED`, default 1).

@@ -4,9 +4,11 @@
 //!
 //! The thermal integrals ∫Γ_k² dt and ∫q̇_k² dt of constraint (35) are computed by
 //! Gauss–Legendre quadrature of order [`GAUSS_POINTS`] on every smooth piece of the law, each
-//! piece cut into [`EVALUATION_PANELS`] panels: exact for the polynomial laws along a straight
-//! path with constant dynamics, and far more accurate than the trapezoid rule of eq. (36)
-//! elsewhere. Peaks and the joint-limit checks are maxima of the law on each smooth piece, its
+//! piece cut into half of [`EVALUATION_PANELS`] panels, then doubling until two estimates agree
+//! within [`THERMAL_INTEGRAL_TOLERANCE`], the finer one kept (at most [`MAX_EVALUATION_PANELS`]):
+//! exact at the first comparison for the polynomial laws along a straight path with constant
+//! dynamics, and controlled to ≤ 1e-8 relative where Γ² oscillates (a payload off a continuous
+//! joint's axis turning many times). Peaks and the joint-limit checks are maxima of the law on each smooth piece, its
 //! one-sided ends included, Coulomb friction on while moving (`peaks.rs`); boundary conditions,
 //! monotone progress and positions are checked on [`DENSE_SAMPLES`] points per piece.
 
@@ -22,8 +24,19 @@ use crate::model::{JointLimits, PathDynamics, ThermalModel};
 
 /// Number of Gauss–Legendre points per panel; exact for polynomials of degree 2·5 − 1 = 9.
 pub const GAUSS_POINTS: usize = 5;
-/// Panels per smooth piece of a time law in the thermal integrals of a returned profile.
+/// Panels per smooth piece of a time law in the first estimate kept of the thermal integrals of
+/// a returned profile; checked against half as many, and doubled until two estimates agree.
 pub const EVALUATION_PANELS: usize = 4;
+/// Agreement [-] between the thermal integrals of a smooth piece on N and 2N panels at which
+/// the 2N estimate is kept. Gauss–Legendre on 5 points gains 2¹⁰ per doubling once resolved,
+/// so the kept estimate is well within 1e-8 relative.
+pub const THERMAL_INTEGRAL_TOLERANCE: f64 = 1e-9;
+/// Most panels per smooth piece in the thermal integrals (4·2¹⁰): about 80 Γ² oscillations
+/// per piece resolved to the tolerance; beyond it the finest estimate is kept as is.
+pub const MAX_EVALUATION_PANELS: usize = 4096;
+/// Integrals below this fraction of the largest axis's are refined to
+/// [`THERMAL_INTEGRAL_TOLERANCE`] of that fraction of the largest rather than of themselves [-].
+const COMPONENT_FLOOR: f64 = 1e-6;
 /// Grid intervals per smooth piece in the dense verification and the peak search.
 pub const DENSE_SAMPLES: usize = 24;
 /// The end of a smooth piece is sampled this fraction of its length before the breakpoint [-],
@@ -332,26 +345,75 @@ impl Profile {
         }
     }
 
-    /// ∫Γ_k² dt and ∫q̇_k² dt per axis by per-panel Gauss–Legendre quadrature.
+    /// ∫Γ_k² dt and ∫q̇_k² dt per axis by per-panel Gauss–Legendre quadrature, each smooth
+    /// piece refined until doubling its panels changes no integral by more than
+    /// [`THERMAL_INTEGRAL_TOLERANCE`] (relative), at most [`MAX_EVALUATION_PANELS`] panels.
     pub fn thermal_integrals(&self, dynamics: &dyn PathDynamics) -> (DVector<f64>, DVector<f64>) {
         let axes = dynamics.axes();
         let mut torque_sq = DVector::zeros(axes);
         let mut velocity_sq = DVector::zeros(axes);
-        let rule = unit_gauss_rule();
         let breaks = self.law.breakpoints();
         for piece in breaks.windows(2) {
-            let panel = (piece[1] - piece[0]) / EVALUATION_PANELS as f64;
-            for p in 0..EVALUATION_PANELS {
-                let start = piece[0] + p as f64 * panel;
-                for &(node, weight) in &rule {
-                    let t = start + node * panel;
-                    let path = self.law.state_inside(t);
-                    let terms = dynamics.terms(path.position);
-                    let torque = terms.torque(path.speed, path.acceleration);
-                    let velocity = &terms.tangent * path.speed;
-                    torque_sq += torque.map(|x| x * x) * (weight * panel);
-                    velocity_sq += velocity.map(|x| x * x) * (weight * panel);
-                }
+            let (t, v) = self.piece_integrals(dynamics, piece[0], piece[1]);
+            torque_sq += t;
+            velocity_sq += v;
+        }
+        (torque_sq, velocity_sq)
+    }
+
+    /// ∫Γ² and ∫q̇² over one smooth piece [start, end] of the law, refined by doubling panels.
+    fn piece_integrals(
+        &self,
+        dynamics: &dyn PathDynamics,
+        start: f64,
+        end: f64,
+    ) -> (DVector<f64>, DVector<f64>) {
+        // The first estimate kept is on EVALUATION_PANELS panels, checked against half as many:
+        // a law that the rule integrates exactly keeps the value of the fixed rule.
+        let mut panels = EVALUATION_PANELS / 2;
+        let mut coarse = self.panel_integrals(dynamics, start, end, panels);
+        while panels < MAX_EVALUATION_PANELS {
+            panels *= 2;
+            let fine = self.panel_integrals(dynamics, start, end, panels);
+            // Relative per axis; an axis far below the largest one (a joint that barely moves)
+            // is held to the tolerance of COMPONENT_FLOOR times the largest, not of its own
+            // rounding noise.
+            let settled = |a: &DVector<f64>, b: &DVector<f64>| {
+                let floor = COMPONENT_FLOOR * b.amax();
+                a.iter()
+                    .zip(b.iter())
+                    .all(|(x, y)| (x - y).abs() <= THERMAL_INTEGRAL_TOLERANCE * y.abs().max(floor))
+            };
+            let done = settled(&coarse.0, &fine.0) && settled(&coarse.1, &fine.1);
+            coarse = fine;
+            if done {
+                break;
+            }
+        }
+        coarse
+    }
+
+    /// ∫Γ² and ∫q̇² over [start, end] by the Gauss rule on `panels` equal panels.
+    fn panel_integrals(
+        &self,
+        dynamics: &dyn PathDynamics,
+        start: f64,
+        end: f64,
+        panels: usize,
+    ) -> (DVector<f64>, DVector<f64>) {
+        let axes = dynamics.axes();
+        let mut torque_sq = DVector::zeros(axes);
+        let mut velocity_sq = DVector::zeros(axes);
+        let width = (end - start) / panels as f64;
+        for p in 0..panels {
+            let left = start + p as f64 * width;
+            for &(node, weight) in &unit_gauss_rule() {
+                let path = self.law.state_inside(left + node * width);
+                let terms = dynamics.terms(path.position);
+                let torque = terms.torque(path.speed, path.acceleration);
+                let velocity = &terms.tangent * path.speed;
+                torque_sq += torque.map(|x| x * x) * (weight * width);
+                velocity_sq += velocity.map(|x| x * x) * (weight * width);
             }
         }
         (torque_sq, velocity_sq)

@@ -37,8 +37,8 @@ pub use bang_zero_bang::{
 pub use error::ProfileError;
 pub use law::{
     ActiveLimit, BOUNDARY_TOLERANCE, DENSE_SAMPLES, EVALUATION_PANELS, GAUSS_POINTS, JointState,
-    LIMIT_TOLERANCE, MAX_SAMPLES, PathState, Profile, ProfileEvaluation, THERMAL_TOLERANCE,
-    TimeLaw,
+    LIMIT_TOLERANCE, MAX_EVALUATION_PANELS, MAX_SAMPLES, PathState, Profile, ProfileEvaluation,
+    THERMAL_INTEGRAL_TOLERANCE, THERMAL_TOLERANCE, TimeLaw,
 };
 pub use optimal::{
     MAX_KNOTS, MIN_KNOTS, SplineOutcome, SplineSettings, default_knots, optimal_spline,
