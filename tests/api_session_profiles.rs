@@ -328,3 +328,83 @@ async fn bad_queries_are_refused_naming_samples() {
         assert_eq!(reply.status, 200, "{value}: {}", reply.text);
     }
 }
+
+#[test]
+fn the_last_sample_of_a_motion_is_its_end() {
+    // t_f = 1.7362637362637363 s, for which t_f·10/10 rounds to 1.7362637362637365 > t_f: the
+    // 11th uniform sample is t_f itself, and the robot is at rest there (λ = 1, λ̇ = 0). A
+    // symmetric BANG-zero-BANG law with 0.5 s ramps and cruise speed v = 1/(t_f − 0.5).
+    use cycletune::model::{AxisModel, IndependentAxes, JointLimits, ThermalModel};
+    use cycletune::profile::{BangZeroBang, TimeLaw};
+    use cycletune::session::{CellModel, MotionRequest, MotionSamples, MotionSettings};
+    use nalgebra::{DMatrix, DVector};
+    use std::sync::Arc;
+
+    let duration = 1.7362637362637363_f64;
+    assert!(duration * 10.0 / 10.0 > duration);
+    let cruise_time = duration - 1.0;
+    let peak_speed = 1.0 / (cruise_time + 0.5);
+    let law = BangZeroBang {
+        acceleration: 2.0 * peak_speed,
+        deceleration: 2.0 * peak_speed,
+        peak_speed,
+        accel_time: 0.5,
+        cruise_time,
+        decel_time: 0.5,
+    };
+    assert_eq!(law.duration(), duration);
+    let limits = JointLimits {
+        position_min: -3.0,
+        position_max: 3.0,
+        velocity: 10.0,
+        acceleration: 50.0,
+        torque: 1000.0,
+    };
+    let (inertia, viscous, coulomb) = (3.5, 1.2, 6.0);
+    let robot = IndependentAxes::new(vec![AxisModel {
+        inertia,
+        viscous,
+        coulomb,
+        limits: limits.clone(),
+    }])
+    .unwrap();
+    let thermal = ThermalModel::new(
+        DMatrix::from_element(1, 1, 0.01),
+        DMatrix::from_element(1, 1, 0.1),
+        DVector::from_element(1, 2.0),
+        25.0,
+        DVector::from_element(1, 90.0),
+        1,
+    )
+    .unwrap();
+    let cell = CellModel::new(Arc::new(robot), vec![limits], thermal).unwrap();
+    let motion = MotionRequest {
+        motion: 0,
+        start: vec![-1.0],
+        end: vec![1.0],
+        dwell_s: 0.0,
+        duration_s: duration,
+        law: TimeLaw::BangZeroBang(law),
+        settings: MotionSettings::Spline {
+            budget_k_s: 0.0,
+            knots: Vec::new(),
+            knot_times_s: Vec::new(),
+            samples: MotionSamples {
+                period_s: 0.004,
+                time_s: Vec::new(),
+                position: Vec::new(),
+                velocity: Vec::new(),
+            },
+        },
+    };
+    let traces = cycletune::session::trace_motions(&cell, &[motion], 11).unwrap();
+    let trace = &traces[0];
+    assert_eq!(trace.time_s.last(), Some(&duration));
+    assert!(trace.time_s.iter().all(|t| (0.0..=duration).contains(t)));
+    // Uniform instants t_f·i/10, plus both sides of the two inner breakpoints and the inner side
+    // of each end.
+    assert_eq!(trace.time_s.len(), 11 + 2 * 2 + 2);
+    // At rest at t_f: no velocity, and the torque that holds the axis still is zero here.
+    assert_eq!(trace.velocity[0].last(), Some(&0.0));
+    assert_eq!(trace.torque[0].last(), Some(&0.0));
+}

@@ -121,8 +121,17 @@ fn trace_motion(
 /// Uniform instants over [0, t_f] and both sides of each breakpoint, sorted, without repeats.
 fn sample_times(duration: f64, breakpoints: &[f64], samples: usize) -> Vec<f64> {
     let side = BREAKPOINT_SIDE * duration;
+    // t_f·i/(n − 1) may round above t_f at i = n − 1 (1.7362637362637363·10/10 does): the last
+    // instant is t_f itself and none is past it.
+    let last = samples - 1;
     let mut times: Vec<f64> = (0..samples)
-        .map(|i| duration * i as f64 / (samples - 1) as f64)
+        .map(|i| {
+            if i == last {
+                duration
+            } else {
+                (duration * i as f64 / last as f64).min(duration)
+            }
+        })
         .collect();
     for &b in breakpoints {
         if b > 0.0 {
@@ -155,5 +164,16 @@ mod tests {
         // 5 uniform, 0.5 and 1.5 on the grid are kept, plus 2 sides of 4 breakpoints less the
         // two sides outside [0, t_f].
         assert_eq!(times.len(), 5 + 6);
+    }
+
+    #[test]
+    fn the_last_uniform_sample_is_the_duration_itself() {
+        // 1.7362637362637363 · 10 / 10 rounds to 1.7362637362637365 in f64.
+        let duration = 1.7362637362637363_f64;
+        assert!(duration * 10.0 / 10.0 > duration);
+        let times = sample_times(duration, &[0.0, duration], 11);
+        assert_eq!(times.len(), 11 + 2);
+        assert_eq!(times.last(), Some(&duration));
+        assert!(times.iter().all(|t| (0.0..=duration).contains(t)));
     }
 }
