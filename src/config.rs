@@ -11,7 +11,9 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use crate::api::auth::{DEFAULT_WRITE_BURST, DEFAULT_WRITE_RATE_PER_S};
 use crate::api::{
-    AuthMode, AuthSettings, DEFAULT_BODY_LIMIT_BYTES, DEFAULT_REQUEST_TIMEOUT, Settings,
+    AuthMode, AuthSettings, ConnectionSettings, DEFAULT_BODY_LIMIT_BYTES, DEFAULT_BODY_TIMEOUT,
+    DEFAULT_HEADER_TIMEOUT, DEFAULT_MAX_CONNECTIONS, DEFAULT_REQUEST_TIMEOUT,
+    DEFAULT_SHUTDOWN_GRACE, Settings,
 };
 use crate::sim::Perturbation;
 use crate::store::tokens::Role;
@@ -240,6 +242,30 @@ pub struct ServeArgs {
     /// Writes a token may make at once.
     #[arg(long, env = "CYCLETUNE_WRITE_BURST", default_value_t = DEFAULT_WRITE_BURST)]
     pub write_burst: u32,
+    /// Most connections served at once; more wait until one closes.
+    #[arg(long, env = "CYCLETUNE_MAX_CONNECTIONS", default_value_t = DEFAULT_MAX_CONNECTIONS)]
+    pub max_connections: usize,
+    /// Longest wait for a request's headers before the connection is closed [s].
+    #[arg(
+        long,
+        env = "CYCLETUNE_HEADER_TIMEOUT",
+        default_value_t = DEFAULT_HEADER_TIMEOUT.as_secs()
+    )]
+    pub header_timeout: u64,
+    /// Longest wait for a request's whole body before it is answered 408 [s].
+    #[arg(
+        long,
+        env = "CYCLETUNE_BODY_TIMEOUT",
+        default_value_t = DEFAULT_BODY_TIMEOUT.as_secs()
+    )]
+    pub body_timeout: u64,
+    /// Longest wait for the requests in flight after SIGTERM before they are cut [s].
+    #[arg(
+        long,
+        env = "CYCLETUNE_SHUTDOWN_GRACE",
+        default_value_t = DEFAULT_SHUTDOWN_GRACE.as_secs()
+    )]
+    pub shutdown_grace: u64,
 }
 
 impl ServeArgs {
@@ -258,6 +284,12 @@ impl ServeArgs {
                     .collect(),
                 write_rate_per_s: self.write_rate,
                 write_burst: self.write_burst,
+            },
+            connections: ConnectionSettings {
+                max_connections: self.max_connections,
+                header_timeout: Duration::from_secs(self.header_timeout),
+                body_timeout: Duration::from_secs(self.body_timeout),
+                shutdown_grace: Duration::from_secs(self.shutdown_grace),
             },
         }
     }

@@ -12,8 +12,28 @@ use cycletune::demo::{DemoOptions, format_report, run_demo};
 use cycletune::gateway::{Progress, Server, run_simulated_gateway};
 use cycletune::store::Store;
 
-#[tokio::main]
-async fn main() -> ExitCode {
+fn main() -> ExitCode {
+    let runtime = match tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+    {
+        Ok(runtime) => runtime,
+        Err(err) => {
+            eprintln!("cycletune: cannot start the runtime: {err}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let code = runtime.block_on(run());
+    // A computation still running on a blocking thread once the grace period is over must not
+    // keep the process alive: a stopped service ends when its orchestrator says so.
+    runtime.shutdown_timeout(BLOCKING_WORK_GRACE);
+    code
+}
+
+/// How long, after the server stopped, computations still running may take to end.
+const BLOCKING_WORK_GRACE: std::time::Duration = std::time::Duration::from_millis(500);
+
+async fn run() -> ExitCode {
     let cli = Cli::parse();
     let default_filter = match cli.command {
         Command::Serve(_) => DEFAULT_LOG_FILTER,
@@ -65,7 +85,13 @@ async fn serve(args: ServeArgs) -> Result<(), String> {
     api::serve(listener, state, api::shutdown_signal())
         .await
         .map_err(|err| format!("cannot serve on {address}: {err}"))?;
-    store.close().await;
+    // Connections still held by cut requests would make closing wait for them.
+    if tokio::time::timeout(std::time::Duration::from_secs(2), store.close())
+        .await
+        .is_err()
+    {
+        tracing::warn!("the database did not close within 2 s; its last commit stands");
+    }
     tracing::info!("stopped");
     Ok(())
 }

@@ -14,6 +14,7 @@ pub mod dashboard;
 mod error;
 mod fleet;
 mod json;
+mod listen;
 mod sessions;
 mod tasks;
 mod tokens;
@@ -45,6 +46,10 @@ pub use cells::{CellBody, CellList};
 pub use error::{ApiError, PROBLEM_JSON, Problem};
 pub use fleet::{FleetBody, FleetCell};
 pub use json::{Json, parse};
+pub use listen::{
+    ConnectionSettings, DEFAULT_BODY_TIMEOUT, DEFAULT_HEADER_TIMEOUT, DEFAULT_MAX_CONNECTIONS,
+    DEFAULT_SHUTDOWN_GRACE,
+};
 pub use sessions::{HistoryBody, LONG_POLL_MARGIN, SessionBody, SessionList, SessionSummary};
 pub use tasks::{TaskBody, TaskList};
 pub use tokens::{AuditList, CreatedToken, TokenList};
@@ -73,6 +78,8 @@ pub struct Settings {
     pub request_timeout: Duration,
     /// When a token is needed, CORS origins, write rate limits.
     pub auth: AuthSettings,
+    /// Connection limit, header and body timeouts, shutdown grace.
+    pub connections: ConnectionSettings,
 }
 
 impl Default for Settings {
@@ -81,6 +88,7 @@ impl Default for Settings {
             body_limit_bytes: DEFAULT_BODY_LIMIT_BYTES,
             request_timeout: DEFAULT_REQUEST_TIMEOUT,
             auth: AuthSettings::default(),
+            connections: ConnectionSettings::default(),
         }
     }
 }
@@ -353,6 +361,7 @@ fn guarded(endpoint: Endpoint, state: &AppState) -> MethodRouter<AppState> {
 pub fn router(state: AppState) -> Router {
     let limit = state.settings.body_limit_bytes;
     let timeout = state.settings.request_timeout;
+    let body_timeout = state.settings.connections.body_timeout;
     let cors = auth::cors_layer(&state.settings.auth);
     let routes = endpoints()
         .into_iter()
@@ -371,6 +380,9 @@ pub fn router(state: AppState) -> Router {
     routes
         // The tower-http limit below is the only one; axum's own default would cap it at 2 MiB.
         .layer(DefaultBodyLimit::disable())
+        .layer(axum::middleware::from_fn(move |request, next| {
+            listen::read_body_within(body_timeout, request, next)
+        }))
         .layer(RequestBodyLimitLayer::new(limit))
         .layer(TimeoutLayer::with_status_code(
             StatusCode::SERVICE_UNAVAILABLE,
@@ -397,7 +409,7 @@ pub fn router(state: AppState) -> Router {
 }
 
 /// Serves the application on `listener` until `shutdown` completes, then lets the requests in
-/// flight finish. The active sessions are recovered in the background meanwhile. Refuses to
+/// flight finish within the shutdown grace period. The active sessions are recovered in the background meanwhile. Refuses to
 /// start where every request needs a token (a non-loopback address, or the required mode) and
 /// the database has none.
 pub async fn serve(
@@ -412,12 +424,11 @@ pub async fn serve(
         .map_err(std::io::Error::other)?;
     state.sessions.recover_in_background();
     let flag = state.shutdown.clone();
-    axum::serve(listener, router(state))
-        .with_graceful_shutdown(async move {
-            shutdown.await;
-            flag.send_replace(true);
-        })
-        .await
+    let connections = state.settings.connections;
+    listen::serve_connections(listener, router(state), connections, shutdown, move || {
+        flag.send_replace(true);
+    })
+    .await
 }
 
 /// Completes on SIGINT (Ctrl-C) or SIGTERM (the way containers are stopped).
