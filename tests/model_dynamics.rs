@@ -619,3 +619,41 @@ fn urdf_origins_follow_the_fixed_axis_roll_pitch_yaw_convention() {
         poses[1].axis
     );
 }
+
+#[test]
+fn a_urdf_payload_is_attached_in_the_tip_link_frame_past_fixed_links() {
+    // One vertical-plane joint about z (gravity along −y), a massless arm link, and a tool
+    // flange 0.1 m beyond the joint, turned 90° about z. A 2 kg point mass 0.05 m along the
+    // flange's x sits at (0.1, 0.05) in the arm link's frame, so holding it at angle q takes
+    // m g (0.1 cos q − 0.05 sin q).
+    let urdf = r#"<robot name="tool">
+  <link name="base"/>
+  <link name="arm"/>
+  <link name="flange"/>
+  <joint name="axis" type="revolute"><parent link="base"/><child link="arm"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="100" velocity="3"/></joint>
+  <joint name="tool" type="fixed"><parent link="arm"/><child link="flange"/>
+    <origin xyz="0.1 0 0" rpy="0 0 1.5707963267948966"/></joint>
+</robot>"#;
+    let options = UrdfOptions {
+        gravity: [0.0, -STANDARD_GRAVITY, 0.0],
+        default_acceleration: Some(20.0),
+        payload: Some(RigidBody {
+            mass: 2.0,
+            center_of_mass: [0.05, 0.0, 0.0],
+            inertia: Inertia::default(),
+        }),
+        ..UrdfOptions::default()
+    };
+    let arm = SerialArm::from_urdf(urdf, &options).unwrap();
+    let zero = DVector::zeros(1);
+    for q in [-2.5, -1.0, 0.0, 0.3, 1.2, 2.9] {
+        let q = DVector::from_vec(vec![q]);
+        let held = arm.rigid_torque(&q, &zero, &zero, true)[0];
+        let expected = 2.0 * STANDARD_GRAVITY * (0.1 * q[0].cos() - 0.05 * q[0].sin());
+        assert!(
+            (held - expected).abs() < 1e-12,
+            "q = {q}: {held} vs {expected}"
+        );
+    }
+}

@@ -32,7 +32,7 @@ use crate::model::{ModelError, ThermalModel};
 pub use robot::RobotSpec;
 pub use strict::Strict;
 pub(crate) use strict::strict;
-pub use task::{CONTINUITY_TOLERANCE_RAD, Motion, NominalSettings, TaskSpec};
+pub use task::{CONTINUITY_TOLERANCE_RAD, MAX_TASK_MOTIONS, Motion, NominalSettings, TaskSpec};
 
 /// Largest magnitude accepted for any number of a cell or a task [SI units]. No robot cell has
 /// an inertia, a limit or a thermal coefficient beyond 1e9 in SI units, and below it squares

@@ -16,6 +16,9 @@ use super::{CellSpec, SpecError, check_magnitudes, validate_name};
 /// chain to count as continuous [rad]. Far below any encoder resolution that matters for
 /// heating, and far above rounding in a controller's export of positions.
 pub const CONTINUITY_TOLERANCE_RAD: f64 = 1e-6;
+/// Most motions in one task: a long palletizing cycle has a few dozen; the bound keeps what a
+/// session computes per cycle, and every answer that lists the motions, bounded.
+pub const MAX_TASK_MOTIONS: usize = 100;
 
 /// A cyclic task: the motions the robot repeats, in order.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -58,6 +61,15 @@ impl TaskSpec {
     /// percentages, at least two motions, and a closed chain.
     pub fn validate(&self, cell: &CellSpec) -> Result<(), SpecError> {
         validate_name("name", &self.name)?;
+        if self.motions.len() > MAX_TASK_MOTIONS {
+            return Err(SpecError::invalid(
+                "motions",
+                format!(
+                    "has {} motions, at most {MAX_TASK_MOTIONS} are accepted",
+                    self.motions.len()
+                ),
+            ));
+        }
         if self.motions.len() < 2 {
             return Err(SpecError::invalid(
                 "motions",

@@ -243,28 +243,14 @@ impl Sessions {
         // A spec error is the request's, whatever the cell's state.
         spec.validate()
             .map_err(|err| JobError::from_start(err, task_id))?;
-        let mut tx = self.inner.store.write().await?;
-        let cell = cells::get(&mut tx, cell_id)
-            .await?
-            .ok_or(JobError::CellNotFound(cell_id))?;
-        let task = tasks::get(&mut tx, cell_id, task_id)
-            .await?
-            .ok_or_else(|| JobError::Invalid {
-                field: "task_id".to_owned(),
-                detail: format!("task_id: no task {task_id} in cell {cell_id}"),
-            })?;
-        if let Some(active) = sessions::active_on_cell(&mut tx, cell_id).await? {
-            return Err(JobError::Conflict {
-                detail: format!(
-                    "cell {cell_id} already has session {} ({}); a cell runs one session at a \
-                     time: cancel it or let it end first",
-                    active.session_id,
-                    active.state.as_str()
-                ),
-                field: None,
-                pending_cycle: None,
-            });
-        }
+        // The engine is set up from a read, outside the write lock: setting up a long task takes
+        // a while, and other writers must not wait for it.
+        let (cell, task) = {
+            let mut conn = self.inner.store.read().await?;
+            self.cell_and_task(&mut conn, cell_id, task_id).await?
+        };
+        self.no_active_session(&mut *self.inner.store.read().await?, cell_id)
+            .await?;
         let (cell_spec, task_spec) = (Arc::new(cell.spec), Arc::new(task.spec));
         let engine = {
             let (cell_spec, task_spec, spec) = (cell_spec.clone(), task_spec.clone(), spec.clone());
@@ -276,6 +262,20 @@ impl Sessions {
             .map_err(|err| JobError::Internal(format!("engine start failed: {err}")))?
             .map_err(|err| JobError::from_start(err, task_id))?
         };
+        let mut tx = self.inner.store.write().await?;
+        // Under the lock, what the engine was set up from must still be what is stored.
+        let (cell_now, task_now) = self.cell_and_task(&mut tx, cell_id, task_id).await?;
+        if cell_now.spec != *cell_spec || task_now.spec != *task_spec {
+            return Err(JobError::Conflict {
+                detail: format!(
+                    "cell {cell_id} or its task {task_id} changed while the session was being set \
+                     up; post the start again"
+                ),
+                field: None,
+                pending_cycle: None,
+            });
+        }
+        self.no_active_session(&mut tx, cell_id).await?;
         let record =
             sessions::insert(&mut tx, cell_id, task_id, &spec, &cell_spec, &task_spec).await?;
         let session_id = record.session_id;
@@ -290,6 +290,46 @@ impl Sessions {
         tracing::info!(session_id, cell_id, task_id, "session started");
         let view = handle.view.borrow().clone();
         Ok(view)
+    }
+
+    /// The cell `cell_id` and its task `task_id`: 404 for the cell, invalid for the task.
+    async fn cell_and_task(
+        &self,
+        conn: &mut sqlx::SqliteConnection,
+        cell_id: i64,
+        task_id: i64,
+    ) -> Result<(cells::CellRecord, tasks::TaskRecord), JobError> {
+        let cell = cells::get(conn, cell_id)
+            .await?
+            .ok_or(JobError::CellNotFound(cell_id))?;
+        let task = tasks::get(conn, cell_id, task_id)
+            .await?
+            .ok_or_else(|| JobError::Invalid {
+                field: "task_id".to_owned(),
+                detail: format!("task_id: no task {task_id} in cell {cell_id}"),
+            })?;
+        Ok((cell, task))
+    }
+
+    /// A conflict if the cell `cell_id` already has an active session.
+    async fn no_active_session(
+        &self,
+        conn: &mut sqlx::SqliteConnection,
+        cell_id: i64,
+    ) -> Result<(), JobError> {
+        match sessions::active_on_cell(conn, cell_id).await? {
+            Some(active) => Err(JobError::Conflict {
+                detail: format!(
+                    "cell {cell_id} already has session {} ({}); a cell runs one session at a \
+                     time: cancel it or let it end first",
+                    active.session_id,
+                    active.state.as_str()
+                ),
+                field: None,
+                pending_cycle: None,
+            }),
+            None => Ok(()),
+        }
     }
 
     /// The session `session_id` as it is now.

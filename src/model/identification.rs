@@ -22,8 +22,9 @@ use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 use statrs::distribution::{ContinuousCDF, StudentsT};
 
-use super::error::{ModelError, finite, non_negative};
+use super::error::{ModelError, non_negative};
 use super::thermal::ThermalModel;
+use super::trace::MAX_MEAN_SQUARE;
 
 /// Singular values below this fraction of the largest (after column scaling) count as zero:
 /// the runs then do not separate all parameters.
@@ -31,6 +32,11 @@ const RANK_TOLERANCE: f64 = 1e-10;
 /// Bounded estimates below this (scaled, relative to the largest) are set exactly to the bound,
 /// since interior-point iterates only approach it.
 const BOUND_SNAP: f64 = 1e-9;
+
+/// Confidence levels of the intervals served: closer to 1 the quantile grows without bound.
+pub const CONFIDENCE_RANGE: (f64, f64) = (0.5, 0.999_999);
+/// Ambient and stabilized temperatures accepted [°C].
+pub const TEMPERATURE_RANGE_C: (f64, f64) = (-60.0, 400.0);
 
 /// Quantile t with P(T ≤ t) = `probability` of Student's t with `dof` degrees of freedom.
 pub fn student_t_quantile(probability: f64, dof: usize) -> f64 {
@@ -159,6 +165,32 @@ impl ThermalFit {
     }
 }
 
+/// Checks a measured mean square against the plausible range of [`MAX_MEAN_SQUARE`].
+fn mean_square(field: String, value: f64) -> Result<(), ModelError> {
+    non_negative(field.clone(), value)?;
+    if value > MAX_MEAN_SQUARE {
+        return Err(ModelError::OutOfRange {
+            field,
+            value,
+            requirement: "must be <= 1e12",
+        });
+    }
+    Ok(())
+}
+
+/// Checks a temperature against the range a motor or a cell can have.
+fn temperature(field: String, value: f64) -> Result<(), ModelError> {
+    let (low, high) = TEMPERATURE_RANGE_C;
+    if !(value.is_finite() && (low..=high).contains(&value)) {
+        return Err(ModelError::OutOfRange {
+            field,
+            value,
+            requirement: "must be in [-60, 400] °C",
+        });
+    }
+    Ok(())
+}
+
 fn validate_runs(runs: &[CalibrationRun]) -> Result<(usize, usize), ModelError> {
     let first = runs.first().ok_or_else(|| ModelError::Invalid {
         field: "runs".into(),
@@ -196,18 +228,18 @@ fn validate_runs(runs: &[CalibrationRun]) -> Result<(usize, usize), ModelError> 
             run.stabilized_temperature_c.len(),
         )?;
         for k in 0..axes {
-            non_negative(format!("{p}.mean_sq_torque[{k}]"), run.mean_sq_torque[k])?;
-            non_negative(
+            mean_square(format!("{p}.mean_sq_torque[{k}]"), run.mean_sq_torque[k])?;
+            mean_square(
                 format!("{p}.mean_sq_velocity[{k}]"),
                 run.mean_sq_velocity[k],
             )?;
         }
-        finite(
+        temperature(
             format!("{p}.ambient_temperature_c"),
             run.ambient_temperature_c,
         )?;
         for j in 0..points {
-            finite(
+            temperature(
                 format!("{p}.stabilized_temperature_c[{j}]"),
                 run.stabilized_temperature_c[j],
             )?;
@@ -225,11 +257,12 @@ pub fn identify_thermal_model(
     options: &IdentificationOptions,
 ) -> Result<ThermalFit, ModelError> {
     let (axes, points) = validate_runs(runs)?;
-    if !(options.confidence > 0.0 && options.confidence < 1.0) {
+    let (low, high) = CONFIDENCE_RANGE;
+    if !(options.confidence >= low && options.confidence <= high) {
         return Err(ModelError::OutOfRange {
             field: "confidence".into(),
             value: options.confidence,
-            requirement: "must be in (0, 1)",
+            requirement: "must be in [0.5, 0.999999]",
         });
     }
     let params = 2 * axes + 1;
@@ -345,6 +378,20 @@ pub fn identify_thermal_model(
                 gamma.push(estimate);
             }
         }
+    }
+    // Bounded inputs keep the fit finite; a run set so ill-conditioned that it is not is refused
+    // rather than answered with numbers a client cannot use.
+    let finite_estimates = a.iter().chain(&b).flatten().chain(&gamma).all(|e| {
+        [e.value, e.std_error, e.lower, e.upper]
+            .iter()
+            .all(|x| x.is_finite())
+    });
+    if !(finite_estimates && residual_std_k.iter().all(|s| s.is_finite())) {
+        return Err(ModelError::Invalid {
+            field: "runs".into(),
+            reason: "the runs are too ill-conditioned for a finite fit: vary the mean squares more"
+                .into(),
+        });
     }
     let count = relative_errors.len().max(1) as f64;
     Ok(ThermalFit {

@@ -25,8 +25,8 @@ pub use dynamics::{
 };
 pub use error::ModelError;
 pub use identification::{
-    CalibrationRun, Estimate, FitWarning, IdentificationOptions, ThermalFit,
-    identify_thermal_model, student_t_quantile,
+    CONFIDENCE_RANGE, CalibrationRun, Estimate, FitWarning, IdentificationOptions,
+    TEMPERATURE_RANGE_C, ThermalFit, identify_thermal_model, student_t_quantile,
 };
 pub use path::{GeometricPath, LinearPath};
 pub use robot::{PathSpec, Robot, RobotSpec, SpecPath};

@@ -36,7 +36,8 @@ pub struct UrdfOptions {
     /// Acceleration limit for joints whose URDF gives none [rad/s²].
     #[serde(default)]
     pub default_acceleration: Option<f64>,
-    /// Payload on the flange (the tip link frame).
+    /// Payload on the flange, in the frame of the tip link (the last link of the chain, past
+    /// any fixed flange or tool links).
     #[serde(default)]
     pub payload: Option<RigidBody>,
 }
@@ -313,13 +314,9 @@ impl SerialArm {
                 actual: options.gear_ratio.len(),
             });
         }
-        SerialArm::from_chain(
-            chain,
-            options.gravity,
-            viscous,
-            coulomb,
-            limits,
-            options.payload,
-        )
+        // `pending` now leads from the last moving link to the tip link, past the fixed flange
+        // and tool links: the payload is given in the tip link's frame, as documented.
+        let payload = options.payload.map(|body| body.transformed(&pending));
+        SerialArm::from_chain(chain, options.gravity, viscous, coulomb, limits, payload)
     }
 }

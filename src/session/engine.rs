@@ -5,12 +5,12 @@ use serde::{Deserialize, Serialize};
 use super::binding::{MotionBinding, ScaleBox, bang_zero_bang_bindings, spline_bindings};
 use super::confidence::{MOTOR_TEMPERATURE_RANGE_C, ThermalNoise, upper_bounds};
 use super::error::SessionError;
-use super::measurement::{CycleEvaluation, Measurement, evaluate, fingerprint};
+use super::measurement::{CycleEvaluation, Measurement, check_reason, evaluate, fingerprint};
 use super::plan::{
     CellModel, CyclePurpose, CycleRequest, MotionRequest, PreparedMotion, bang_zero_bang_motion,
     bang_zero_bang_within_limits, predicted_cycle_time, prepare, spline_motion,
 };
-use super::spec::{SessionKind, SessionSpec};
+use super::spec::{SessionKind, SessionSpec, max_session_knots};
 use crate::cell::TaskSpec;
 use crate::optim::{
     BoxTransform, ConstrainedAsk, ConstrainedOptimizer, ConstrainedSettings, ConstrainedStatus,
@@ -348,7 +348,28 @@ pub struct Engine {
 
 impl Engine {
     /// Starts a session for `task` on `cell`; the first pending cycle runs the nominal settings.
+    /// Refuses a spline session whose cycles would take longer to compute than a request may
+    /// wait (motions × knots² above [`super::MAX_SPLINE_WORK`]).
     pub fn new(cell: CellModel, task: &TaskSpec, spec: SessionSpec) -> Result<Self, SessionError> {
+        if let SessionKind::Spline { knots, .. } = &spec.generator {
+            let motions = task.motions.len();
+            let most = max_session_knots(motions);
+            if *knots > most {
+                return Err(SessionError::spec(
+                    "generator.knots",
+                    format!(
+                        "{knots} knots on each of {motions} motions is more than a cycle may \
+                         compute within a request; at most {most} for this task"
+                    ),
+                ));
+            }
+        }
+        Self::set_up(cell, task, spec)
+    }
+
+    /// [`Self::new`] without the bound on the cost of a cycle, which sessions stored before
+    /// it existed must not fail on when they are replayed.
+    fn set_up(cell: CellModel, task: &TaskSpec, spec: SessionSpec) -> Result<Self, SessionError> {
         spec.validate()?;
         let motions = prepare(&cell, task)?;
         let mut nominal = Vec::with_capacity(motions.len());
@@ -492,7 +513,7 @@ impl Engine {
         spec: SessionSpec,
         measurements: &[Measurement],
     ) -> Result<Self, SessionError> {
-        let mut engine = Self::new(cell, task, spec)?;
+        let mut engine = Self::set_up(cell, task, spec)?;
         for m in measurements {
             engine.record(m)?;
         }
@@ -580,7 +601,10 @@ impl Engine {
             Measurement::Completed {
                 cycle_time_s, duty, ..
             } => Some(evaluate(self.cell.thermal(), *cycle_time_s, duty)?),
-            Measurement::Aborted { .. } => None,
+            Measurement::Aborted { reason, .. } => {
+                check_reason(reason)?;
+                None
+            }
         };
         // Validated: from here on the session moves.
         let pending = self.pending.take().expect("checked above");

@@ -2,11 +2,14 @@ use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 
 use super::error::SessionError;
-use crate::model::{Quadrature, SampledTrace, ThermalModel};
+use crate::model::{MAX_DURATION, MAX_MEAN_SQUARE, Quadrature, SampledTrace, ThermalModel};
 
 /// Largest relative gap between the span of the traces and the measured cycle time [-]: the
 /// traces must cover the cycle, up to a sample period or two at the ends.
 pub const TRACE_COVERAGE_TOLERANCE: f64 = 0.02;
+
+/// Longest abort reason kept, in characters: an operator's sentence, not a log dump.
+pub const MAX_REASON_CHARS: usize = 1000;
 
 /// What a cell's gateway posts after running a cycle.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -101,10 +104,11 @@ pub(crate) fn evaluate(
     cycle_time_s: f64,
     duty: &MeasuredDuty,
 ) -> Result<CycleEvaluation, SessionError> {
-    if !(cycle_time_s.is_finite() && cycle_time_s > 0.0) {
+    // A bound far above any robot cycle keeps every product of the evaluation finite.
+    if !(cycle_time_s.is_finite() && cycle_time_s > 0.0 && cycle_time_s <= MAX_DURATION) {
         return Err(SessionError::measurement(
             "cycle_time_s",
-            format!("{cycle_time_s} s must be finite and > 0"),
+            format!("{cycle_time_s} s must be finite, > 0 and <= {MAX_DURATION:e}"),
         ));
     }
     let axes = thermal.axes();
@@ -148,10 +152,13 @@ pub(crate) fn evaluate(
                         format!("has {} entries, the cell has {axes} axes", values.len()),
                     ));
                 }
-                if let Some(k) = values.iter().position(|v| !(v.is_finite() && *v >= 0.0)) {
+                if let Some(k) = values
+                    .iter()
+                    .position(|v| !(v.is_finite() && (0.0..=MAX_MEAN_SQUARE).contains(v)))
+                {
                     return Err(SessionError::measurement(
                         format!("duty.{name}[{k}]"),
-                        format!("{} must be finite and >= 0", values[k]),
+                        format!("{} must be in [0, {MAX_MEAN_SQUARE:e}]", values[k]),
                     ));
                 }
             }
@@ -185,6 +192,18 @@ pub(crate) fn evaluate(
         constraint_k_s,
         constraints,
     })
+}
+
+/// Checks what an aborted measurement says: a reason of bounded length.
+pub(crate) fn check_reason(reason: &str) -> Result<(), SessionError> {
+    let chars = reason.chars().count();
+    if chars > MAX_REASON_CHARS {
+        return Err(SessionError::measurement(
+            "reason",
+            format!("has {chars} characters, at most {MAX_REASON_CHARS} are kept"),
+        ));
+    }
+    Ok(())
 }
 
 /// FNV-1a 64-bit fingerprint of a measurement's JSON body, stable across runs.

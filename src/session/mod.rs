@@ -62,17 +62,20 @@ pub use engine::{
     RecordOutcome, SessionPhase, SessionResult, SessionState, SessionStatus, StopReason,
 };
 pub use error::SessionError;
-pub use measurement::{CycleEvaluation, MeasuredDuty, Measurement, TRACE_COVERAGE_TOLERANCE};
+pub use measurement::{
+    CycleEvaluation, MAX_REASON_CHARS, MeasuredDuty, Measurement, TRACE_COVERAGE_TOLERANCE,
+};
 pub use plan::{
     CellModel, CyclePurpose, CycleRequest, JointCaps, MotionRequest, MotionSamples, MotionSettings,
     PathLimits, Percentages,
 };
 pub use spec::{
     AUGMENTED_LAGRANGIAN_INITIAL_PENALTY, COURANT_INITIAL_PENALTY, EXPONENTIAL_INITIAL_PENALTY,
-    MAX_CYCLES_LIMIT, MAX_CYCLES_PER_EVALUATION, MIN_SAMPLE_PERIOD_S, PenaltyKind, PenaltySpec,
-    SessionKind, SessionSpec, StopRule,
+    MAX_CYCLES_LIMIT, MAX_CYCLES_PER_EVALUATION, MAX_SESSION_KNOTS, MAX_SPLINE_WORK,
+    MIN_SAMPLE_PERIOD_S, PenaltyKind, PenaltySpec, SessionKind, SessionSpec, StopRule,
+    max_session_knots,
 };
 pub use trace::{
-    CycleTrace, DEFAULT_TRACE_SAMPLES, MAX_TRACE_SAMPLES, MIN_TRACE_SAMPLES, MotionTrace,
-    trace_motions,
+    CycleTrace, DEFAULT_TRACE_SAMPLES, MAX_CYCLE_TRACE_SAMPLES, MAX_TRACE_SAMPLES,
+    MIN_TRACE_SAMPLES, MotionTrace, trace_motions,
 };

@@ -177,6 +177,22 @@ fn default_sample_period() -> f64 {
 
 /// Most cycles a session may be given.
 pub const MAX_CYCLES_LIMIT: u64 = 100_000;
+/// Most spline knots per motion in a session: each of a cycle's motions is solved with them, so
+/// the bound (with the task's bound on motions) keeps a cycle's computation within a request's
+/// time; the same as `POST /v1/profiles` serves.
+pub const MAX_SESSION_KNOTS: usize = 64;
+/// Most spline work per cycle of a session, motions × knots²: the cost of a cycle's spline
+/// solves grows about as the square of the knots (about 10 s on two cores at this bound), so
+/// that each cycle's computation stays within a third of the default request timeout.
+pub const MAX_SPLINE_WORK: usize = 10_240;
+
+/// Most knots per motion a spline session of a task of `motions` motions may use.
+pub fn max_session_knots(motions: usize) -> usize {
+    let by_work = (MAX_SPLINE_WORK as f64 / motions.max(1) as f64)
+        .sqrt()
+        .floor() as usize;
+    by_work.min(MAX_SESSION_KNOTS)
+}
 /// Most cycles per evaluation.
 pub const MAX_CYCLES_PER_EVALUATION: u32 = 100;
 /// Shortest gateway sample period accepted [s].
@@ -260,6 +276,7 @@ impl SessionSpec {
                 }
             }
             SessionKind::Spline { knots, budget_span } => {
+                // A new session is bounded further by `Engine::new`, with the task in view.
                 if !(MIN_KNOTS..=MAX_KNOTS).contains(knots) {
                     return Err(SessionError::spec(
                         "generator.knots",

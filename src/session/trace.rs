@@ -19,6 +19,9 @@ use super::plan::{CellModel, MotionRequest};
 pub const MIN_TRACE_SAMPLES: usize = 2;
 /// Most uniform samples per motion.
 pub const MAX_TRACE_SAMPLES: usize = 2001;
+/// Most uniform samples of one cycle, over all its motions: keeps an answer of a long task to a
+/// few megabytes.
+pub const MAX_CYCLE_TRACE_SAMPLES: usize = 50_000;
 /// Uniform samples per motion when the caller does not say.
 pub const DEFAULT_TRACE_SAMPLES: usize = 101;
 /// The two sides of a breakpoint are sampled this fraction of the motion's duration apart [-]:
@@ -69,6 +72,17 @@ pub fn trace_motions(
         return Err(SessionError::spec(
             "samples",
             format!("{samples} must be in [{MIN_TRACE_SAMPLES}, {MAX_TRACE_SAMPLES}]"),
+        ));
+    }
+    if motions.len() * samples > MAX_CYCLE_TRACE_SAMPLES {
+        return Err(SessionError::spec(
+            "samples",
+            format!(
+                "{samples} per motion over {} motions exceeds {MAX_CYCLE_TRACE_SAMPLES} samples \
+                 per cycle; at most {} per motion for this task",
+                motions.len(),
+                (MAX_CYCLE_TRACE_SAMPLES / motions.len().max(1)).min(MAX_TRACE_SAMPLES)
+            ),
         ));
     }
     motions

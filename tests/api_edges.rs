@@ -1,0 +1,322 @@
+//! Over HTTP, the edges of issue 13: numbers beyond their plausible ranges, costs beyond what a
+//! request may take, and connections that never finish are refused or closed by name, and
+//! change nothing.
+
+mod common;
+
+use std::time::Duration;
+
+use common::*;
+use reqwest::Method;
+use serde_json::{Value, json};
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
+use tokio::net::TcpStream;
+
+/// The pending cycle number of a session.
+async fn pending_cycle(server: &TestServer, session_id: i64) -> u64 {
+    let next = server.get(&format!("/v1/sessions/{session_id}/next")).await;
+    assert_eq!(next.status, 200, "{}", next.text);
+    next.json["cycle"].as_u64().unwrap()
+}
+
+#[tokio::test]
+async fn measurements_beyond_plausible_magnitudes_are_refused_by_name() {
+    let server = TestServer::start().await;
+    let (_, session_id) = pick_and_place_session(&server).await;
+    let cycle = pending_cycle(&server, session_id).await;
+    let before = server.snapshot().await;
+    let status_before = server.get(&format!("/v1/sessions/{session_id}")).await.json;
+    let completed = |cycle_time_s: f64, torque: Value| {
+        json!({"status": "completed", "cycle": cycle, "cycle_time_s": cycle_time_s,
+               "duty": {"kind": "mean_squares", "mean_sq_torque": torque,
+                        "mean_sq_velocity": [1.0, 1.0, 1.0]}})
+    };
+    for (body, field) in [
+        // 1e308 s used to start the session on a nominal of 1e308 s with null constraints.
+        (completed(1e308, json!([10.0, 10.0, 10.0])), "cycle_time_s"),
+        (completed(2e6, json!([10.0, 10.0, 10.0])), "cycle_time_s"),
+        (
+            completed(4.0, json!([10.0, 1e13, 10.0])),
+            "duty.mean_sq_torque[1]",
+        ),
+        (
+            json!({"status": "aborted", "cycle": cycle, "reason": "x".repeat(1001)}),
+            "reason",
+        ),
+    ] {
+        let reply = server
+            .json(
+                Method::POST,
+                &format!("/v1/sessions/{session_id}/cycles"),
+                &body,
+            )
+            .await;
+        assert_problem(&reply, 422, Some(field));
+    }
+    assert_eq!(server.snapshot().await, before);
+    let status_after = server.get(&format!("/v1/sessions/{session_id}")).await.json;
+    assert_eq!(status_after, status_before);
+    // At the bounds themselves, an abort reason is kept whole.
+    let reason = "é".repeat(1000);
+    let reply = server
+        .json(
+            Method::POST,
+            &format!("/v1/sessions/{session_id}/cycles"),
+            &json!({"status": "aborted", "cycle": cycle, "reason": reason}),
+        )
+        .await;
+    assert_eq!(reply.status, 200, "{}", reply.text);
+}
+
+#[tokio::test]
+async fn identification_beyond_plausible_ranges_is_refused_by_name() {
+    let server = TestServer::start().await;
+    let cell_id = server.create("/v1/cells", &cell_example()).await["cell_id"]
+        .as_i64()
+        .unwrap();
+    let path = format!("/v1/cells/{cell_id}/thermal-identification");
+    let runs = example("/v1/cells/{cell_id}/thermal-identification", "post");
+    let before = server.snapshot().await;
+    for (body, field) in [
+        // The t quantile of 0.9999999999999999 overflowed the interval ends to null.
+        (
+            with(runs.clone(), "/confidence", json!(0.9999999999999999)),
+            "confidence",
+        ),
+        (with(runs.clone(), "/confidence", json!(0.3)), "confidence"),
+        (
+            with(
+                runs.clone(),
+                "/runs/0/stabilized_temperature_c/0",
+                json!(1e308),
+            ),
+            "runs[0].stabilized_temperature_c[0]",
+        ),
+        (
+            with(
+                runs.clone(),
+                "/runs/2/stabilized_temperature_c/1",
+                json!(-1e308),
+            ),
+            "runs[2].stabilized_temperature_c[1]",
+        ),
+        (
+            with(runs.clone(), "/runs/1/ambient_temperature_c", json!(500.0)),
+            "runs[1].ambient_temperature_c",
+        ),
+        (
+            with(runs.clone(), "/runs/3/mean_sq_torque/0", json!(1e308)),
+            "runs[3].mean_sq_torque[0]",
+        ),
+    ] {
+        let reply = server.json(Method::POST, &path, &body).await;
+        assert_problem(&reply, 422, Some(field));
+    }
+    assert_eq!(server.snapshot().await, before);
+    // The bounds of the confidence range are served, with finite intervals.
+    for confidence in [0.5, 0.999_999] {
+        let body = with(runs.clone(), "/confidence", json!(confidence));
+        let reply = server.json(Method::POST, &path, &body).await;
+        assert_eq!(reply.status, 200, "{}", reply.text);
+        assert!(!reply.text.contains("null"), "{}", reply.text);
+    }
+}
+
+/// A closed task of `motions` motions for the pick-and-place cell, back and forth between two
+/// poses.
+fn long_task(motions: usize) -> Value {
+    let (a, b) = ([-1.2, 0.3, -0.5], [1.1, -0.2, 0.6]);
+    let motion = |k: usize| {
+        let (start, end) = if k.is_multiple_of(2) { (a, b) } else { (b, a) };
+        json!({"start": start, "end": end, "dwell_s": 0.1,
+               "nominal": {"acceleration_pct": 40.0, "velocity_pct": 50.0,
+                           "deceleration_pct": 40.0}})
+    };
+    json!({"name": format!("shuttle-{motions}"), "motions": (0..motions).map(motion).collect::<Vec<_>>()})
+}
+
+#[tokio::test]
+async fn costs_beyond_the_documented_limits_are_refused_by_name() {
+    let server = TestServer::start().await;
+    let cell_id = server.create("/v1/cells", &pick_and_place_cell()).await["cell_id"]
+        .as_i64()
+        .unwrap();
+    let before = server.snapshot().await;
+    let reply = server
+        .json(
+            Method::POST,
+            &format!("/v1/cells/{cell_id}/tasks"),
+            &long_task(cycletune::cell::MAX_TASK_MOTIONS + 2),
+        )
+        .await;
+    assert_problem(&reply, 422, Some("motions"));
+    assert_eq!(server.snapshot().await, before);
+
+    let task_id = server
+        .create(&format!("/v1/cells/{cell_id}/tasks"), &long_task(100))
+        .await["task_id"]
+        .as_i64()
+        .unwrap();
+    // 100 motions × 2001 samples would answer hundreds of megabytes; 500 per motion is the most.
+    let session = server
+        .create(
+            &format!("/v1/cells/{cell_id}/sessions"),
+            &json!({"task_id": task_id, "generator": {"kind": "bang_zero_bang"}}),
+        )
+        .await;
+    let session_id = session["session_id"].as_i64().unwrap();
+    let profiles = |samples: usize| format!("/v1/sessions/{session_id}/profiles?samples={samples}");
+    let reply = server.get(&profiles(2001)).await;
+    assert_problem(&reply, 422, Some("samples"));
+    assert_detail_contains(&reply, "at most 500 per motion");
+    let reply = server.get(&profiles(500)).await;
+    assert_eq!(reply.status, 200, "{}", reply.text);
+    assert_eq!(
+        reply.json["current"]["motions"].as_array().unwrap().len(),
+        100
+    );
+    assert!(reply.text.len() < 40 << 20, "{} bytes", reply.text.len());
+}
+
+#[tokio::test]
+async fn a_spline_session_is_bounded_by_motions_times_knots_squared() {
+    let server = TestServer::start().await;
+    let cell_id = server.create("/v1/cells", &pick_and_place_cell()).await["cell_id"]
+        .as_i64()
+        .unwrap();
+    for (motions, most) in [(2, 64), (10, 32), (40, 16), (100, 10)] {
+        assert_eq!(cycletune::session::max_session_knots(motions), most);
+        let task_id = server
+            .create(&format!("/v1/cells/{cell_id}/tasks"), &long_task(motions))
+            .await["task_id"]
+            .as_i64()
+            .unwrap();
+        let before = server.snapshot().await;
+        let start = json!({"task_id": task_id, "generator": {"kind": "spline", "knots": most + 1}});
+        let reply = server
+            .json(
+                Method::POST,
+                &format!("/v1/cells/{cell_id}/sessions"),
+                &start,
+            )
+            .await;
+        assert_problem(&reply, 422, Some("generator.knots"));
+        assert_detail_contains(&reply, &format!("at most {most} for this task"));
+        assert_eq!(server.snapshot().await, before);
+    }
+}
+
+#[tokio::test]
+async fn a_session_at_the_largest_allowed_settings_answers_its_cycles_within_the_timeout() {
+    // The default request timeout, 30 s, and the costliest spline work a session may ask for:
+    // 10 motions of 32 knots (motions × knots² = 10 240).
+    let server = TestServer::start().await;
+    let cell = pick_and_place_cell();
+    let start = json!({"generator": {"kind": "spline", "knots": 32}});
+    let (_, _, session_id) = start_session(&server, &cell, &long_task(10), &start).await;
+    let mut sim = exact_sim(&cell, 2);
+    // Every post is answered 200 (the helper asserts it): the nominal's repeats, then the
+    // first spline cycles, each computed when the measurement before it is posted.
+    let turns = drive_gateway(&server.client, &server.base, session_id, &mut sim, 5).await;
+    assert_eq!(turns.len(), 5);
+    let last: cycletune::session::CycleRequest = serde_json::from_str(&turns[4].request).unwrap();
+    assert_ne!(last.purpose, cycletune::session::CyclePurpose::Nominal);
+}
+
+#[tokio::test]
+async fn a_slow_body_is_answered_408_and_changes_nothing() {
+    let server = TestServer::start_with(cycletune::api::Settings {
+        connections: cycletune::api::ConnectionSettings {
+            body_timeout: Duration::from_secs(1),
+            ..Default::default()
+        },
+        ..Default::default()
+    })
+    .await;
+    let before = server.snapshot().await;
+    let address = server.base.trim_start_matches("http://").to_owned();
+    let mut stream = TcpStream::connect(&address).await.unwrap();
+    let head = format!(
+        "POST /v1/cells HTTP/1.1\r\nhost: {address}\r\nauthorization: Bearer {}\r\n\
+         content-type: application/json\r\ncontent-length: 4096\r\n\r\n{{\"name\":",
+        server.tokens.engineer
+    );
+    stream.write_all(head.as_bytes()).await.unwrap();
+    // The rest of the body never comes.
+    let mut answer = Vec::new();
+    tokio::time::timeout(Duration::from_secs(60), stream.read_to_end(&mut answer))
+        .await
+        .expect("the server answers a stalled body")
+        .unwrap();
+    let answer = String::from_utf8_lossy(&answer);
+    assert!(answer.starts_with("HTTP/1.1 408"), "{answer}");
+    assert!(answer.contains("application/problem+json"), "{answer}");
+    assert_eq!(server.snapshot().await, before);
+}
+
+#[tokio::test]
+async fn unfinished_headers_are_closed_after_the_header_timeout() {
+    let server = TestServer::start_with(cycletune::api::Settings {
+        connections: cycletune::api::ConnectionSettings {
+            header_timeout: Duration::from_secs(1),
+            ..Default::default()
+        },
+        ..Default::default()
+    })
+    .await;
+    let address = server.base.trim_start_matches("http://").to_owned();
+    let mut stream = TcpStream::connect(&address).await.unwrap();
+    stream
+        .write_all(b"GET /healthz HTTP/1.1\r\nhost: x\r\n")
+        .await
+        .unwrap();
+    let mut rest = Vec::new();
+    let closed = tokio::time::timeout(Duration::from_secs(60), stream.read_to_end(&mut rest)).await;
+    assert!(
+        closed.is_ok(),
+        "a connection whose headers never end stays open"
+    );
+    let health = server.get("/healthz").await;
+    assert_eq!(health.status, 200, "{}", health.text);
+}
+
+#[tokio::test]
+async fn connections_beyond_the_limit_wait_for_a_free_slot() {
+    let server = TestServer::start_with(cycletune::api::Settings {
+        connections: cycletune::api::ConnectionSettings {
+            max_connections: 3,
+            header_timeout: Duration::from_secs(300),
+            ..Default::default()
+        },
+        ..Default::default()
+    })
+    .await;
+    let address = server.base.trim_start_matches("http://").to_owned();
+    // Three connections that have not finished their headers take every slot.
+    let mut idle = Vec::new();
+    for _ in 0..3 {
+        let mut stream = TcpStream::connect(&address).await.unwrap();
+        stream
+            .write_all(b"GET /healthz HTTP/1.1\r\nhost: x\r\n")
+            .await
+            .unwrap();
+        idle.push(stream);
+    }
+    let client = server.client.clone();
+    let url = format!("{}/healthz", server.base);
+    let waiting = tokio::spawn(async move { client.get(url).send().await.map(|r| r.status()) });
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    assert!(!waiting.is_finished(), "a fourth connection was served");
+    // One idle client finishes its request: its slot serves the waiting one.
+    let mut first = idle.remove(0);
+    first.write_all(b"connection: close\r\n\r\n").await.unwrap();
+    let mut answer = Vec::new();
+    first.read_to_end(&mut answer).await.unwrap();
+    assert!(String::from_utf8_lossy(&answer).starts_with("HTTP/1.1 200"));
+    let status = tokio::time::timeout(Duration::from_secs(60), waiting)
+        .await
+        .expect("the waiting connection is served once a slot is free")
+        .unwrap()
+        .unwrap();
+    assert_eq!(status, 200);
+}
