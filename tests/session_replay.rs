@@ -20,6 +20,7 @@ fn noisy_sim(cell: &cycletune::session::CellModel, traces: bool, seed: u64) -> S
         torque_gain_error: 0.01,
         velocity_noise_std: 0.01,
         abort_probability: 0.02,
+        ..Perturbation::default()
     };
     let output = if traces {
         SimOutput::Traces {
