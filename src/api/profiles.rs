@@ -119,8 +119,10 @@ fn invalid(field: impl Into<String>, detail: impl Into<String>) -> ApiError {
 /// (found by comparing the input with `T` written back, which carries every member).
 fn typed<T: serde::de::DeserializeOwned + Serialize>(
     field: &str,
-    value: Value,
+    mut value: Value,
 ) -> Result<T, ApiError> {
+    // As for every body: `"knots": 32.0` is the integer 32.
+    super::json::integral_numbers_as_integers(&mut value);
     let typed: T = serde_path_to_error::deserialize(value.clone()).map_err(|err| {
         let path = err.path().to_string();
         let inner = if path == "." { String::new() } else { path };

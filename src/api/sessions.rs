@@ -504,11 +504,18 @@ pub(super) async fn record(
     // The same checks and errors as every other body, on a copy of the bytes that are stored.
     let mut request = Request::new(Body::from(body.clone()));
     *request.headers_mut() = headers;
-    let Json(body_value) = Json::<Value>::from_request(request, &()).await?;
-    let measurement = read_measurement(body_value)?;
-    let text = String::from_utf8(body.to_vec()).map_err(|err| ApiError::MalformedJson {
+    let Json(mut body_value) = Json::<Value>::from_request(request, &()).await?;
+    let mut text = String::from_utf8(body.to_vec()).map_err(|err| ApiError::MalformedJson {
         detail: format!("the request body is not UTF-8: {err}"),
     })?;
+    // `"cycle": 864.0` is cycle 864 (the one integer of a measurement); the body is then stored
+    // as it was read, so that it replays.
+    if let Some(cycle) = body_value.get_mut("cycle")
+        && super::json::integral_numbers_as_integers(cycle)
+    {
+        text = body_value.to_string();
+    }
+    let measurement = read_measurement(body_value)?;
     // What is stored must replay: the engine's own reading of the body has to agree (it refuses
     // repeated members, which the reading above lets the last one win).
     if serde_json::from_str::<Measurement>(&text).ok().as_ref() != Some(&measurement) {
