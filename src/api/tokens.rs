@@ -265,7 +265,17 @@ pub(super) async fn audit(
         };
         match name.as_str() {
             "actor" => filter.actor = Some(value.clone()),
-            "method" => filter.method = Some(value.to_ascii_uppercase()),
+            "method" => {
+                // Only writes are audited: another method would select nothing, silently.
+                let method = value.to_ascii_uppercase();
+                if !["POST", "PUT", "DELETE"].contains(&method.as_str()) {
+                    return Err(ApiError::Validation {
+                        field: "method".to_owned(),
+                        detail: format!("method: {value:?} must be POST, PUT or DELETE"),
+                    });
+                }
+                filter.method = Some(method);
+            }
             "path" => filter.path_prefix = Some(value.clone()),
             "since" => filter.since = Some(time("since")?),
             "until" => filter.until = Some(time("until")?),
