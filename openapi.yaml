@@ -159,7 +159,9 @@ paths:
           content:
             application/yaml:
               schema:
-                type: string
+                type: object
+                description: This OpenAPI 3.1 document, as YAML.
+                required: [openapi, info, paths, components]
   /v1/tokens:
     get:
       tags: [access]
@@ -176,6 +178,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
     post:
       tags: [access]
       operationId: createToken
@@ -223,6 +227,8 @@ paths:
           $ref: "#/components/responses/Invalid"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/tokens/{token_id}:
     parameters:
       - name: token_id
@@ -253,6 +259,8 @@ paths:
           $ref: "#/components/responses/NotFound"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/login:
     post:
       tags: [access]
@@ -289,6 +297,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "413":
+          $ref: "#/components/responses/PayloadTooLarge"
         "415":
           $ref: "#/components/responses/UnsupportedMediaType"
         "422":
@@ -320,6 +330,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/audit:
     get:
       tags: [access]
@@ -338,10 +350,10 @@ paths:
             type: string
         - name: method
           in: query
-          description: Only this HTTP method.
+          description: Only this HTTP method, POST, PUT or DELETE in any case (only writes are audited).
           schema:
             type: string
-            enum: [POST, PUT, DELETE]
+            pattern: "^([Pp][Oo][Ss][Tt]|[Pp][Uu][Tt]|[Dd][Ee][Ll][Ee][Tt][Ee])$"
         - name: path
           in: query
           description: Only paths that start with this (`/v1/cells/3/`).
@@ -387,6 +399,8 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "422":
           $ref: "#/components/responses/Invalid"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/cells:
     get:
       tags: [cells]
@@ -403,6 +417,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
     post:
       tags: [cells]
       operationId: createCell
@@ -463,6 +479,8 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/cells/{cell_id}:
     parameters:
       - $ref: "#/components/parameters/CellId"
@@ -483,6 +501,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
     put:
       tags: [cells]
       operationId: replaceCell
@@ -542,6 +562,8 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
     delete:
       tags: [cells]
       operationId: deleteCell
@@ -560,6 +582,8 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/cells/{cell_id}/tasks:
     parameters:
       - $ref: "#/components/parameters/CellId"
@@ -580,6 +604,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
     post:
       tags: [tasks]
       operationId: createTask
@@ -640,6 +666,8 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/cells/{cell_id}/tasks/{task_id}:
     parameters:
       - $ref: "#/components/parameters/CellId"
@@ -661,6 +689,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
     put:
       tags: [tasks]
       operationId: replaceTask
@@ -712,21 +742,30 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
     delete:
       tags: [tasks]
       operationId: deleteTask
-      summary: Delete a task
+      summary: Delete a task without optimization sessions
+      description: |
+        A task with optimization sessions is kept (409): their measurements refer to it. The
+        detail lists the sessions.
       responses:
         "204":
           description: The task is deleted.
         "404":
           $ref: "#/components/responses/NotFound"
+        "409":
+          $ref: "#/components/responses/Conflict"
         "401":
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
   # Thermal identification and prediction (issue 3), profiles (issue 4).
   /v1/cells/{cell_id}/thermal-identification:
     parameters:
@@ -793,6 +832,8 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/cells/{cell_id}/thermal-prediction:
     parameters:
       - $ref: "#/components/parameters/CellId"
@@ -846,6 +887,10 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
+        "413":
+          $ref: "#/components/responses/PayloadTooLarge"
   /v1/profiles:
     post:
       tags: [profiles]
@@ -904,6 +949,8 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
   # Optimization sessions (issue 6).
   /v1/cells/{cell_id}/sessions:
     parameters:
@@ -972,6 +1019,8 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/sessions:
     get:
       tags: [sessions]
@@ -1005,6 +1054,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/fleet:
     get:
       tags: [sessions]
@@ -1027,6 +1078,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/sessions/{session_id}:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -1050,6 +1103,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/sessions/{session_id}/next:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -1091,6 +1146,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/sessions/{session_id}/cycles:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -1150,6 +1207,8 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/sessions/{session_id}/history:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -1170,6 +1229,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/sessions/{session_id}/result:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -1194,6 +1255,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/sessions/{session_id}/profiles:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -1233,6 +1296,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/sessions/{session_id}/events:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -1255,7 +1320,21 @@ paths:
           content:
             text/event-stream:
               schema:
-                type: string
+                type: object
+                description: One event of the stream.
+                required: [event, id, data]
+                properties:
+                  event:
+                    type: string
+                    const: session
+                  id:
+                    type: string
+                    description: "`{cycles_used}:{state}`."
+                  data:
+                    type: string
+                    contentMediaType: application/json
+                    contentSchema:
+                      $ref: "#/components/schemas/Session"
               example: |
                 event: session
                 id: 3:running
@@ -1267,6 +1346,8 @@ paths:
 
         "404":
           $ref: "#/components/responses/NotFound"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/sessions/{session_id}/pause:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -1292,6 +1373,8 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/sessions/{session_id}/resume:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -1317,6 +1400,8 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /v1/sessions/{session_id}/cancel:
     parameters:
       - $ref: "#/components/parameters/SessionId"
@@ -1345,6 +1430,8 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "429":
           $ref: "#/components/responses/RateLimited"
+        "503":
+          $ref: "#/components/responses/Timeout"
 components:
   parameters:
     CellId:
@@ -1485,6 +1572,14 @@ components:
             field: thermal.max_temperature_c[0]
     Unavailable:
       description: The database does not answer.
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+    Timeout:
+      description: |
+        The request took longer than the request timeout (`--request-timeout`, default 30 s)
+        and was cut off; a write that had not committed by then is rolled back.
       content:
         application/problem+json:
           schema:
@@ -1989,10 +2084,10 @@ components:
             $ref: "#/components/schemas/CalibrationRun"
         confidence:
           type: number
-          exclusiveMinimum: 0
-          exclusiveMaximum: 1
+          minimum: 0.5
+          maximum: 0.999999
           default: 0.95
-          description: Confidence level of the intervals.
+          description: Confidence level of the intervals; closer to 1 the Student quantile grows without bound.
         non_negative_resistances:
           type: boolean
           default: false
@@ -2045,9 +2140,11 @@ components:
     PredictionRequest:
       type: object
       additionalProperties: false
+      description: |
+        The cycle's `trace`, or its `mean_squares`; a member that is null counts as absent.
       properties:
         trace:
-          type: object
+          type: [object, "null"]
           additionalProperties: false
           required: [timestamps, torque, velocity]
           properties:
@@ -2064,15 +2161,15 @@ components:
               description: Velocity per axis and sample, linear between samples [rad/s].
               items: {type: array, items: {type: number, minimum: -1.0e6, maximum: 1.0e6}}
         quadrature:
-          type: string
-          enum: [trapezoid, linear_interpolant, simpson]
+          type: [string, "null"]
+          enum: [trapezoid, linear_interpolant, simpson, null]
           default: linear_interpolant
           description: |
             `linear_interpolant`: exact ∫x² of the signal linear between samples, Σ h(a² + ab +
             b²)/3. `trapezoid`: eq. (36), Σ h(a² + b²)/2. `simpson`: composite Simpson on x²,
             evenly spaced timestamps only (steps within 1e-6 of the mean step), else a 422.
         mean_squares:
-          type: object
+          type: [object, "null"]
           additionalProperties: false
           required: [mean_sq_torque, mean_sq_velocity]
           properties:
@@ -2096,34 +2193,27 @@ components:
       type: object
       additionalProperties: false
       required: [motion, generator]
+      description: A member that is null counts as absent.
       properties:
-        cell_id: {type: integer, description: "A stored cell (instead of robot and thermal)."}
+        cell_id: {type: [integer, "null"], description: "A stored cell (instead of robot and thermal)."}
         robot:
-          $ref: "#/components/schemas/Robot"
+          oneOf:
+            - $ref: "#/components/schemas/Robot"
+            - type: "null"
         thermal:
-          $ref: "#/components/schemas/Thermal"
+          oneOf:
+            - $ref: "#/components/schemas/Thermal"
+            - type: "null"
         motion:
           type: object
           additionalProperties: false
           description: "`start` and `end` [rad], or `waypoints` [rad] of a C² spline path."
           properties:
-            start: {type: array, items: {type: number}}
-            end: {type: array, items: {type: number}}
-            waypoints: {type: array, items: {type: array, items: {type: number}}}
+            start: {type: [array, "null"], items: {type: number}}
+            end: {type: [array, "null"], items: {type: number}}
+            waypoints: {type: [array, "null"], items: {type: array, items: {type: number}}}
         generator:
-          type: object
-          required: [kind]
-          description: |
-            `{"kind": "bang_zero_bang", "limits": {"kind": "path", "velocity", "acceleration",
-            "deceleration"} | {"kind": "joint", "velocity": [..], "acceleration": [..],
-            "deceleration": [..]} | {"kind": "percent", "velocity_pct", "acceleration_pct",
-            "deceleration_pct"}}`, `{"kind": "analytic"}`, or `{"kind": "spline", "settings":
-            {"knots": 32, "enforce_velocity": true, "enforce_acceleration": true,
-            "enforce_torque": true, "max_iterations": 200}}` (`false` opts out of one limit).
-          properties:
-            kind:
-              type: string
-              enum: [bang_zero_bang, analytic, spline]
+          $ref: "#/components/schemas/ProfileGenerator"
         budget: {type: number, default: 0, description: "Budget p of problem (6) [K·s]."}
         sample_period: {type: [number, "null"], exclusiveMinimum: 0, description: "Period of the samples [s]."}
         joint_limits:
@@ -2131,6 +2221,177 @@ components:
           enum: [enforce, ignore]
           default: enforce
           description: Whether the cell's joint velocity, acceleration and torque limits hold.
+    ProfileGenerator:
+      description: |
+        The generator of one profile and its settings, tagged by `kind`: BANG-zero-BANG from
+        given limits (the budget is only reported against), the analytic thermal optimum of a
+        single axis (§4.1.2), or the optimal cubic-spline time law (§4.2).
+      oneOf:
+        - $ref: "#/components/schemas/BangZeroBangProfileGenerator"
+        - $ref: "#/components/schemas/AnalyticProfileGenerator"
+        - $ref: "#/components/schemas/SplineProfileGenerator"
+      discriminator:
+        propertyName: kind
+        mapping:
+          bang_zero_bang: "#/components/schemas/BangZeroBangProfileGenerator"
+          analytic: "#/components/schemas/AnalyticProfileGenerator"
+          spline: "#/components/schemas/SplineProfileGenerator"
+    BangZeroBangProfileGenerator:
+      type: object
+      additionalProperties: false
+      required: [kind, limits]
+      properties:
+        kind:
+          type: string
+          const: bang_zero_bang
+        limits:
+          $ref: "#/components/schemas/BangZeroBangLimits"
+    BangZeroBangLimits:
+      description: |
+        The limits of a BANG-zero-BANG profile, tagged by `kind`: along the path abscissa λ, per
+        joint (the most limiting joint decides), or as percentages of the cell's joint limits.
+      oneOf:
+        - $ref: "#/components/schemas/PathBangZeroBangLimits"
+        - $ref: "#/components/schemas/JointBangZeroBangLimits"
+        - $ref: "#/components/schemas/PercentBangZeroBangLimits"
+      discriminator:
+        propertyName: kind
+        mapping:
+          path: "#/components/schemas/PathBangZeroBangLimits"
+          joint: "#/components/schemas/JointBangZeroBangLimits"
+          percent: "#/components/schemas/PercentBangZeroBangLimits"
+    PathBangZeroBangLimits:
+      type: object
+      additionalProperties: false
+      required: [kind, velocity, acceleration, deceleration]
+      properties:
+        kind:
+          type: string
+          const: path
+        velocity: {type: number, exclusiveMinimum: 0, description: "Largest path speed [1/s]."}
+        acceleration: {type: number, exclusiveMinimum: 0, description: "Path acceleration [1/s²]."}
+        deceleration: {type: number, exclusiveMinimum: 0, description: "Path deceleration [1/s²]."}
+    JointBangZeroBangLimits:
+      type: object
+      additionalProperties: false
+      required: [kind, velocity, acceleration, deceleration]
+      properties:
+        kind:
+          type: string
+          const: joint
+        velocity:
+          type: array
+          description: Joint speed limits, one per axis [rad/s].
+          items: {type: number, exclusiveMinimum: 0}
+        acceleration:
+          type: array
+          description: Joint acceleration limits, one per axis [rad/s²].
+          items: {type: number, exclusiveMinimum: 0}
+        deceleration:
+          type: array
+          description: Joint deceleration limits, one per axis [rad/s²].
+          items: {type: number, exclusiveMinimum: 0}
+    PercentBangZeroBangLimits:
+      type: object
+      additionalProperties: false
+      required: [kind, acceleration_pct, velocity_pct, deceleration_pct]
+      properties:
+        kind:
+          type: string
+          const: percent
+        acceleration_pct: {type: number, exclusiveMinimum: 0, maximum: 100, description: "Acceleration [% of the joint acceleration limits]."}
+        velocity_pct: {type: number, exclusiveMinimum: 0, maximum: 100, description: "Velocity [% of the joint velocity limits]."}
+        deceleration_pct: {type: number, exclusiveMinimum: 0, maximum: 100, description: "Deceleration [% of the joint acceleration limits]."}
+    AnalyticProfileGenerator:
+      type: object
+      additionalProperties: false
+      required: [kind]
+      properties:
+        kind:
+          type: string
+          const: analytic
+    SplineProfileGenerator:
+      type: object
+      additionalProperties: false
+      required: [kind]
+      properties:
+        kind:
+          type: string
+          const: spline
+        settings:
+          $ref: "#/components/schemas/SplineSettings"
+    SplineSettings:
+      type: object
+      additionalProperties: false
+      description: Settings of the spline generator; `false` opts out of one joint limit.
+      properties:
+        knots: {type: integer, minimum: 4, maximum: 64, default: 32, description: "Knots n of the time law."}
+        enforce_velocity: {type: boolean, default: true}
+        enforce_acceleration: {type: boolean, default: true}
+        enforce_torque: {type: boolean, default: true}
+        max_iterations: {type: integer, minimum: 0, maximum: 500, default: 200, description: "Most SQP iterations."}
+    TimeLaw:
+      description: |
+        The time law λ(t) ∈ [0, 1] along the path, tagged by `kind`: BANG-zero-BANG phases, the
+        analytic optimum's rate, or the spline's knots and intervals.
+      oneOf:
+        - $ref: "#/components/schemas/BangZeroBangLaw"
+        - $ref: "#/components/schemas/AnalyticLaw"
+        - $ref: "#/components/schemas/SplineLaw"
+      discriminator:
+        propertyName: kind
+        mapping:
+          bang_zero_bang: "#/components/schemas/BangZeroBangLaw"
+          analytic: "#/components/schemas/AnalyticLaw"
+          spline: "#/components/schemas/SplineLaw"
+    BangZeroBangLaw:
+      type: object
+      required: [kind, acceleration, deceleration, peak_speed, accel_time, cruise_time, decel_time]
+      properties:
+        kind:
+          type: string
+          const: bang_zero_bang
+        acceleration: {type: number, description: "Path acceleration [1/s²]."}
+        deceleration: {type: number, description: "Path deceleration [1/s²]."}
+        peak_speed: {type: number, description: "Path speed reached [1/s]."}
+        accel_time: {type: number, description: "Duration of the acceleration phase [s]."}
+        cruise_time: {type: number, description: "Duration of the cruise phase [s]."}
+        decel_time: {type: number, description: "Duration of the deceleration phase [s]."}
+    AnalyticLaw:
+      type: object
+      required: [kind, duration, rate]
+      properties:
+        kind:
+          type: string
+          const: analytic
+        duration: {type: number, description: "t_f [s]."}
+        rate: {type: number, description: "Rate u = √r of eq. (20–21) [1/s]."}
+    SplineLaw:
+      type: object
+      required: [kind, knots, intervals, start_speed, end_speed, knot_accelerations, times]
+      properties:
+        kind:
+          type: string
+          const: spline
+        knots: {type: array, items: {type: number}, description: "Abscissae Λ_i, from 0 to 1 [-]."}
+        intervals: {type: array, items: {type: number}, description: "Interval lengths h_j [s]."}
+        start_speed: {type: number, description: "Path speed at the start [1/s]."}
+        end_speed: {type: number, description: "Path speed at the end [1/s]."}
+        knot_accelerations: {type: array, items: {type: number}, description: "λ̈ at the knots [1/s²]."}
+        times: {type: array, items: {type: number}, description: "Knot times t_i [s]."}
+    ProfileEvaluation:
+      type: object
+      description: Thermal integrals and peaks of one profile.
+      required: [duration, int_sq_torque, int_sq_velocity, constraint, stabilized_temperature_c, peak_torque, peak_velocity, peak_acceleration]
+      properties:
+        duration: {type: number, description: "t_f [s]."}
+        int_sq_torque: {type: array, items: {type: number}, description: "∫Γ_k² dt per axis [N²·m²·s]."}
+        int_sq_velocity: {type: array, items: {type: number}, description: "∫q̇_k² dt per axis [rad²/s]."}
+        constraint: {type: array, items: {type: number}, description: "Row of problem (6) per thermal point [K·s]."}
+        stabilized_temperature_c: {type: array, items: {type: number}, description: "Stabilized temperature per point of the motion repeated alone [°C]."}
+        peak_torque: {type: array, items: {type: number}, description: "Peak |Γ_k| per axis [N·m]."}
+        peak_velocity: {type: array, items: {type: number}, description: "Peak |q̇_k| per axis [rad/s]."}
+        peak_acceleration: {type: array, items: {type: number}, description: "Peak |q̈_k| per axis [rad/s²]."}
     LimitExcess:
       type: object
       required: [joint, quantity, peak, limit, time]
@@ -2146,11 +2407,9 @@ components:
         duration: {type: number, description: "t_f [s]."}
         active_limit: {type: string, enum: [thermal, velocity, acceleration, torque, none]}
         law:
-          type: object
-          description: The time law, tagged by `kind` (BANG-zero-BANG parameters, analytic rate, spline knots and intervals).
+          $ref: "#/components/schemas/TimeLaw"
         evaluation:
-          type: object
-          description: ∫Γ² and ∫q̇² per axis, constraint rows of problem (6) [K·s], stabilized temperatures of the motion repeated alone [°C], peaks.
+          $ref: "#/components/schemas/ProfileEvaluation"
         budget_margin: {type: number, description: "Budget minus the largest constraint row [K·s]."}
         samples:
           type: array
@@ -2158,7 +2417,14 @@ components:
             type: object
             properties:
               time: {type: number}
-              path: {type: object, description: "λ, λ̇, λ̈."}
+              path:
+                type: object
+                description: Path abscissa λ [-], speed λ̇ [1/s] and acceleration λ̈ [1/s²].
+                required: [position, speed, acceleration]
+                properties:
+                  position: {type: number}
+                  speed: {type: number}
+                  acceleration: {type: number}
               position: {type: array, items: {type: number}}
               velocity: {type: array, items: {type: number}}
               acceleration: {type: array, items: {type: number}}
@@ -2701,35 +2967,50 @@ components:
             deceleration:
               $ref: "#/components/schemas/Binding"
     Binding:
-      type: object
       description: |
-        `thermal_limit`: the predicted stabilized temperature of thermal `point` is at its limit;
-        `joint_limit`: the controller's `quantity` limit (`velocity`, `acceleration`,
-        `deceleration`, `torque`) of `joint` is reached; `user_bound`: the session's `bound`
-        (`min_scale` or `max_scale`) of value `scale` is reached; `none`: the motion could still
-        run faster (a velocity setting the motion never reaches binds nothing).
+        What keeps a motion, or one of its settings, from running faster, tagged by `kind`
+        (a velocity setting the motion never reaches binds nothing).
+      oneOf:
+        - $ref: "#/components/schemas/ThermalLimitBinding"
+        - $ref: "#/components/schemas/JointLimitBinding"
+        - $ref: "#/components/schemas/UserBoundBinding"
+        - $ref: "#/components/schemas/NoBinding"
+      discriminator:
+        propertyName: kind
+        mapping:
+          thermal_limit: "#/components/schemas/ThermalLimitBinding"
+          joint_limit: "#/components/schemas/JointLimitBinding"
+          user_bound: "#/components/schemas/UserBoundBinding"
+          none: "#/components/schemas/NoBinding"
+    ThermalLimitBinding:
+      type: object
+      description: The predicted stabilized temperature of thermal `point` is at its limit.
+      required: [kind, point]
+      properties:
+        kind: {type: string, const: thermal_limit}
+        point: {type: integer, description: "Thermal point, from 0."}
+    JointLimitBinding:
+      type: object
+      description: The controller's `quantity` limit of `joint` is reached.
+      required: [kind, quantity, joint]
+      properties:
+        kind: {type: string, const: joint_limit}
+        quantity: {type: string, enum: [velocity, acceleration, deceleration, torque]}
+        joint: {type: integer, description: "Joint, from 0."}
+    UserBoundBinding:
+      type: object
+      description: The session's scale `bound` of value `scale` is reached.
+      required: [kind, bound, scale]
+      properties:
+        kind: {type: string, const: user_bound}
+        bound: {type: string, enum: [min_scale, max_scale]}
+        scale: {type: number, description: "Its value, a multiple of the nominal setting [-]."}
+    NoBinding:
+      type: object
+      description: Nothing binds; the motion could still run faster.
       required: [kind]
       properties:
-        kind:
-          type: string
-          enum: [thermal_limit, joint_limit, user_bound, none]
-        point:
-          type: integer
-          description: Thermal point, from 0 (thermal_limit).
-        quantity:
-          type: string
-          enum: [velocity, acceleration, deceleration, torque]
-          description: Which joint limit (joint_limit).
-        joint:
-          type: integer
-          description: Joint, from 0 (joint_limit).
-        bound:
-          type: string
-          enum: [min_scale, max_scale]
-          description: Which scale bound of the session's settings (user_bound).
-        scale:
-          type: number
-          description: Its value, a multiple of the nominal setting [-] (user_bound).
+        kind: {type: string, const: none}
     SessionSummary:
       type: object
       required: [session_id, cell_id, task_id, generator, state, stop_reason, cycles_used, created_at, updated_at]
@@ -2828,153 +3109,102 @@ components:
           type: number
           description: Duration of the motion predicted by the model [s].
         law:
-          $ref: "#/components/schemas/CycleTimeLaw"
+          $ref: "#/components/schemas/TimeLaw"
         settings:
           $ref: "#/components/schemas/MotionSettings"
-    CycleTimeLaw:
-      description: The time law λ(t) ∈ [0, 1] along the straight path from start to end, tagged by `kind`.
-      oneOf:
-        - type: object
-          required: [kind, acceleration, deceleration, peak_speed, accel_time, cruise_time, decel_time]
-          properties:
-            kind:
-              type: string
-              const: bang_zero_bang
-            acceleration:
-              type: number
-              description: Path acceleration [1/s²].
-            deceleration:
-              type: number
-              description: Path deceleration [1/s²].
-            peak_speed:
-              type: number
-              description: Path speed reached [1/s].
-            accel_time:
-              type: number
-            cruise_time:
-              type: number
-            decel_time:
-              type: number
-        - type: object
-          required: [kind, duration, rate]
-          properties:
-            kind:
-              type: string
-              const: analytic
-            duration:
-              type: number
-            rate:
-              type: number
-        - type: object
-          required: [kind, knots, intervals, start_speed, end_speed, knot_accelerations, times]
-          properties:
-            kind:
-              type: string
-              const: spline
-            knots:
-              type: array
-              items:
-                type: number
-            intervals:
-              type: array
-              items:
-                type: number
-            start_speed:
-              type: number
-            end_speed:
-              type: number
-            knot_accelerations:
-              type: array
-              items:
-                type: number
-            times:
-              type: array
-              items:
-                type: number
     MotionSettings:
       description: What the controller runs, tagged by `kind`.
       oneOf:
-        - type: object
-          description: A BANG-zero-BANG motion from the controller's own generator.
-          required: [kind, percent_of_limits, percent_of_nominal, path, joint]
+        - $ref: "#/components/schemas/BangZeroBangMotionSettings"
+        - $ref: "#/components/schemas/SplineMotionSettings"
+      discriminator:
+        propertyName: kind
+        mapping:
+          bang_zero_bang: "#/components/schemas/BangZeroBangMotionSettings"
+          spline: "#/components/schemas/SplineMotionSettings"
+    BangZeroBangMotionSettings:
+      type: object
+      description: A BANG-zero-BANG motion from the controller's own generator.
+      required: [kind, percent_of_limits, percent_of_nominal, path, joint]
+      properties:
+        kind:
+          type: string
+          const: bang_zero_bang
+        percent_of_limits:
+          $ref: "#/components/schemas/CyclePercentages"
+        percent_of_nominal:
+          $ref: "#/components/schemas/CyclePercentages"
+        path:
+          type: object
+          description: The same limits along the path abscissa [1/s, 1/s²].
+          required: [velocity, acceleration, deceleration]
           properties:
-            kind:
-              type: string
-              const: bang_zero_bang
-            percent_of_limits:
-              $ref: "#/components/schemas/CyclePercentages"
-            percent_of_nominal:
-              $ref: "#/components/schemas/CyclePercentages"
-            path:
-              type: object
-              description: The same limits along the path abscissa [1/s, 1/s²].
-              required: [velocity, acceleration, deceleration]
-              properties:
-                velocity:
-                  type: number
-                acceleration:
-                  type: number
-                deceleration:
-                  type: number
-            joint:
-              type: object
-              description: The same limits per joint [rad/s, rad/s²].
-              required: [velocity, acceleration, deceleration]
-              properties:
-                velocity:
-                  type: array
-                  items:
-                    type: number
-                acceleration:
-                  type: array
-                  items:
-                    type: number
-                deceleration:
-                  type: array
-                  items:
-                    type: number
-        - type: object
-          description: An optimal spline motion, streamed as samples at the gateway's period.
-          required: [kind, budget_k_s, knots, knot_times_s, samples]
-          properties:
-            kind:
-              type: string
-              const: spline
-            budget_k_s:
+            velocity:
               type: number
-              description: Thermal budget of the motion [K·s].
-            knots:
+            acceleration:
+              type: number
+            deceleration:
+              type: number
+        joint:
+          type: object
+          description: The same limits per joint [rad/s, rad/s²].
+          required: [velocity, acceleration, deceleration]
+          properties:
+            velocity:
               type: array
               items:
                 type: number
-            knot_times_s:
+            acceleration:
               type: array
               items:
                 type: number
-            samples:
-              type: object
-              required: [period_s, time_s, position, velocity]
-              properties:
-                period_s:
+            deceleration:
+              type: array
+              items:
+                type: number
+    SplineMotionSettings:
+      type: object
+      description: An optimal spline motion, streamed as samples at the gateway's period.
+      required: [kind, budget_k_s, knots, knot_times_s, samples]
+      properties:
+        kind:
+          type: string
+          const: spline
+        budget_k_s:
+          type: number
+          description: Thermal budget of the motion [K·s].
+        knots:
+          type: array
+          items:
+            type: number
+        knot_times_s:
+          type: array
+          items:
+            type: number
+        samples:
+          type: object
+          required: [period_s, time_s, position, velocity]
+          properties:
+            period_s:
+              type: number
+            time_s:
+              type: array
+              items:
+                type: number
+            position:
+              type: array
+              description: position[axis][sample] [rad].
+              items:
+                type: array
+                items:
                   type: number
-                time_s:
-                  type: array
-                  items:
-                    type: number
-                position:
-                  type: array
-                  description: position[axis][sample] [rad].
-                  items:
-                    type: array
-                    items:
-                      type: number
-                velocity:
-                  type: array
-                  description: velocity[axis][sample] [rad/s].
-                  items:
-                    type: array
-                    items:
-                      type: number
+            velocity:
+              type: array
+              description: velocity[axis][sample] [rad/s].
+              items:
+                type: array
+                items:
+                  type: number
     CyclePercentages:
       type: object
       required: [acceleration_pct, velocity_pct, deceleration_pct]
