@@ -1626,12 +1626,12 @@ components:
         role:
           $ref: "#/components/schemas/Role"
         cell_id:
-          type: integer
+          type: [integer, "null"]
           format: int64
           minimum: 1
           description: Required for a gateway token, refused for the other roles.
         expires_in_s:
-          type: integer
+          type: [integer, "null"]
           minimum: 1
           maximum: 316224000
           description: Lifetime from now [s]; a token without one never expires.
@@ -2545,7 +2545,7 @@ components:
       type: object
       description: |
         The task to optimize and the session's settings; every setting but `generator` has a
-        default. Unknown members are rejected.
+        default. Unknown members are rejected; a setting that is null takes its default.
       additionalProperties: false
       required: [task_id, generator]
       properties:
@@ -2561,19 +2561,19 @@ components:
         stop:
           $ref: "#/components/schemas/StopRule"
         rho_begin:
-          type: number
+          type: [number, "null"]
           exclusiveMinimum: 0
           maximum: 1
           default: 0.15
           description: Initial trust-region radius of NEWUOA, in units of the parameter box half-width [-].
         cycles_per_evaluation:
-          type: integer
+          type: [integer, "null"]
           minimum: 1
           maximum: 100
           default: 1
           description: Cycles measured and averaged per evaluation.
         sample_period_s:
-          type: number
+          type: [number, "null"]
           minimum: 0.0001
           maximum: 1
           default: 0.004
@@ -2603,14 +2603,14 @@ components:
           default: 3
           description: Fresh cycles that confirm a result, and cycles of the nominal settings at the start.
         temperature_noise_k:
-          type: array
+          type: [array, "null"]
           description: Standard deviation of one cycle's predicted stabilized temperature per point [K], when known; absent, it is learnt from repeated cycles.
           items:
             type: number
             minimum: 0
             maximum: 100
         guard_c:
-          type: array
+          type: [array, "null"]
           description: Live guard per point [°C]; absent, T_max.
           items:
             type: number
@@ -2664,7 +2664,7 @@ components:
           default: 0.1
           description: Lowest multiple of the nominal settings [-].
         max_scale:
-          type: number
+          type: [number, "null"]
           minimum: 1
           description: |
             Highest multiple of the nominal settings set by the user [-]. Absent (the default):
@@ -3244,7 +3244,7 @@ components:
         duty:
           $ref: "#/components/schemas/MeasuredDuty"
         motor_temperature_c:
-          type: array
+          type: [array, "null"]
           description: Motor temperatures read with the cycle, per thermal point [°C]; above the session's guard the session hands out its safest known cycle.
           items:
             type: number
@@ -3265,7 +3265,7 @@ components:
         reason:
           type: string
         motor_temperature_c:
-          type: array
+          type: [array, "null"]
           description: Motor temperatures read with the cycle, per thermal point [°C]; above the session's guard the session hands out its safest known cycle.
           items:
             type: number

@@ -458,3 +458,59 @@ async fn schemathesis_findings_stay_fixed() {
     assert!(reply.json["t_quantile"].as_f64().unwrap().is_finite());
     server.stop().await;
 }
+
+#[tokio::test]
+async fn null_settings_take_their_defaults_as_the_spec_says() {
+    let schemas = &spec()["components"]["schemas"];
+    for pointer in [
+        "/SessionStart/properties/rho_begin",
+        "/SessionStart/properties/cycles_per_evaluation",
+        "/SessionStart/properties/sample_period_s",
+        "/BangZeroBangGenerator/properties/max_scale",
+        "/SafetySettings/properties/guard_c",
+        "/TokenInput/properties/cell_id",
+        "/TokenInput/properties/expires_in_s",
+    ] {
+        let types = &schemas.pointer(pointer).unwrap()["type"];
+        assert!(
+            types.as_array().is_some_and(|t| t.contains(&json!("null"))),
+            "{pointer} is nullable: {types}"
+        );
+    }
+    let server = TestServer::start().await;
+    let start = json!({"generator": {"kind": "bang_zero_bang", "max_scale": null},
+        "rho_begin": null, "cycles_per_evaluation": null, "sample_period_s": null,
+        "safety": {"guard_c": null}});
+    let (_, _, session_id) = start_session(
+        &server,
+        &pick_and_place_cell(),
+        &pick_and_place_task(),
+        &start,
+    )
+    .await;
+    let session = server.get(&format!("/v1/sessions/{session_id}")).await;
+    assert_eq!(session.status, 200, "{}", session.text);
+    let spec = &session.json["spec"];
+    assert_eq!(
+        (
+            &spec["rho_begin"],
+            &spec["cycles_per_evaluation"],
+            &spec["sample_period_s"]
+        ),
+        (&json!(0.15), &json!(1), &json!(0.004)),
+        "{spec}"
+    );
+    let token = json!({"name": "control-room", "role": "viewer", "cell_id": null,
+        "expires_in_s": null});
+    let reply = server
+        .send_as(
+            Some(&server.tokens.admin),
+            Method::POST,
+            "/v1/tokens",
+            Some(&token),
+            &[],
+        )
+        .await;
+    assert_eq!(reply.status, 201, "{}", reply.text);
+    server.stop().await;
+}
