@@ -44,13 +44,13 @@ fn assert_documented(body: &Value, name: &str) {
     }
 }
 
-/// The kinds a binding may have, from `openapi.yaml`.
+/// The kinds a binding may have, from the discriminator of `Binding` in `openapi.yaml`.
 fn binding_kinds() -> Vec<String> {
-    spec()["components"]["schemas"]["Binding"]["properties"]["kind"]["enum"]
-        .as_array()
+    spec()["components"]["schemas"]["Binding"]["discriminator"]["mapping"]
+        .as_object()
         .unwrap()
-        .iter()
-        .map(|k| k.as_str().unwrap().to_string())
+        .keys()
+        .cloned()
         .collect()
 }
 
