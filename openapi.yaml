@@ -219,6 +219,8 @@ paths:
           $ref: "#/components/responses/Forbidden"
         "409":
           $ref: "#/components/responses/Conflict"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/PayloadTooLarge"
         "415":
@@ -297,6 +299,8 @@ paths:
           $ref: "#/components/responses/Unauthenticated"
         "403":
           $ref: "#/components/responses/Forbidden"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/PayloadTooLarge"
         "415":
@@ -467,6 +471,8 @@ paths:
                 $ref: "#/components/schemas/Cell"
         "400":
           $ref: "#/components/responses/MalformedJson"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/PayloadTooLarge"
         "415":
@@ -550,6 +556,8 @@ paths:
           $ref: "#/components/responses/NotFound"
         "409":
           $ref: "#/components/responses/Conflict"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/PayloadTooLarge"
         "415":
@@ -654,6 +662,8 @@ paths:
           $ref: "#/components/responses/MalformedJson"
         "404":
           $ref: "#/components/responses/NotFound"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/PayloadTooLarge"
         "415":
@@ -730,6 +740,8 @@ paths:
           $ref: "#/components/responses/MalformedJson"
         "404":
           $ref: "#/components/responses/NotFound"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/PayloadTooLarge"
         "415":
@@ -820,6 +832,8 @@ paths:
           $ref: "#/components/responses/MalformedJson"
         "404":
           $ref: "#/components/responses/NotFound"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/PayloadTooLarge"
         "415":
@@ -889,6 +903,8 @@ paths:
           $ref: "#/components/responses/RateLimited"
         "503":
           $ref: "#/components/responses/Timeout"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/PayloadTooLarge"
   /v1/profiles:
@@ -937,6 +953,8 @@ paths:
                 $ref: "#/components/schemas/Profile"
         "400":
           $ref: "#/components/responses/MalformedJson"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/PayloadTooLarge"
         "415":
@@ -1007,6 +1025,8 @@ paths:
           $ref: "#/components/responses/NotFound"
         "409":
           $ref: "#/components/responses/Conflict"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/PayloadTooLarge"
         "415":
@@ -1195,6 +1215,8 @@ paths:
           $ref: "#/components/responses/NotFound"
         "409":
           $ref: "#/components/responses/Conflict"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/PayloadTooLarge"
         "415":
@@ -1276,7 +1298,10 @@ paths:
         - name: samples
           in: query
           required: false
-          description: Evenly spread samples per motion, ends included. Default 101.
+          description: |
+            Evenly spread samples per motion, ends included. Default 101. At most 50 000 over
+            all the motions of a cycle (500 per motion for a task of 100): more is a 422 on
+            `samples` that names the most this task allows.
           schema:
             type: integer
             minimum: 2
@@ -1546,6 +1571,12 @@ components:
             title: Conflict
             status: 409
             detail: "cell 1 still has 1 task(s) (1); delete them first"
+    BodyTimeout:
+      description: The body did not arrive within `--body-timeout` (default 20 s).
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
     PayloadTooLarge:
       description: The body exceeds the size limit (`--body-limit`, default 1 MiB).
       content:
@@ -2036,6 +2067,9 @@ components:
               description: Acceleration limit for joints whose URDF gives none [rad/s²].
             payload:
               $ref: "#/components/schemas/RigidBody"
+              description: |
+                Payload in the frame of the tip link: the last link of the chain, past any fixed
+                flange or tool links (its center of mass and inertia are given in that frame).
     BuiltinRobot:
       type: object
       description: |
@@ -2059,18 +2093,20 @@ components:
       properties:
         mean_sq_torque:
           type: array
-          items: {type: number, minimum: 0}
+          items: {type: number, minimum: 0, maximum: 1.0e12}
           description: I_k, mean over the cycle of the squared torque, per axis [N²·m²].
         mean_sq_velocity:
           type: array
-          items: {type: number, minimum: 0}
+          items: {type: number, minimum: 0, maximum: 1.0e12}
           description: V_k, mean squared velocity, per axis [rad²/s²].
         ambient_temperature_c:
           type: number
+          minimum: -60
+          maximum: 400
           description: Ambient temperature during the run [°C].
         stabilized_temperature_c:
           type: array
-          items: {type: number}
+          items: {type: number, minimum: -60, maximum: 400}
           description: Stabilized temperature measured at each point [°C].
     IdentificationRequest:
       type: object
@@ -2456,7 +2492,8 @@ components:
         motions:
           type: array
           minItems: 2
-          description: The motions of one cycle, in order; the chain closes on itself.
+          maxItems: 100
+          description: The motions of one cycle, in order; the chain closes on itself. At most 100.
           items:
             $ref: "#/components/schemas/Motion"
         task_id:
@@ -2684,9 +2721,13 @@ components:
         knots:
           type: integer
           minimum: 4
-          maximum: 512
+          maximum: 64
           default: 16
-          description: Knots of each spline time law.
+          description: |
+            Knots of each spline time law. A cycle's spline work is bounded: motions × knots² at
+            most 10 240 (2 motions: 64 knots, 10: 32, 40: 16, 100: 10), so that each cycle is
+            computed well within a request's timeout; more is a 422 on `generator.knots` that
+            names the most this task allows.
         budget_span:
           type: number
           exclusiveMinimum: 0
@@ -3240,6 +3281,7 @@ components:
         cycle_time_s:
           type: number
           exclusiveMinimum: 0
+          maximum: 1.0e6
           description: Measured cycle time, from the start of the first motion to the start of the next cycle, waits included [s].
         duty:
           $ref: "#/components/schemas/MeasuredDuty"
@@ -3264,6 +3306,8 @@ components:
           minimum: 1
         reason:
           type: string
+          maxLength: 1000
+          description: Why, in the operator's words; at most 1000 characters.
         motor_temperature_c:
           type: [array, "null"]
           description: Motor temperatures read with the cycle, per thermal point [°C]; above the session's guard the session hands out its safest known cycle.
@@ -3324,12 +3368,14 @@ components:
           items:
             type: number
             minimum: 0
+            maximum: 1.0e12
         mean_sq_velocity:
           type: array
           description: Mean over the cycle of the squared velocity, per axis [rad²/s²].
           items:
             type: number
             minimum: 0
+            maximum: 1.0e12
     MeasurementOutcome:
       type: object
       required: [cycle, evaluation, measured, evaluation_complete, state, next_cycle]

@@ -35,10 +35,6 @@ pub const MAX_CALIBRATION_RUNS: usize = 10_000;
 /// Most samples per axis of a trace sent for prediction.
 pub const MAX_TRACE_SAMPLES: usize = 200_000;
 
-/// Confidence levels the intervals are computed at: closer to 1 the Student quantile, and the
-/// interval ends, grow without bound.
-const SERVED_CONFIDENCE: (f64, f64) = (0.5, 0.999_999);
-
 /// A request to identify the thermal model of a cell.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -190,12 +186,7 @@ fn fit_for(
     request: &IdentificationRequest,
 ) -> Result<(ThermalFit, Result<ThermalSpec, String>), ApiError> {
     check_runs(&request.runs, cell.axis_count(), cell.thermal.gamma.len())?;
-    if !(SERVED_CONFIDENCE.0..=SERVED_CONFIDENCE.1).contains(&request.confidence) {
-        return Err(invalid(
-            "confidence",
-            format!("{} must be in [0.5, 0.999999]", request.confidence),
-        ));
-    }
+    // The model refuses a confidence outside CONFIDENCE_RANGE, where the quantile stays finite.
     let options = IdentificationOptions {
         non_negative_resistances: request.non_negative_resistances,
         confidence: request.confidence,
