@@ -320,3 +320,35 @@ async fn connections_beyond_the_limit_wait_for_a_free_slot() {
         .unwrap();
     assert_eq!(status, 200);
 }
+
+#[tokio::test]
+async fn a_session_start_sets_up_its_engine_before_it_takes_the_write_lock() {
+    // Another writer holds the database's write lock. A start whose engine set-up refuses the
+    // spec is answered from the set-up alone: it never waited for the lock, so neither does a
+    // start that succeeds while it sets up its engine.
+    let server = TestServer::start().await;
+    let cell_id = server.create("/v1/cells", &pick_and_place_cell()).await["cell_id"]
+        .as_i64()
+        .unwrap();
+    let task_id = server
+        .create(&format!("/v1/cells/{cell_id}/tasks"), &long_task(100))
+        .await["task_id"]
+        .as_i64()
+        .unwrap();
+    let before = server.snapshot().await;
+    let writer = server.store.write().await.unwrap();
+    let start = json!({"task_id": task_id, "generator": {"kind": "spline", "knots": 11}});
+    let reply = tokio::time::timeout(
+        Duration::from_secs(60),
+        server.json(
+            Method::POST,
+            &format!("/v1/cells/{cell_id}/sessions"),
+            &start,
+        ),
+    )
+    .await
+    .expect("the start answers while another writer holds the lock");
+    assert_problem(&reply, 422, Some("generator.knots"));
+    drop(writer);
+    assert_eq!(server.snapshot().await, before);
+}
