@@ -2767,7 +2767,10 @@ components:
           minimum: 2
           maximum: 100000
           default: 300
-          description: Most measured cycles, nominal and retreat cycles included.
+          description: |
+            Most measured cycles, nominal and retreat cycles included. Cycles × the task's motions
+            at most 250 000 (100 motions: 2 500 cycles), which bounds the history; more is a 422
+            on `stop.max_cycles` that names the most for the task.
         cycle_time_noise_s:
           type: number
           minimum: 0

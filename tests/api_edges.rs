@@ -157,6 +157,21 @@ async fn costs_beyond_the_documented_limits_are_refused_by_name() {
         .await["task_id"]
         .as_i64()
         .unwrap();
+    // A history of 100 motions' settings for every cycle is bounded too: 2 500 cycles.
+    let before = server.snapshot().await;
+    let start = json!({"task_id": task_id, "generator": {"kind": "bang_zero_bang"},
+                       "stop": {"max_cycles": 2501}});
+    let reply = server
+        .json(
+            Method::POST,
+            &format!("/v1/cells/{cell_id}/sessions"),
+            &start,
+        )
+        .await;
+    assert_problem(&reply, 422, Some("stop.max_cycles"));
+    assert_detail_contains(&reply, "at most 2500 for this task");
+    assert_eq!(server.snapshot().await, before);
+
     // 100 motions × 2001 samples would answer hundreds of megabytes; 500 per motion is the most.
     let session = server
         .create(

@@ -10,7 +10,7 @@ use super::plan::{
     CellModel, CyclePurpose, CycleRequest, MotionRequest, PreparedMotion, bang_zero_bang_motion,
     bang_zero_bang_within_limits, predicted_cycle_time, prepare, spline_motion,
 };
-use super::spec::{SessionKind, SessionSpec, max_session_knots};
+use super::spec::{MAX_CYCLE_MOTIONS, SessionKind, SessionSpec, max_session_knots};
 use crate::cell::TaskSpec;
 use crate::optim::{
     BoxTransform, ConstrainedAsk, ConstrainedOptimizer, ConstrainedSettings, ConstrainedStatus,
@@ -349,7 +349,8 @@ pub struct Engine {
 impl Engine {
     /// Starts a session for `task` on `cell`; the first pending cycle runs the nominal settings.
     /// Refuses a spline session whose cycles would take longer to compute than a request may
-    /// wait (motions × knots² above [`super::MAX_SPLINE_WORK`]).
+    /// wait (motions × knots² above [`super::MAX_SPLINE_WORK`]), and a session whose history
+    /// would outgrow [`MAX_CYCLE_MOTIONS`].
     pub fn new(cell: CellModel, task: &TaskSpec, spec: SessionSpec) -> Result<Self, SessionError> {
         if let SessionKind::Spline { knots, .. } = &spec.generator {
             let motions = task.motions.len();
@@ -363,6 +364,18 @@ impl Engine {
                     ),
                 ));
             }
+        }
+        let motions = task.motions.len().max(1) as u64;
+        if spec.stop.max_cycles.saturating_mul(motions) > MAX_CYCLE_MOTIONS {
+            return Err(SessionError::spec(
+                "stop.max_cycles",
+                format!(
+                    "{} cycles of {motions} motions is more history than a session keeps; at \
+                     most {} for this task",
+                    spec.stop.max_cycles,
+                    MAX_CYCLE_MOTIONS / motions
+                ),
+            ));
         }
         Self::set_up(cell, task, spec)
     }

@@ -71,9 +71,9 @@ pub use plan::{
 };
 pub use spec::{
     AUGMENTED_LAGRANGIAN_INITIAL_PENALTY, COURANT_INITIAL_PENALTY, EXPONENTIAL_INITIAL_PENALTY,
-    MAX_CYCLES_LIMIT, MAX_CYCLES_PER_EVALUATION, MAX_SESSION_KNOTS, MAX_SPLINE_WORK,
-    MIN_SAMPLE_PERIOD_S, PenaltyKind, PenaltySpec, SessionKind, SessionSpec, StopRule,
-    max_session_knots,
+    MAX_CYCLE_MOTIONS, MAX_CYCLES_LIMIT, MAX_CYCLES_PER_EVALUATION, MAX_SESSION_KNOTS,
+    MAX_SPLINE_WORK, MIN_SAMPLE_PERIOD_S, PenaltyKind, PenaltySpec, SessionKind, SessionSpec,
+    StopRule, max_session_knots,
 };
 pub use trace::{
     CycleTrace, DEFAULT_TRACE_SAMPLES, MAX_CYCLE_TRACE_SAMPLES, MAX_TRACE_SAMPLES,

@@ -186,6 +186,11 @@ pub const MAX_SESSION_KNOTS: usize = 64;
 /// that each cycle's computation stays within a third of the default request timeout.
 pub const MAX_SPLINE_WORK: usize = 10_240;
 
+/// Most cycles × motions a session may run: its history holds a row per evaluation with the
+/// settings of every motion, so the bound keeps `GET …/history` to a few tens of megabytes
+/// (100 motions: 2 500 cycles; 4 motions: 62 500).
+pub const MAX_CYCLE_MOTIONS: u64 = 250_000;
+
 /// Most knots per motion a spline session of a task of `motions` motions may use.
 pub fn max_session_knots(motions: usize) -> usize {
     let by_work = (MAX_SPLINE_WORK as f64 / motions.max(1) as f64)
