@@ -409,7 +409,10 @@ paths:
     get:
       tags: [cells]
       operationId: listCells
-      summary: Every cell, oldest first
+      summary: The cells, oldest first, a page at a time
+      parameters:
+        - $ref: "#/components/parameters/After"
+        - $ref: "#/components/parameters/Limit"
       responses:
         "200":
           description: The cells.
@@ -417,6 +420,8 @@ paths:
             application/json:
               schema:
                 $ref: "#/components/schemas/CellList"
+        "422":
+          $ref: "#/components/responses/Invalid"
         "401":
           $ref: "#/components/responses/Unauthenticated"
         "403":
@@ -598,7 +603,10 @@ paths:
     get:
       tags: [tasks]
       operationId: listTasks
-      summary: The tasks of a cell, oldest first
+      summary: The tasks of a cell, oldest first, a page at a time
+      parameters:
+        - $ref: "#/components/parameters/After"
+        - $ref: "#/components/parameters/Limit"
       responses:
         "200":
           description: The tasks.
@@ -606,6 +614,8 @@ paths:
             application/json:
               schema:
                 $ref: "#/components/schemas/TaskList"
+        "422":
+          $ref: "#/components/responses/Invalid"
         "404":
           $ref: "#/components/responses/NotFound"
         "401":
@@ -1045,8 +1055,10 @@ paths:
     get:
       tags: [sessions]
       operationId: listSessions
-      summary: Sessions, oldest first, for dashboards
+      summary: Sessions, oldest first, a page at a time
       parameters:
+        - $ref: "#/components/parameters/After"
+        - $ref: "#/components/parameters/Limit"
         - name: cell
           in: query
           required: false
@@ -1459,6 +1471,26 @@ paths:
           $ref: "#/components/responses/Timeout"
 components:
   parameters:
+    After:
+      name: after
+      in: query
+      required: false
+      description: Only the rows whose key is above this one (the last key of the page before); 0 from the start.
+      schema:
+        type: integer
+        format: int64
+        minimum: 0
+        default: 0
+    Limit:
+      name: limit
+      in: query
+      required: false
+      description: At most this many rows; the next page starts after the last key of this one.
+      schema:
+        type: integer
+        minimum: 1
+        maximum: 1000
+        default: 100
     CellId:
       name: cell_id
       in: path

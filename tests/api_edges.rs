@@ -367,3 +367,74 @@ async fn a_session_start_sets_up_its_engine_before_it_takes_the_write_lock() {
     drop(writer);
     assert_eq!(server.snapshot().await, before);
 }
+
+#[tokio::test]
+async fn lists_answer_a_page_at_a_time() {
+    let server = TestServer::start().await;
+    let mut cells = Vec::new();
+    for k in 0..5 {
+        let cell = with(pick_and_place_cell(), "/name", json!(format!("cell-{k}")));
+        cells.push(
+            server.create("/v1/cells", &cell).await["cell_id"]
+                .as_i64()
+                .unwrap(),
+        );
+    }
+    let keys = |reply: &Reply, list: &str, key: &str| -> Vec<i64> {
+        assert_eq!(reply.status, 200, "{}", reply.text);
+        reply.json[list]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|row| row[key].as_i64().unwrap())
+            .collect()
+    };
+    // Two pages of two and a last one of one, in key order, none missed or repeated.
+    let mut seen = Vec::new();
+    let mut after = 0;
+    loop {
+        let page = server
+            .get(&format!("/v1/cells?limit=2&after={after}"))
+            .await;
+        let page = keys(&page, "cells", "cell_id");
+        assert!(page.len() <= 2);
+        let Some(last) = page.last().copied() else {
+            break;
+        };
+        seen.extend(page);
+        after = last;
+    }
+    assert_eq!(seen, cells);
+    // The default page holds them all; the tasks and sessions lists page alike.
+    assert_eq!(
+        keys(&server.get("/v1/cells").await, "cells", "cell_id"),
+        cells
+    );
+    let task_path = format!("/v1/cells/{}/tasks", cells[0]);
+    let mut tasks = Vec::new();
+    for k in 0..3 {
+        let task = with(pick_and_place_task(), "/name", json!(format!("task-{k}")));
+        tasks.push(
+            server.create(&task_path, &task).await["task_id"]
+                .as_i64()
+                .unwrap(),
+        );
+    }
+    let page = server
+        .get(&format!("{task_path}?after={}&limit=5", tasks[0]))
+        .await;
+    assert_eq!(keys(&page, "tasks", "task_id"), tasks[1..]);
+    let page = server.get("/v1/sessions?limit=1000&after=0").await;
+    assert_eq!(keys(&page, "sessions", "session_id"), Vec::<i64>::new());
+    for (query, field) in [
+        ("/v1/cells?limit=0", "limit"),
+        ("/v1/cells?limit=1001", "limit"),
+        ("/v1/cells?after=-1", "after"),
+        ("/v1/cells?page=2", "page"),
+        ("/v1/sessions?limit=x", "limit"),
+    ] {
+        assert_problem(&server.get(query).await, 422, Some(field));
+    }
+    let reply = server.get(&format!("{task_path}?after=1.5")).await;
+    assert_problem(&reply, 422, Some("after"));
+}

@@ -7,14 +7,16 @@
 //! The task handlers share two pieces from here: the look-up of a cell that answers 404 when
 //! there is none ([`existing`]), and the 201 Created answer with its Location ([`created`]).
 
-use axum::extract::{Path, State};
+use std::collections::HashMap;
+
+use axum::extract::{Path, Query, State};
 use axum::http::{StatusCode, header};
 use axum::response::IntoResponse;
 use serde::de::IgnoredAny;
 use serde::{Deserialize, Deserializer, Serialize};
 use sqlx::SqliteConnection;
 
-use super::{ApiError, AppState, Json, parse_id};
+use super::{ApiError, AppState, Json, Page, parse_id};
 use crate::cell::{CellSpec, RobotSpec, ThermalSpec};
 use crate::store::cells::{self, CellRecord};
 use crate::store::tasks;
@@ -85,6 +87,17 @@ pub struct CellList {
     pub cells: Vec<CellBody>,
 }
 
+/// The page asked for by a list's query: only `after` and `limit` are known.
+pub(super) fn page_of(query: &HashMap<String, String>) -> Result<Page, ApiError> {
+    let mut page = Page::default();
+    for (name, value) in query {
+        if !page.take(name, value)? {
+            return Err(super::sessions::unknown_parameter(name, "after, limit"));
+        }
+    }
+    Ok(page)
+}
+
 /// The cell `cell_id`, or 404 if there is none.
 pub(super) async fn existing(
     conn: &mut SqliteConnection,
@@ -104,9 +117,13 @@ pub(super) fn created(location: String, body: impl Serialize) -> impl IntoRespon
     )
 }
 
-pub(super) async fn list(State(state): State<AppState>) -> Result<Json<CellList>, ApiError> {
+pub(super) async fn list(
+    State(state): State<AppState>,
+    Query(query): Query<HashMap<String, String>>,
+) -> Result<Json<CellList>, ApiError> {
+    let page = page_of(&query)?;
     let mut conn = state.store.read().await?;
-    let cells = cells::list(&mut conn).await?;
+    let cells = cells::page(&mut conn, page.after, page.limit).await?;
     Ok(Json(CellList {
         cells: cells.into_iter().map(CellBody::from).collect(),
     }))

@@ -493,6 +493,62 @@ async fn no_route(method: Method, uri: axum::http::Uri) -> ApiError {
     }
 }
 
+/// Most rows a list answers when the caller does not say.
+pub const DEFAULT_LIST_LIMIT: u32 = 100;
+/// Most rows a list answers at once.
+pub const MAX_LIST_LIMIT: u32 = 1000;
+
+/// A page of a list, oldest first: the rows whose key is above `after`, at most `limit`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Page {
+    /// Rows with a key above this one; 0 from the start.
+    pub after: i64,
+    /// Most rows.
+    pub limit: u32,
+}
+
+impl Default for Page {
+    fn default() -> Self {
+        Self {
+            after: 0,
+            limit: DEFAULT_LIST_LIMIT,
+        }
+    }
+}
+
+impl Page {
+    /// Takes the query parameter `name` if it is `after` or `limit`; false for any other.
+    pub(crate) fn take(&mut self, name: &str, value: &str) -> Result<bool, ApiError> {
+        match name {
+            "after" => {
+                self.after = value
+                    .parse::<i64>()
+                    .ok()
+                    .filter(|key| *key >= 0)
+                    .ok_or_else(|| ApiError::Validation {
+                        field: "after".to_owned(),
+                        detail: format!("after: {value:?} must be a key, a whole number >= 0"),
+                    })?;
+                Ok(true)
+            }
+            "limit" => {
+                self.limit = value
+                    .parse::<u32>()
+                    .ok()
+                    .filter(|limit| (1..=MAX_LIST_LIMIT).contains(limit))
+                    .ok_or_else(|| ApiError::Validation {
+                        field: "limit".to_owned(),
+                        detail: format!(
+                            "limit: {value:?} must be a whole number in [1, {MAX_LIST_LIMIT}]"
+                        ),
+                    })?;
+                Ok(true)
+            }
+            _ => Ok(false),
+        }
+    }
+}
+
 /// Parses a key from a path; anything that is not a positive integer names nothing, so 404.
 pub(crate) fn parse_id(what: &str, raw: &str) -> Result<i64, ApiError> {
     match raw.parse::<i64>() {

@@ -398,7 +398,11 @@ pub(super) async fn list(
 ) -> Result<Json<SessionList>, ApiError> {
     let mut cell = None;
     let mut lifecycle = None;
+    let mut page = super::Page::default();
     for (name, value) in &query {
+        if page.take(name, value)? {
+            continue;
+        }
         match name.as_str() {
             "cell" => {
                 cell = Some(
@@ -422,11 +426,11 @@ pub(super) async fn list(
                     }
                 })?);
             }
-            other => return Err(unknown_parameter(other, "cell, state")),
+            other => return Err(unknown_parameter(other, "cell, state, after, limit")),
         }
     }
     let mut conn = state.store.read().await?;
-    let records = sessions::list(&mut conn, cell, lifecycle).await?;
+    let records = sessions::list(&mut conn, cell, lifecycle, page.after, page.limit).await?;
     Ok(Json(SessionList {
         sessions: records.into_iter().map(SessionSummary::from).collect(),
     }))

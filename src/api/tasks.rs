@@ -2,7 +2,9 @@
 //! cell. A task is validated against its cell (axis count, position ranges) in the same
 //! transaction that stores it.
 
-use axum::extract::{Path, State};
+use std::collections::HashMap;
+
+use axum::extract::{Path, Query, State};
 use axum::http::StatusCode;
 use axum::response::IntoResponse;
 use serde::de::IgnoredAny;
@@ -78,11 +80,13 @@ pub struct TaskList {
 pub(super) async fn list(
     State(state): State<AppState>,
     Path(cell_id): Path<String>,
+    Query(query): Query<HashMap<String, String>>,
 ) -> Result<Json<TaskList>, ApiError> {
     let cell_id = parse_id("cell", &cell_id)?;
+    let page = super::cells::page_of(&query)?;
     let mut conn = state.store.read().await?;
     existing(&mut conn, cell_id).await?;
-    let tasks = tasks::list(&mut conn, cell_id).await?;
+    let tasks = tasks::page(&mut conn, cell_id, page.after, page.limit).await?;
     Ok(Json(TaskList {
         tasks: tasks.into_iter().map(TaskBody::from).collect(),
     }))

@@ -52,11 +52,22 @@ fn record(row: &SqliteRow) -> Result<CellRecord, StoreError> {
 
 /// Every cell, oldest first.
 pub async fn list(conn: &mut SqliteConnection) -> Result<Vec<CellRecord>, StoreError> {
+    page(conn, 0, u32::MAX).await
+}
+
+/// At most `limit` cells whose key is above `after`, in key order.
+pub async fn page(
+    conn: &mut SqliteConnection,
+    after: i64,
+    limit: u32,
+) -> Result<Vec<CellRecord>, StoreError> {
     let query = sqlx::query(concat!(
         "select ",
         columns!(),
-        " from cell order by cell_id"
-    ));
+        " from cell where cell_id > ? order by cell_id limit ?"
+    ))
+    .bind(after)
+    .bind(limit);
     rows::all(conn, query, record).await
 }
 

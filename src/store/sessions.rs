@@ -217,20 +217,25 @@ pub async fn get(
     rows::optional(conn, query, record).await
 }
 
-/// Sessions, oldest first, of the cell `cell_id` and in the state `state` when given.
+/// At most `limit` sessions with a key above `after`, oldest first, of the cell `cell_id` and
+/// in the state `state` when given.
 pub async fn list(
     conn: &mut SqliteConnection,
     cell_id: Option<i64>,
     state: Option<SessionLifecycle>,
+    after: i64,
+    limit: u32,
 ) -> Result<Vec<SessionRecord>, StoreError> {
     let query = sqlx::query(concat!(
         "select ",
         columns!(),
         " from session where (?1 is null or cell_id = ?1) and (?2 is null or state = ?2) \
-         order by session_id"
+         and session_id > ?3 order by session_id limit ?4"
     ))
     .bind(cell_id)
-    .bind(state.map(SessionLifecycle::as_str));
+    .bind(state.map(SessionLifecycle::as_str))
+    .bind(after)
+    .bind(limit);
     rows::all(conn, query, record).await
 }
 

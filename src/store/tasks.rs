@@ -60,12 +60,24 @@ pub async fn list(
     conn: &mut SqliteConnection,
     cell_id: i64,
 ) -> Result<Vec<TaskRecord>, StoreError> {
+    page(conn, cell_id, 0, u32::MAX).await
+}
+
+/// At most `limit` tasks of the cell `cell_id` whose key is above `after`, in key order.
+pub async fn page(
+    conn: &mut SqliteConnection,
+    cell_id: i64,
+    after: i64,
+    limit: u32,
+) -> Result<Vec<TaskRecord>, StoreError> {
     let query = sqlx::query(concat!(
         "select ",
         columns!(),
-        " from task where cell_id = ? order by task_id"
+        " from task where cell_id = ? and task_id > ? order by task_id limit ?"
     ))
-    .bind(cell_id);
+    .bind(cell_id)
+    .bind(after)
+    .bind(limit);
     rows::all(conn, query, record).await
 }
 
