@@ -238,18 +238,25 @@ async fn a_session_at_the_largest_allowed_settings_answers_its_cycles_within_the
     assert_ne!(last.purpose, cycletune::session::CyclePurpose::Nominal);
 }
 
+/// A server with the given connection settings, and its `host:port`.
+async fn server_with(connections: cycletune::api::ConnectionSettings) -> (TestServer, String) {
+    let server = TestServer::start_with(cycletune::api::Settings {
+        connections,
+        ..Default::default()
+    })
+    .await;
+    let address = server.base.trim_start_matches("http://").to_owned();
+    (server, address)
+}
+
 #[tokio::test]
 async fn a_slow_body_is_answered_408_and_changes_nothing() {
-    let server = TestServer::start_with(cycletune::api::Settings {
-        connections: cycletune::api::ConnectionSettings {
-            body_timeout: Duration::from_secs(1),
-            ..Default::default()
-        },
+    let (server, address) = server_with(cycletune::api::ConnectionSettings {
+        body_timeout: Duration::from_secs(1),
         ..Default::default()
     })
     .await;
     let before = server.snapshot().await;
-    let address = server.base.trim_start_matches("http://").to_owned();
     let mut stream = TcpStream::connect(&address).await.unwrap();
     let head = format!(
         "POST /v1/cells HTTP/1.1\r\nhost: {address}\r\nauthorization: Bearer {}\r\n\
@@ -271,15 +278,11 @@ async fn a_slow_body_is_answered_408_and_changes_nothing() {
 
 #[tokio::test]
 async fn unfinished_headers_are_closed_after_the_header_timeout() {
-    let server = TestServer::start_with(cycletune::api::Settings {
-        connections: cycletune::api::ConnectionSettings {
-            header_timeout: Duration::from_secs(1),
-            ..Default::default()
-        },
+    let (server, address) = server_with(cycletune::api::ConnectionSettings {
+        header_timeout: Duration::from_secs(1),
         ..Default::default()
     })
     .await;
-    let address = server.base.trim_start_matches("http://").to_owned();
     let mut stream = TcpStream::connect(&address).await.unwrap();
     stream
         .write_all(b"GET /healthz HTTP/1.1\r\nhost: x\r\n")
@@ -297,16 +300,12 @@ async fn unfinished_headers_are_closed_after_the_header_timeout() {
 
 #[tokio::test]
 async fn connections_beyond_the_limit_wait_for_a_free_slot() {
-    let server = TestServer::start_with(cycletune::api::Settings {
-        connections: cycletune::api::ConnectionSettings {
-            max_connections: 3,
-            header_timeout: Duration::from_secs(300),
-            ..Default::default()
-        },
+    let (server, address) = server_with(cycletune::api::ConnectionSettings {
+        max_connections: 3,
+        header_timeout: Duration::from_secs(300),
         ..Default::default()
     })
     .await;
-    let address = server.base.trim_start_matches("http://").to_owned();
     // Three connections that have not finished their headers take every slot.
     let mut idle = Vec::new();
     for _ in 0..3 {
