@@ -18,6 +18,7 @@ use serde::{Deserialize, Serialize};
 use super::analytic::AnalyticLaw;
 use super::bang_zero_bang::BangZeroBang;
 use super::error::{ProfileError, positive};
+use super::grid::PiecewiseAccelerationLaw;
 use super::peaks::{JointPeaks, LimitExcess, LimitKind, Peak, joint_peaks};
 use super::spline::CubicSplineLaw;
 use crate::model::{JointLimits, PathDynamics, ThermalModel};
@@ -114,6 +115,8 @@ pub enum TimeLaw {
     Analytic(AnalyticLaw),
     /// Non-uniform cubic spline on fixed abscissae (§4.2, eq. 33–34).
     Spline(CubicSplineLaw),
+    /// Constant path acceleration between grid abscissae (the convex generator).
+    PiecewiseAcceleration(PiecewiseAccelerationLaw),
 }
 
 impl TimeLaw {
@@ -123,6 +126,7 @@ impl TimeLaw {
             Self::BangZeroBang(law) => law.duration(),
             Self::Analytic(law) => law.duration(),
             Self::Spline(law) => law.duration(),
+            Self::PiecewiseAcceleration(law) => law.duration(),
         }
     }
 
@@ -132,6 +136,7 @@ impl TimeLaw {
             Self::BangZeroBang(law) => law.state(t),
             Self::Analytic(law) => law.state(t),
             Self::Spline(law) => law.state(t),
+            Self::PiecewiseAcceleration(law) => law.state(t),
         }
     }
 
@@ -149,6 +154,7 @@ impl TimeLaw {
             }
             Self::Analytic(law) => law.state(t.clamp(0.0, law.duration())),
             Self::Spline(law) => law.segment_state_at(piece, t),
+            Self::PiecewiseAcceleration(law) => law.piece_state(piece, t),
         }
     }
 
@@ -158,6 +164,7 @@ impl TimeLaw {
             Self::BangZeroBang(law) => law.breakpoints(),
             Self::Analytic(law) => law.breakpoints(),
             Self::Spline(law) => law.breakpoints(),
+            Self::PiecewiseAcceleration(law) => law.breakpoints(),
         }
     }
 }

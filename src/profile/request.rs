@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::analytic::analytic_optimum;
 use super::bang_zero_bang::{BangZeroBangLimits, bang_zero_bang_with};
+use super::convex::{ConvexSettings, convex_optimum};
 use super::error::{ProfileError, finite};
 use super::law::{ActiveLimit, JointState, Profile, ProfileEvaluation, TimeLaw};
 use super::optimal::{SplineSettings, optimal_spline};
@@ -30,6 +31,12 @@ pub enum GeneratorSettings {
         /// Knots, enforced joint limits, iteration limit.
         #[serde(default)]
         settings: SplineSettings,
+    },
+    /// Time-optimal piecewise-constant path acceleration on a grid, by convex programs.
+    Convex {
+        /// Grid points, enforced joint limits, iteration limit.
+        #[serde(default)]
+        settings: ConvexSettings,
     },
 }
 
@@ -59,12 +66,13 @@ pub struct JointLimitReport {
     pub exceeded: Vec<LimitExcess>,
 }
 
-/// What the SQP of the spline generator did.
+/// What the optimizer of the spline generator (SQP) or of the convex generator (sequential
+/// convex programs) did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SolverReport {
-    /// Why the SQP stopped.
+    /// Why the iterations stopped.
     pub status: SqpStatus,
-    /// SQP iterations.
+    /// SQP iterations, or convex subproblems solved.
     pub iterations: usize,
     /// Duration of the feasible start [s].
     pub start_duration: f64,
@@ -87,7 +95,7 @@ pub struct ProfileReport {
     pub budget_margin: f64,
     /// Samples at the requested period, empty without one.
     pub samples: Vec<JointState>,
-    /// SQP report of the spline generator.
+    /// Optimizer report of the spline and convex generators.
     pub solver: Option<SolverReport>,
     /// The profile against the cell's joint limits.
     pub joint_limits: JointLimitReport,
@@ -135,6 +143,25 @@ pub fn generate(
                     },
                 };
                 let out = optimal_spline(dynamics, thermal, request.budget, limits, &settings)?;
+                let report = SolverReport {
+                    status: out.status,
+                    iterations: out.iterations,
+                    start_duration: out.start_duration,
+                    safety_stretch: out.safety_stretch,
+                };
+                (out.profile, Some(out.evaluation), Some(report))
+            }
+            GeneratorSettings::Convex { settings } => {
+                let settings = match request.joint_limits {
+                    JointLimitMode::Enforce => settings.clone(),
+                    JointLimitMode::Ignore => ConvexSettings {
+                        enforce_velocity: false,
+                        enforce_acceleration: false,
+                        enforce_torque: false,
+                        ..settings.clone()
+                    },
+                };
+                let out = convex_optimum(dynamics, thermal, request.budget, limits, &settings)?;
                 let report = SolverReport {
                     status: out.status,
                     iterations: out.iterations,

@@ -19,6 +19,10 @@
 //!   above it, divided through by cosh y so nothing overflows. λ is taken on σ ≤ 1/2 and
 //!   mirrored, λ(t_f − t) = 1 − λ(t).
 //!
+//! - Piecewise-constant path acceleration (the convex generator), from the abscissae s_j,
+//!   times t_j, speeds v_j and accelerations a_j: on [t_j, t_{j+1}], τ = t − t_j,
+//!   λ = s_j + v_jτ + a_jτ²/2, λ̇ = v_j + a_jτ, λ̈ = a_j.
+//!
 //! A speed within rounding of 0 ([`REST_SPEED_TOLERANCE`]) is 0: the rests of a rest-to-rest
 //! law stay rests, with no Coulomb friction.
 
@@ -81,6 +85,17 @@ pub(crate) enum MotionLaw {
         /// t_j [s], from 0.
         times: Vec<f64>,
         /// A_j [1/s²].
+        accelerations: Vec<f64>,
+    },
+    /// Constant path acceleration between grid abscissae.
+    PiecewiseAcceleration {
+        /// s_j [-].
+        abscissae: Vec<f64>,
+        /// t_j [s], from 0.
+        times: Vec<f64>,
+        /// v_j [1/s].
+        speeds: Vec<f64>,
+        /// a_j of each interval [1/s²].
         accelerations: Vec<f64>,
     },
     /// Eq. (21–22).
@@ -175,6 +190,55 @@ impl MotionLaw {
                     accelerations: law.knot_accelerations.clone(),
                 }
             }
+            TimeLaw::PiecewiseAcceleration(law) => {
+                let n = law.abscissae.len();
+                if n < 2 {
+                    return Err(fault(
+                        "abscissae",
+                        format!("has {n} entries, at least 2 needed"),
+                    ));
+                }
+                for (name, len, expected) in [
+                    ("times", law.times.len(), n),
+                    ("speeds", law.speeds.len(), n),
+                    ("accelerations", law.accelerations.len(), n - 1),
+                ] {
+                    if len != expected {
+                        return Err(fault(
+                            name,
+                            format!("has {len} entries, expected {expected}"),
+                        ));
+                    }
+                }
+                for j in 0..n {
+                    finite(&format!("abscissae[{j}]"), law.abscissae[j])?;
+                    finite(&format!("speeds[{j}]"), law.speeds[j])?;
+                    if j + 1 < n {
+                        finite(&format!("accelerations[{j}]"), law.accelerations[j])?;
+                    }
+                    let t = law.times[j];
+                    let ok = if j == 0 {
+                        t == 0.0
+                    } else {
+                        t.is_finite() && t > law.times[j - 1]
+                    };
+                    if !ok {
+                        return Err(fault(
+                            format!("times[{j}]"),
+                            format!(
+                                "{t} s must be {}",
+                                if j == 0 { "0" } else { "finite and increasing" }
+                            ),
+                        ));
+                    }
+                }
+                Self::PiecewiseAcceleration {
+                    abscissae: law.abscissae.clone(),
+                    times: law.times.clone(),
+                    speeds: law.speeds.clone(),
+                    accelerations: law.accelerations.clone(),
+                }
+            }
             TimeLaw::Analytic(law) => {
                 if !(law.rate.is_finite() && law.rate >= 0.0) {
                     return Err(fault(
@@ -202,7 +266,9 @@ impl MotionLaw {
     pub fn duration(&self) -> f64 {
         match self {
             Self::BangZeroBang { phases, .. } => phases[0] + phases[1] + phases[2],
-            Self::Spline { times, .. } => times[times.len() - 1],
+            Self::Spline { times, .. } | Self::PiecewiseAcceleration { times, .. } => {
+                times[times.len() - 1]
+            }
             Self::Analytic { duration, .. } => *duration,
         }
     }
@@ -226,7 +292,7 @@ impl MotionLaw {
                 }
                 out
             }
-            Self::Spline { times, .. } => times
+            Self::Spline { times, .. } | Self::PiecewiseAcceleration { times, .. } => times
                 .windows(2)
                 .enumerate()
                 .map(|(formula, w)| Segment {
@@ -310,6 +376,21 @@ impl MotionLaw {
                     (accelerations[j], accelerations[j + 1]),
                     t - times[j],
                 )
+            }
+            Self::PiecewiseAcceleration {
+                abscissae,
+                times,
+                speeds,
+                accelerations,
+            } => {
+                let j = formula.min(times.len() - 2);
+                let tau = (t - times[j]).clamp(0.0, times[j + 1] - times[j]);
+                let a = accelerations[j];
+                LawPoint {
+                    position: abscissae[j] + speeds[j] * tau + 0.5 * a * tau * tau,
+                    speed: speeds[j] + a * tau,
+                    acceleration: a,
+                }
             }
             Self::Analytic { duration, rate } => analytic(*duration, *rate, t),
         }
