@@ -926,13 +926,14 @@ paths:
         The robot and thermal model of a stored cell (`cell_id`) or inline (`robot`, `thermal`);
         one motion (`start` and `end`, or `waypoints` of a C² spline path); a generator:
         `bang_zero_bang` (limits `path`, `joint` or `percent` of the joint limits), `analytic`
-        (single axis, §4.1.2) or `spline` (§4.2, at most 64 knots and 500 SQP iterations);
+        (single axis, §4.1.2), `spline` (§4.2, at most 64 knots and 500 SQP iterations) or
+        `convex` (time optimal on a grid of at most 2000 points, at most 200 convex programs);
         the budget p of problem (6) [K·s]: ∫(AΓ² + Bq̇²)dt − (T_max − γ − T_amb)·t_f ≤ p, with
         p = 0 the motion alone, repeated, reaches T_max. Samples every `sample_period` [s], at
         most 20000. A budget no motion meets is a 422 on `budget` naming the limiting point and,
         where one exists, the smallest feasible budget. The cell's joint velocity, acceleration
-        and torque limits are enforced unless `joint_limits` is `ignore`: the spline optimizes
-        under them (the binding one is `active_limit`); BANG-zero-BANG limits or an analytic
+        and torque limits are enforced unless `joint_limits` is `ignore`: the spline and convex
+        generators optimize under them (the binding one is `active_limit`); BANG-zero-BANG limits or an analytic
         optimum over one are a 422 on `joint_limits` with the member `limit` (joint, quantity,
         exact peak, limit, time). Peaks are maxima of the law, Coulomb friction included at
         t = 0⁺ and t_f⁻; `joint_limits.exceeded` lists every limit the profile exceeds.
@@ -2293,17 +2294,20 @@ components:
       description: |
         The generator of one profile and its settings, tagged by `kind`: BANG-zero-BANG from
         given limits (the budget is only reported against), the analytic thermal optimum of a
-        single axis (§4.1.2), or the optimal cubic-spline time law (§4.2).
+        single axis (§4.1.2), the optimal cubic-spline time law (§4.2), or the convex
+        time-optimal generator (piecewise-constant path acceleration on a grid).
       oneOf:
         - $ref: "#/components/schemas/BangZeroBangProfileGenerator"
         - $ref: "#/components/schemas/AnalyticProfileGenerator"
         - $ref: "#/components/schemas/SplineProfileGenerator"
+        - $ref: "#/components/schemas/ConvexProfileGenerator"
       discriminator:
         propertyName: kind
         mapping:
           bang_zero_bang: "#/components/schemas/BangZeroBangProfileGenerator"
           analytic: "#/components/schemas/AnalyticProfileGenerator"
           spline: "#/components/schemas/SplineProfileGenerator"
+          convex: "#/components/schemas/ConvexProfileGenerator"
     BangZeroBangProfileGenerator:
       type: object
       additionalProperties: false
@@ -2398,20 +2402,49 @@ components:
         enforce_acceleration: {type: boolean, default: true}
         enforce_torque: {type: boolean, default: true}
         max_iterations: {type: integer, minimum: 0, maximum: 500, default: 200, description: "Most SQP iterations."}
+    ConvexProfileGenerator:
+      type: object
+      additionalProperties: false
+      required: [kind]
+      description: |
+        The fastest motion along the path under the budget and the enforced joint limits, with
+        constant path acceleration between grid abscissae s_i = (1 − cos(πi/N))/2: sequential
+        second-order cone programs in the path speeds (Verscheure et al. 2009; Debrouwere et al.
+        2013), the law verified densely like every other. The law is `piecewise_acceleration`.
+      example: {kind: convex, settings: {grid_points: 100}}
+      properties:
+        kind:
+          type: string
+          const: convex
+        settings:
+          $ref: "#/components/schemas/ConvexSettings"
+    ConvexSettings:
+      type: object
+      additionalProperties: false
+      description: Settings of the convex generator; `false` opts out of one joint limit.
+      properties:
+        grid_points: {type: integer, minimum: 8, maximum: 2000, default: 100, description: "Grid points N + 1, both ends included."}
+        enforce_velocity: {type: boolean, default: true}
+        enforce_acceleration: {type: boolean, default: true}
+        enforce_torque: {type: boolean, default: true}
+        max_iterations: {type: integer, minimum: 1, maximum: 200, default: 60, description: "Most convex programs solved."}
     TimeLaw:
       description: |
         The time law λ(t) ∈ [0, 1] along the path, tagged by `kind`: BANG-zero-BANG phases, the
-        analytic optimum's rate, or the spline's knots and intervals.
+        analytic optimum's rate, the spline's knots and intervals, or the grid of the convex
+        generator.
       oneOf:
         - $ref: "#/components/schemas/BangZeroBangLaw"
         - $ref: "#/components/schemas/AnalyticLaw"
         - $ref: "#/components/schemas/SplineLaw"
+        - $ref: "#/components/schemas/PiecewiseAccelerationLaw"
       discriminator:
         propertyName: kind
         mapping:
           bang_zero_bang: "#/components/schemas/BangZeroBangLaw"
           analytic: "#/components/schemas/AnalyticLaw"
           spline: "#/components/schemas/SplineLaw"
+          piecewise_acceleration: "#/components/schemas/PiecewiseAccelerationLaw"
     BangZeroBangLaw:
       type: object
       required: [kind, acceleration, deceleration, peak_speed, accel_time, cruise_time, decel_time]
@@ -2447,6 +2480,20 @@ components:
         end_speed: {type: number, description: "Path speed at the end [1/s]."}
         knot_accelerations: {type: array, items: {type: number}, description: "λ̈ at the knots [1/s²]."}
         times: {type: array, items: {type: number}, description: "Knot times t_i [s]."}
+    PiecewiseAccelerationLaw:
+      type: object
+      description: |
+        Constant path acceleration a_i between grid abscissae s_i: on [t_i, t_{i+1}],
+        τ = t − t_i, λ = s_i + v_iτ + a_iτ²/2, λ̇ = v_i + a_iτ, λ̈ = a_i.
+      required: [kind, abscissae, speeds, accelerations, times]
+      properties:
+        kind:
+          type: string
+          const: piecewise_acceleration
+        abscissae: {type: array, items: {type: number}, description: "Grid abscissae s_i, from 0 to 1 [-]."}
+        speeds: {type: array, items: {type: number}, description: "Path speeds v_i at the abscissae, 0 at both ends [1/s]."}
+        accelerations: {type: array, items: {type: number}, description: "Path acceleration a_i of each interval [1/s²]."}
+        times: {type: array, items: {type: number}, description: "Times t_i at the abscissae [s]."}
     ProfileEvaluation:
       type: object
       description: Thermal integrals and peaks of one profile.
@@ -2499,7 +2546,7 @@ components:
               torque: {type: array, items: {type: number}}
         solver:
           type: [object, "null"]
-          description: SQP report of the spline generator.
+          description: What the optimizer of the spline (SQP) or convex generator (convex programs) did.
         joint_limits:
           type: object
           required: [mode, exceeded]

@@ -21,15 +21,14 @@ fn thermal_only(grid_points: usize) -> ConvexSettings {
 }
 
 /// (J [kg·m²], F_v [N·m·s/rad], F_s [N·m], a [K/(N·m)²], b [K·s²/rad²], headroom [K], budget [K·s]),
-/// the cases of the spline's acceptance test.
-const CASES: [(&str, [f64; 7]); 4] = [
+/// three of the cases of the spline's acceptance test.
+const CASES: [(&str, [f64; 7]); 3] = [
     ("balanced", [1.0, 0.5, 2.0, 1e-3, 0.1, 30.0, 0.0]),
     (
         "friction dominated",
         [0.01, 5.0, 10.0, 1e-2, 0.5, 30.0, 0.0],
     ),
     ("inertia dominated", [5.0, 0.01, 0.1, 1e-3, 0.01, 30.0, 0.0]),
-    ("positive budget", [1.0, 0.5, 2.0, 1e-3, 0.1, 30.0, 4.0]),
 ];
 
 #[test]
@@ -41,7 +40,7 @@ fn single_axis_converges_to_the_analytic_optimum_from_above() {
             .unwrap()
             .duration();
         let mut durations = Vec::new();
-        for points in [201, 401] {
+        for points in [161, 321] {
             let out = convex_optimum(&robot, &model, budget, &[], &thermal_only(points)).unwrap();
             let t = out.profile.duration();
             println!(

@@ -4,7 +4,8 @@
 //! `thermal`, as in a cell). The motion is a straight line in joint space (`start`, `end`
 //! [rad]) or a C² spline through `waypoints` [rad]. The generator is BANG-zero-BANG (limits
 //! along the path abscissa, per joint, or as percentages of the joint limits), the analytic
-//! single-axis optimum of §4.1.2, or the optimal cubic-spline time law of §4.2; the budget p
+//! single-axis optimum of §4.1.2, the optimal cubic-spline time law of §4.2, or the convex
+//! time-optimal generator (grid of at most [`MAX_PROFILE_GRID_POINTS`]); the budget p
 //! [K·s] is the right-hand side of problem (6): ∫(AΓ² + Bq̇²)dt − (T_max − γ − T_amb)·t_f ≤ p.
 //!
 //! The numerical work runs on the blocking thread pool, with bounded knots
@@ -13,7 +14,7 @@
 //! constraint and, where one exists, the smallest feasible budget.
 //!
 //! The cell's joint velocity, acceleration and torque limits are enforced unless the request
-//! says `"joint_limits": "ignore"`: the spline optimizes under them (200, the limit reported
+//! says `"joint_limits": "ignore"`: the spline and convex generators optimize under them (200, the limit reported
 //! active), BANG-zero-BANG limits and an analytic optimum over one are a 422 on `joint_limits`
 //! with the member `limit` (joint, quantity, exact peak, limit, time). The answer's
 //! `joint_limits.exceeded` lists every limit the profile exceeds.
@@ -37,6 +38,12 @@ pub const MAX_PROFILE_KNOTS: usize = 64;
 
 /// Most SQP iterations of a spline request.
 pub const MAX_PROFILE_ITERATIONS: usize = 500;
+
+/// Most grid points of a convex request (the library accepts more).
+pub const MAX_PROFILE_GRID_POINTS: usize = 2000;
+
+/// Most convex programs of a convex request.
+pub const MAX_PROFILE_CONVEX_ITERATIONS: usize = 200;
 
 /// Most samples one response may carry.
 pub const MAX_PROFILE_SAMPLES: usize = 20_000;
@@ -101,7 +108,7 @@ pub struct ProfileBody {
     pub budget_margin: f64,
     /// Samples of λ, q, q̇, q̈ and Γ at the requested period, empty without one.
     pub samples: Vec<JointState>,
-    /// What the SQP of the spline generator did.
+    /// What the optimizer of the spline or convex generator did.
     pub solver: Option<SolverReport>,
     /// Whether the joint limits were enforced, and every limit the profile exceeds.
     pub joint_limits: JointLimitReport,
@@ -340,6 +347,26 @@ pub(super) async fn generate(
                 "generator.settings.max_iterations",
                 format!(
                     "{} iterations asked, at most {MAX_PROFILE_ITERATIONS} are served",
+                    settings.max_iterations
+                ),
+            ));
+        }
+    }
+    if let GeneratorSettings::Convex { settings } = &generator {
+        if settings.grid_points > MAX_PROFILE_GRID_POINTS {
+            return Err(invalid(
+                "generator.settings.grid_points",
+                format!(
+                    "{} grid points asked, at most {MAX_PROFILE_GRID_POINTS} are served",
+                    settings.grid_points
+                ),
+            ));
+        }
+        if settings.max_iterations > MAX_PROFILE_CONVEX_ITERATIONS {
+            return Err(invalid(
+                "generator.settings.max_iterations",
+                format!(
+                    "{} iterations asked, at most {MAX_PROFILE_CONVEX_ITERATIONS} are served",
                     settings.max_iterations
                 ),
             ));
