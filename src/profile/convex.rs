@@ -62,6 +62,9 @@ const ACTIVE_TOLERANCE: f64 = 1e-5;
 /// Each subproblem keeps b_i within this factor of the iterate's (a trust region that only
 /// bounds the first steps from a slow start) [-].
 const TRUST_FACTOR: f64 = 16.0;
+/// Acceleration and torque rows under this fraction of their limit at the iterate are left out
+/// of a first solve of each subproblem (a second one keeps them all if the step breaks one) [-].
+const ROW_SCREEN: f64 = 0.5;
 /// Halvings of a step whose viscous heating model was too optimistic.
 const MAX_BACKTRACKS: usize = 12;
 /// Bisection steps of the feasible-start dichotomy.
@@ -281,9 +284,16 @@ impl<'a> GridProblem<'a> {
         thermal && value.limits_hold() && value.duration.is_finite()
     }
 
-    /// Solves the convex subproblem linearized at `b_bar` (speeds², 0 at both ends); returns
+    /// Solves the convex subproblem linearized at `b_bar` (speeds², 0 at both ends), with the
+    /// acceleration and torque rows under `screen` of their limit at `b_bar` left out; returns
     /// the new speeds², or `None` when clarabel finds no solution.
-    fn step(&self, b_bar: &[f64], goal: Goal, heat_scale: &[f64]) -> Option<Vec<f64>> {
+    fn step(
+        &self,
+        b_bar: &[f64],
+        goal: Goal,
+        heat_scale: &[f64],
+        screen: Option<f64>,
+    ) -> Option<Vec<f64>> {
         let n = self.intervals();
         let axes = self.axes;
         let inner = n - 1;
@@ -369,11 +379,19 @@ impl<'a> GridProblem<'a> {
             }
         }
         for i in 0..n {
+            let accel_bar = (b_bar[i + 1] - b_bar[i]) / (2.0 * self.steps[i]);
             for p in [i, i + 1] {
                 let t = &self.points[p];
                 for k in 0..axes {
+                    // Rows far from their limit at the iterate are left out when screening;
+                    // the caller solves again with all rows if the step breaks one.
+                    let kept = |value: f64, limit: f64| {
+                        screen.is_none_or(|fraction| value.abs() >= fraction * limit)
+                    };
+                    let qdd_bar = t.curvature[k] * b_bar[p] + t.tangent[k] * accel_bar;
                     if let Some(limit) = &self.acceleration
                         && (t.tangent[k] != 0.0 || t.curvature[k] != 0.0)
+                        && kept(qdd_bar, limit[k])
                     {
                         let qdd = Affine::default()
                             .add(t.curvature[k] * unit2, &beta(p))
@@ -381,7 +399,9 @@ impl<'a> GridProblem<'a> {
                         linear.push(Affine::constant(1.0).add(-1.0 / limit[k], &qdd));
                         linear.push(Affine::constant(1.0).add(1.0 / limit[k], &qdd));
                     }
-                    if let Some(limit) = &self.torque {
+                    if let Some(limit) = &self.torque
+                        && kept(self.torque(p, k, b_bar[p], accel_bar), limit[k])
+                    {
                         // Viscous friction raises Γ where F_v q' > 0: the tangent bounds it
                         // from above there, γ ≤ √β from below.
                         let (up, down) = if t.viscous[k] >= 0.0 {
@@ -550,7 +570,11 @@ impl<'a> GridProblem<'a> {
         let mut status = SqpStatus::MaxIterations;
         while iterations < max_iterations {
             iterations += 1;
-            let Some(candidate) = self.step(&current, goal, heat_scale) else {
+            let screened = self
+                .step(&current, goal, heat_scale, Some(ROW_SCREEN))
+                .filter(|b| self.evaluate(b).limits_hold());
+            let Some(candidate) = screened.or_else(|| self.step(&current, goal, heat_scale, None))
+            else {
                 status = SqpStatus::NoProgress;
                 break;
             };

@@ -653,6 +653,13 @@ mod cross_checks {
 
     #[test]
     fn own_laws_agree_with_the_profile_module() {
+        compare(&TimeLaw::PiecewiseAcceleration(
+            crate::profile::PiecewiseAccelerationLaw::new(
+                vec![0.0, 0.05, 0.3, 0.7, 0.95, 1.0],
+                vec![0.0, 0.9, 1.6, 1.5, 0.7, 0.0],
+            )
+            .unwrap(),
+        ));
         compare(&TimeLaw::BangZeroBang(
             BangZeroBang::new(1.3, 2.0, 3.5).unwrap(),
         ));
