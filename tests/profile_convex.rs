@@ -203,6 +203,17 @@ fn puma_560_with_budget_and_all_limits_is_verified_and_deterministic() {
     let loose = convex_optimum(&robot, &model, 1e9, &limits, &settings).unwrap();
     assert!(loose.profile.duration() <= t * (1.0 + 1e-9));
     assert_ne!(loose.profile.active_limit, ActiveLimit::Thermal);
+    // Velocity and acceleration limits alone, as benches/toppra_compare.py sets TOPP-RA.
+    let kinematic = ConvexSettings {
+        enforce_torque: false,
+        ..ConvexSettings::default()
+    };
+    let free = convex_optimum(&robot, &model, 1e9, &limits, &kinematic).unwrap();
+    println!(
+        "puma, velocity and acceleration limits: {:.9} s",
+        free.profile.duration()
+    );
+    assert!(free.profile.duration() <= loose.profile.duration() * (1.0 + 1e-9));
 }
 
 #[test]
