@@ -2649,6 +2649,17 @@ components:
           description: Sample period of the gateway, for the samples of spline motions [s].
         safety:
           $ref: "#/components/schemas/SafetySettings"
+        strategy:
+          type: [string, "null"]
+          enum: [model, derivative_free, null]
+          description: |
+            How the next cycle is picked. `model`: the cell's model, corrected by what was
+            measured (modifier adaptation), proposes each cycle, and NEWUOA takes over when the
+            model proves too wrong (BANG-zero-BANG sessions only). `derivative_free`: NEWUOA inside
+            the penalty method, the paper's upper level. Absent or null: `derivative_free`.
+            On a noise-free simulated cell the model strategy ends within 0.03 % of the best
+            BANG-zero-BANG cycle in 7 cycles where `derivative_free` takes 65 or more; under
+            measurement noise it stays within the limits but may end without a confirmed gain.
     SafetySettings:
       type: object
       additionalProperties: false
@@ -2704,6 +2715,10 @@ components:
           type: number
         safety:
           $ref: "#/components/schemas/SafetySettings"
+        strategy:
+          type: [string, "null"]
+          enum: [model, derivative_free, null]
+          description: The strategy asked for; null for the default (`derivative_free`).
     SessionGenerator:
       description: How motions are generated and which parameters are optimized, tagged by `kind`.
       oneOf:
@@ -2950,7 +2965,7 @@ components:
           type: integer
         trust_radius:
           type: [number, "null"]
-          description: NEWUOA's trust-region radius, in units of the box half-width [-].
+          description: Trust-region radius of the running strategy [-]; NEWUOA's in units of the box half-width, the model strategy's in units of the box width.
         message:
           type: [string, "null"]
           description: A sentence for the operator when something needs attention.
@@ -2977,6 +2992,16 @@ components:
         guard_cycles:
           type: integer
           description: Cycles handed out by the live guard so far.
+        strategy:
+          type: string
+          enum: [model, derivative_free]
+          description: The upper-level strategy running now; `derivative_free` once the model strategy handed over (the message says why).
+        improving_cycles:
+          type: integer
+          description: Cycles of start, retreat and optimizer points that became the fastest cycle screened within the limits.
+        exploring_cycles:
+          type: integer
+          description: Cycles of start, retreat and optimizer points that did not (the rest are the nominal's, confirmations and the guard's).
     ThermalNoise:
       type: object
       description: The noise of one cycle's predicted stabilized temperature, as the session knows it.

@@ -16,7 +16,12 @@ mod session_support;
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use cycletune::session::{Engine, SessionKind, SessionSpec};
+use cycletune::cell::TaskSpec;
+use cycletune::demo::{
+    pick_and_place as demo_pick_and_place, puma560_cell, puma560_cell_with_payload, rx90_cell,
+    simple_task,
+};
+use cycletune::session::{CellModel, Engine, SessionKind, SessionSpec, Strategy};
 use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
 use session_support::{cell, pick_and_place};
 
@@ -202,8 +207,183 @@ fn report() {
     println!();
 }
 
+/// One scenario of the strategy table: a task, the model the session is given, and the cell
+/// that really runs (the truth), with its perturbation.
+struct Scenario {
+    name: &'static str,
+    task: TaskSpec,
+    model: CellModel,
+    truth: CellModel,
+    perturbation: Perturbation,
+}
+
+fn scenarios() -> Vec<Scenario> {
+    let wrong = Perturbation {
+        friction_factor: 1.2,
+        ..Perturbation::default()
+    };
+    vec![
+        Scenario {
+            name: "simple task, model exact",
+            task: simple_task(0.0),
+            model: rx90_cell(),
+            truth: rx90_cell(),
+            perturbation: Perturbation::default(),
+        },
+        Scenario {
+            name: "simple task, friction +20 %",
+            task: simple_task(0.0),
+            model: rx90_cell(),
+            truth: rx90_cell(),
+            perturbation: wrong.clone(),
+        },
+        Scenario {
+            name: "pick-and-place, model exact",
+            task: demo_pick_and_place(),
+            model: puma560_cell(),
+            truth: puma560_cell(),
+            perturbation: Perturbation::default(),
+        },
+        Scenario {
+            name: "pick-and-place, 6 kg + friction +20 %",
+            task: demo_pick_and_place(),
+            model: puma560_cell(),
+            truth: puma560_cell_with_payload(6.0),
+            perturbation: wrong,
+        },
+    ]
+}
+
+/// Noise of the safe-cycles issue: 2 % per-cycle torque gain error, 5 ms jitter.
+fn with_noise(p: &Perturbation) -> Perturbation {
+    Perturbation {
+        torque_gain_error: 0.02,
+        cycle_time_jitter_s: 5e-3,
+        ..p.clone()
+    }
+}
+
+/// Runs one session; per measured cycle the fastest cycle time screened within the limits so
+/// far, the result's cycle time and true margin [K], the cycles used.
+fn strategy_run(
+    s: &Scenario,
+    strategy: Strategy,
+    perturbation: &Perturbation,
+    seed: u64,
+    long: bool,
+) -> (Vec<f64>, f64, f64, u64) {
+    let mut spec = SessionSpec::bang_zero_bang();
+    spec.strategy = Some(strategy);
+    spec.stop.cycle_time_noise_s = perturbation.cycle_time_jitter_s;
+    if long {
+        spec.stop.max_cycles = 1500;
+        spec.stop.patience = Some(1500);
+        spec.stop.rho_end = 1e-4;
+    }
+    let mut engine = Engine::new(s.model.clone(), &s.task, spec).unwrap();
+    let output = SimOutput::MeanSquares {
+        sample_period_s: 0.004,
+    };
+    let mut sim = SimulatedCell::new(&s.truth, perturbation.clone(), output, seed).unwrap();
+    let mut screened = Vec::new();
+    while let Some(request) = engine.pending().cloned() {
+        engine.record(&sim.run(&request).unwrap()).unwrap();
+        let status = engine.status();
+        screened.push(status.candidate_cycle_time_s.unwrap_or(f64::INFINITY));
+    }
+    let result = engine.result().expect("a confirmed result");
+    let request = cycletune::session::CycleRequest {
+        cycle: 1,
+        evaluation: result.evaluation,
+        sample: 0,
+        purpose: cycletune::session::CyclePurpose::Confirm,
+        parameters: result.parameters.clone(),
+        predicted_cycle_time_s: result.cycle_time_s,
+        motions: result.motions.clone(),
+    };
+    let truth = sim.true_temperature(&request).unwrap();
+    let margin = truth
+        .iter()
+        .zip(&result.max_temperature_c)
+        .map(|(t, m)| m - t)
+        .fold(f64::INFINITY, f64::min);
+    (screened, result.cycle_time_s, margin, engine.cycles_used())
+}
+
+/// Cycles to the first cycle screened within the limits and within `relative` of `optimum`.
+fn cycles_to(screened: &[f64], optimum: f64, relative: f64) -> Option<usize> {
+    screened
+        .iter()
+        .position(|t| *t <= optimum * (1.0 + relative))
+        .map(|k| k + 1)
+}
+
+fn show(counts: &[Option<usize>]) -> String {
+    let mut known: Vec<usize> = counts.iter().flatten().copied().collect();
+    known.sort_unstable();
+    if known.len() < counts.len() {
+        return match known.get(known.len() / 2) {
+            Some(m) if known.len() * 2 > counts.len() => format!("{m} / never"),
+            _ => "never".into(),
+        };
+    }
+    format!("{} / {}", known[known.len() / 2], known[known.len() - 1])
+}
+
+/// The strategy table of the fewer-cycles issue: cycles to the first cycle screened within
+/// the limits within 0.5 % and 0.15 % of the cell's own optimum (the fastest result of long
+/// noise-free runs of both strategies), median / worst over seeds, on the demo's simple task
+/// and pick-and-place (12 BANG-zero-BANG parameters).
+fn strategy_table() {
+    println!(
+        "\nstrategies (BANG-zero-BANG): cycles to the first cycle within 0.5 % / 0.15 % of the cell's optimum, median / worst"
+    );
+    println!(
+        "{:<40} {:<16} {:>14} {:>14} {:>8} {:>10} {:>9}",
+        "scenario", "strategy", "to 0.5 %", "to 0.15 %", "cycles", "result", "margin K"
+    );
+    for s in scenarios() {
+        let optimum = [Strategy::Model, Strategy::DerivativeFree]
+            .into_iter()
+            .map(|st| strategy_run(&s, st, &s.perturbation, 1, true).1)
+            .fold(f64::INFINITY, f64::min);
+        for (noise, seeds) in [(false, 1u64), (true, SEEDS)] {
+            let perturbation = if noise {
+                with_noise(&s.perturbation)
+            } else {
+                s.perturbation.clone()
+            };
+            for st in [Strategy::Model, Strategy::DerivativeFree] {
+                let runs: Vec<_> = (0..seeds)
+                    .map(|k| strategy_run(&s, st, &perturbation, 100 + k, false))
+                    .collect();
+                let to = |r: f64| -> Vec<Option<usize>> {
+                    runs.iter()
+                        .map(|run| cycles_to(&run.0, optimum, r))
+                        .collect()
+                };
+                let cycles = runs.iter().map(|r| r.3).max().unwrap();
+                let worst_result = runs.iter().map(|r| r.1).fold(0.0, f64::max);
+                let margin = runs.iter().map(|r| r.2).fold(f64::INFINITY, f64::min);
+                println!(
+                    "{:<40} {:<16} {:>14} {:>14} {:>8} {:>+9.3}% {:>9.3}",
+                    format!("{}{}", s.name, if noise { ", noisy" } else { "" }),
+                    format!("{st:?}"),
+                    show(&to(5e-3)),
+                    show(&to(1.5e-3)),
+                    cycles,
+                    100.0 * (worst_result / optimum - 1.0),
+                    margin
+                );
+            }
+        }
+    }
+    println!();
+}
+
 fn sessions(c: &mut Criterion) {
     report();
+    strategy_table();
     let mut group = c.benchmark_group("session_to_end");
     group.sample_size(10);
     for (name, spline) in [("bang_zero_bang_12", false), ("spline_4", true)] {

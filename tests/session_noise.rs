@@ -33,12 +33,16 @@ fn perturbation(noisy: bool) -> Perturbation {
 }
 
 fn run(spline: bool, seed: u64, noisy: bool) -> Outcome {
-    let cell = cell();
     let spec = if spline {
         SessionSpec::spline()
     } else {
         SessionSpec::bang_zero_bang()
     };
+    run_spec(spec, seed, noisy)
+}
+
+fn run_spec(spec: SessionSpec, seed: u64, noisy: bool) -> Outcome {
+    let cell = cell();
     let output = SimOutput::MeanSquares {
         sample_period_s: 0.004,
     };
@@ -145,4 +149,38 @@ fn spline_results_stay_under_the_limit_whatever_the_noise_first_half() {
 #[test]
 fn spline_results_stay_under_the_limit_whatever_the_noise_second_half() {
     matrix(true, SEEDS / 2 + 1..=SEEDS);
+}
+
+/// The model strategy (opt-in) under the same noise: never over the limit. It may end without a
+/// confirmed gain (the nominal is then the result), which is why it is not the default.
+#[test]
+fn model_strategy_results_stay_under_the_limit_whatever_the_noise() {
+    let spec = || {
+        let mut spec = SessionSpec::bang_zero_bang();
+        spec.strategy = Some(cycletune::session::Strategy::Model);
+        spec
+    };
+    let exact = run_spec(spec(), 1, false);
+    let runs: Vec<Outcome> = (1..=SEEDS)
+        .map(|seed| run_spec(spec(), seed, true))
+        .collect();
+    let over = runs.iter().filter(|o| o.excess_k > 0.05).count();
+    let worst = runs
+        .iter()
+        .map(|o| o.excess_k)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let gained = runs.iter().filter(|o| o.gain > 0.0).count();
+    println!(
+        "model strategy: noise-free {} cycles, gain {:.2} %; noisy: over by > 0.05 K in {over}, \
+         worst true margin {worst:+.3} K, median {} cycles, median gain {:.2} %, {gained} of \
+         {SEEDS} with a confirmed gain",
+        exact.cycles,
+        100.0 * exact.gain,
+        median(runs.iter().map(|o| o.cycles as f64).collect()),
+        100.0 * median(runs.iter().map(|o| o.gain).collect()),
+    );
+    assert!(exact.excess_k <= 1e-9, "noise-free result over the limit");
+    assert!(exact.gain > 0.1, "noise-free gain {}", exact.gain);
+    assert_eq!(over, 0, "results over the limit by more than 0.05 K");
+    assert!(worst <= 0.5);
 }

@@ -29,7 +29,7 @@ use crate::model::SampledTrace;
 use crate::session::{
     CycleRequest, DEFAULT_TRACE_SAMPLES, HistoryRow, MAX_TRACE_SAMPLES, MIN_TRACE_SAMPLES,
     MeasuredDuty, Measurement, PenaltySpec, RecordOutcome, SafetySpec, SessionKind, SessionResult,
-    SessionSpec, SessionStatus, StopReason, StopRule,
+    SessionSpec, SessionStatus, StopReason, StopRule, Strategy,
 };
 use crate::store::sessions::{self, MeasurementOrigin, SessionLifecycle, SessionRecord};
 
@@ -175,6 +175,8 @@ impl<'de> Deserialize<'de> for StartInput {
             sample_period_s: Option<f64>,
             #[serde(default)]
             safety: SafetySpec,
+            #[serde(default)]
+            strategy: Option<Strategy>,
         }
         let members = Members::deserialize(deserializer)?;
         let defaults = SessionSpec::bang_zero_bang();
@@ -190,6 +192,7 @@ impl<'de> Deserialize<'de> for StartInput {
                     .unwrap_or(defaults.cycles_per_evaluation),
                 sample_period_s: members.sample_period_s.unwrap_or(defaults.sample_period_s),
                 safety: members.safety,
+                strategy: members.strategy,
             },
         })
     }

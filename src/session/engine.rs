@@ -2,15 +2,16 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
+use super::adaptation::{Adaptation, Next};
 use super::binding::{MotionBinding, ScaleBox, bang_zero_bang_bindings, spline_bindings};
 use super::confidence::{MOTOR_TEMPERATURE_RANGE_C, ThermalNoise, upper_bounds};
 use super::error::SessionError;
 use super::measurement::{CycleEvaluation, Measurement, check_reason, evaluate, fingerprint};
 use super::plan::{
     CellModel, CyclePurpose, CycleRequest, MotionRequest, PreparedMotion, bang_zero_bang_motion,
-    bang_zero_bang_within_limits, predicted_cycle_time, prepare, spline_motion,
+    bang_zero_bang_within_limits, predict_cycle, predicted_cycle_time, prepare, spline_motion,
 };
-use super::spec::{MAX_CYCLE_MOTIONS, SessionKind, SessionSpec, max_session_knots};
+use super::spec::{MAX_CYCLE_MOTIONS, SessionKind, SessionSpec, Strategy, max_session_knots};
 use crate::cell::TaskSpec;
 use crate::optim::{
     BoxTransform, ConstrainedAsk, ConstrainedOptimizer, ConstrainedSettings, ConstrainedStatus,
@@ -26,10 +27,20 @@ pub const RETREAT_FRACTION: f64 = 0.3;
 pub const MAX_RETREATS: u32 = 12;
 /// Aborted cycles in a row on the nominal, start or retreat point before the session fails.
 pub const MAX_ABORTED_IN_A_ROW: u32 = 3;
-/// The optimizer aims this fraction of the headroom below the limit [-]: with Table 5's σ the
-/// penalty's optimum overshoots c̃ = 0 by about (∂t_c/∂c̃)/σ, a few thousandths on the cells
-/// tried; the margin puts it on the feasible side, so the best feasible cycle follows it.
+/// The derivative-free search over BANG-zero-BANG settings aims this fraction of the headroom
+/// below the limit [-]: with Table 5's σ the penalty's optimum overshoots c̃ = 0 by about
+/// (∂t_c/∂c̃)/σ, a few thousandths on the cells tried; the margin puts it on the feasible side,
+/// so the best feasible cycle follows it (with less, its iterates land over the limit and the
+/// search stalls behind them).
 pub const CONSTRAINT_MARGIN: f64 = 5e-3;
+/// The model strategy and the spline budgets aim this fraction of the headroom below the limit
+/// [-]: the model's optimum is feasible for its corrected constraints, and the budgets' cycle
+/// time changes little with the penalty's overshoot; 0.1 % of the headroom costs about 0.03 %
+/// of the cycle time on the simple task, where 0.5 % cost 0.15 %.
+pub const TIGHT_CONSTRAINT_MARGIN: f64 = 1e-3;
+/// Smallest gain [-] of the cycle time that modifier adaptation spends a cycle on, as predicted
+/// by the corrected model: 0.01 %, half a millisecond on a 5 s cycle.
+pub const ADAPTATION_IMPROVEMENT_FLOOR: f64 = 1e-4;
 /// Smallest relative improvement of the best feasible cycle time that counts as progress [-]:
 /// the resolution of a PLC's cycle-time measurement, 1 ms on a 1 s cycle.
 pub const IMPROVEMENT_FLOOR: f64 = 1e-3;
@@ -218,6 +229,14 @@ pub struct SessionStatus {
     /// Cycles handed out by the live guard so far.
     #[serde(default)]
     pub guard_cycles: u64,
+    /// The upper-level strategy running now (`derivative_free` once the model handed over).
+    pub strategy: Strategy,
+    /// Cycles of points that became the fastest cycle screened within the limits.
+    #[serde(default)]
+    pub improving_cycles: u64,
+    /// Cycles of start, retreat and optimizer points that did not (exploration).
+    #[serde(default)]
+    pub exploring_cycles: u64,
 }
 
 /// The best feasible cycle found, ready to deploy.
@@ -344,6 +363,14 @@ pub struct Engine {
     /// The live guard and the request it holds back.
     guard: Option<(GuardStatus, Option<Pending>)>,
     guard_cycles: u64,
+    /// Modifier adaptation while it proposes the cycles ([`Strategy::Model`]).
+    adaptation: Option<Adaptation>,
+    /// Whether the model strategy handed over to the derivative-free optimizer.
+    handed_over: bool,
+    /// Cycles of start, retreat and optimizer points that became the fastest screened
+    /// candidate, and those that did not.
+    improving_cycles: u64,
+    exploring_cycles: u64,
 }
 
 impl Engine {
@@ -509,6 +536,10 @@ impl Engine {
             confirm_attempts: 0,
             guard: None,
             guard_cycles: 0,
+            adaptation: None,
+            handed_over: false,
+            improving_cycles: 0,
+            exploring_cycles: 0,
         };
         engine.push_row(CyclePurpose::Nominal, nominal_parameters, None);
         engine.pending = Some(Pending {
@@ -683,7 +714,7 @@ impl Engine {
         let best = self.best.map(|i| &self.history[i]);
         let nominal = self.nominal_time;
         let best_time = best.and_then(|r| r.cycle_time_s);
-        let (multipliers, penalties, outer_iteration, trust_radius) = match &self.optimizer {
+        let (multipliers, penalties, outer_iteration, mut trust_radius) = match &self.optimizer {
             Some(o) => (
                 if self.spec.penalty.method == super::spec::PenaltyKind::AugmentedLagrangian {
                     o.multipliers().to_vec()
@@ -696,6 +727,9 @@ impl Engine {
             ),
             None => (Vec::new(), Vec::new(), 0, None),
         };
+        if let Some(a) = &self.adaptation {
+            trust_radius = Some(a.radius());
+        }
         SessionStatus {
             state: self.state,
             stop_reason: self.stop_reason,
@@ -732,6 +766,13 @@ impl Engine {
             thermal_noise: self.noise.clone(),
             guard: self.guard.as_ref().map(|(g, _)| g.clone()),
             guard_cycles: self.guard_cycles,
+            strategy: if self.handed_over {
+                Strategy::DerivativeFree
+            } else {
+                self.spec.strategy()
+            },
+            improving_cycles: self.improving_cycles,
+            exploring_cycles: self.exploring_cycles,
         }
     }
 
@@ -1191,8 +1232,12 @@ impl Engine {
             }
             CyclePurpose::Guard => {}
             CyclePurpose::Start | CyclePurpose::Retreat | CyclePurpose::Optimize => {
+                let cycles = self.history[row].cycles.len() as u64;
                 if feasible && faster_than(self.candidate) {
                     self.candidate = Some(row);
+                    self.improving_cycles += cycles;
+                } else {
+                    self.exploring_cycles += cycles;
                 }
             }
         }
@@ -1248,6 +1293,24 @@ impl Engine {
     fn advance(&mut self, pending: Pending, measured: Option<&CycleEvaluation>, complete: bool) {
         let row = pending.request.evaluation;
         match self.phase {
+            SessionPhase::Optimize if self.adaptation.is_some() => {
+                if measured.is_some() && !complete {
+                    self.repeat(pending.request);
+                    return;
+                }
+                if measured.is_none() && self.aborted_in_a_row < MAX_ABORTED_IN_A_ROW {
+                    // The same point again: an abort says nothing about it.
+                    self.repeat(pending.request);
+                    return;
+                }
+                if measured.is_none() {
+                    self.history[row].failed = true;
+                }
+                self.tell_adaptation(row);
+                if self.state == SessionState::Running && self.phase == SessionPhase::Optimize {
+                    self.next_from_adaptation();
+                }
+            }
             SessionPhase::Optimize => {
                 self.last_request = Some(pending.request.clone());
                 let seq = pending
@@ -1427,8 +1490,121 @@ impl Engine {
         }
     }
 
-    /// Starts the optimizer at the feasible point of row `row`, whose cycles it re-uses.
+    /// Starts the upper level at the feasible point of row `row`, whose cycles it re-uses: modifier
+    /// adaptation for [`Strategy::Model`] (until it hands over), else NEWUOA.
     fn start_optimizer(&mut self, row: usize, x0: Vec<f64>) {
+        if self.spec.strategy() == Strategy::Model && !self.handed_over {
+            let k = f64::from(self.spec.cycles_per_evaluation).sqrt();
+            let nominal = self
+                .nominal_time
+                .expect("nominal measured before the optimizer");
+            let threshold = (2.0 * self.spec.stop.cycle_time_noise_s / (k * nominal))
+                .max(ADAPTATION_IMPROVEMENT_FLOOR);
+            self.adaptation = Some(Adaptation::new(
+                self.parameters.lower.clone(),
+                self.parameters.upper.clone(),
+                self.spec.stop.rho_end,
+                threshold,
+            ));
+            self.phase = SessionPhase::Optimize;
+            self.tell_adaptation(row);
+            self.next_from_adaptation();
+            return;
+        }
+        self.start_derivative_free(row, x0);
+    }
+
+    /// Tells modifier adaptation the completed (or failed) row `row`.
+    fn tell_adaptation(&mut self, row: usize) {
+        let entry = &self.history[row];
+        let point = entry.parameters.clone();
+        let measured = (!entry.failed && !self.samples[row].is_empty()).then(|| {
+            let samples = &self.samples[row];
+            let evaluations: Vec<Evaluation> = samples.iter().map(|s| self.objective(s)).collect();
+            let count = evaluations.len() as f64;
+            Evaluation {
+                objective: evaluations.iter().map(|e| e.objective).sum::<f64>() / count,
+                constraints: (0..evaluations[0].constraints.len())
+                    .map(|j| evaluations.iter().map(|e| e.constraints[j]).sum::<f64>() / count)
+                    .collect(),
+            }
+        });
+        let model = self.model_evaluation(&point);
+        let feasible = entry.feasible && !entry.failed;
+        let mut adaptation = self.adaptation.take().expect("adaptation runs");
+        adaptation.tell(row, &point, measured, model, feasible);
+        self.adaptation = Some(adaptation);
+    }
+
+    /// What the cell's model predicts of a point, as the optimizer sees a measurement: t_c over
+    /// the nominal t_c and the scaled constraints; `None` when no motion can be generated.
+    fn model_evaluation(&self, point: &[f64]) -> Option<Evaluation> {
+        let (motions, _) = self.plan(point).ok()?;
+        let (cycle_time, constraints) = predict_cycle(&self.cell, &self.motions, &motions);
+        let nominal = self.nominal_time?;
+        Some(Evaluation {
+            objective: cycle_time / nominal,
+            constraints,
+        })
+    }
+
+    /// Standard deviation of one evaluation as the optimizer sees it at history row `row`:
+    /// the objective's (told cycle-time noise), then each scaled constraint's [-].
+    fn adaptation_noise(&self, row: Option<usize>) -> Vec<f64> {
+        let Some(row) = row else {
+            return Vec::new();
+        };
+        let root = f64::from(self.spec.cycles_per_evaluation).sqrt();
+        let nominal = self.nominal_time.unwrap_or(1.0);
+        let entry = &self.history[row];
+        let duty = self.duty(&entry.predicted_temperature_c);
+        let headroom = self.cell.thermal().headroom();
+        std::iter::once(self.spec.stop.cycle_time_noise_s / (root * nominal))
+            .chain((0..duty.len()).map(|j| self.noise.std_k(j, duty[j]) / (root * headroom[j])))
+            .collect()
+    }
+
+    /// Takes modifier adaptation's next proposal; points that cannot be generated fail
+    /// without a cycle.
+    fn next_from_adaptation(&mut self) {
+        loop {
+            let mut adaptation = self.adaptation.take().expect("adaptation runs");
+            let noise = self.adaptation_noise(adaptation.center_tag());
+            let next = adaptation.next(&mut |x| self.model_evaluation(x), &noise);
+            self.adaptation = Some(adaptation);
+            match next {
+                Next::Cycle(point) => {
+                    let row = self.push_row(CyclePurpose::Optimize, point, None);
+                    if self.propose(row, None) {
+                        return;
+                    }
+                    self.tell_adaptation(row);
+                }
+                Next::Converged => {
+                    self.conclude(SessionState::Converged, StopReason::Converged);
+                    return;
+                }
+                Next::HandOver(reason) => {
+                    let center = self
+                        .adaptation
+                        .take()
+                        .and_then(|a| a.center_tag())
+                        .expect("a hand-over has a centre");
+                    self.handed_over = true;
+                    self.message = Some(format!(
+                        "{reason}; the derivative-free optimizer takes over from the fastest \
+                         cycle measured within the limits"
+                    ));
+                    let x0 = self.history[center].parameters.clone();
+                    self.start_derivative_free(center, x0);
+                    return;
+                }
+            }
+        }
+    }
+
+    /// Starts NEWUOA at the feasible point of row `row`, whose cycles it re-uses.
+    fn start_derivative_free(&mut self, row: usize, x0: Vec<f64>) {
         let m = self.cell.thermal().points();
         let n = x0.len();
         let cycles_left = self
@@ -1501,9 +1677,20 @@ impl Engine {
                 .iter()
                 .enumerate()
                 .map(|(j, c)| {
-                    c + CONSTRAINT_MARGIN + z * self.noise.std_k(j, duty[j]) / (root * headroom[j])
+                    c + self.margin() + z * self.noise.std_k(j, duty[j]) / (root * headroom[j])
                 })
                 .collect(),
+        }
+    }
+
+    /// Fraction of the headroom the upper level aims below the limit [-]: see
+    /// [`CONSTRAINT_MARGIN`] and [`TIGHT_CONSTRAINT_MARGIN`].
+    fn margin(&self) -> f64 {
+        let bang_zero_bang = matches!(self.spec.generator, SessionKind::BangZeroBang { .. });
+        if bang_zero_bang && self.adaptation.is_none() {
+            CONSTRAINT_MARGIN
+        } else {
+            TIGHT_CONSTRAINT_MARGIN
         }
     }
 

@@ -39,6 +39,7 @@
 //! For plots, [`trace_motions`] samples the joint velocities and the torques of eq. (37) of a
 //! cycle's motions through the cell's dynamics.
 
+mod adaptation;
 mod binding;
 mod confidence;
 mod engine;
@@ -57,9 +58,10 @@ pub use confidence::{
     MAX_TOLD_NOISE_K, MOTOR_TEMPERATURE_RANGE_C, NoiseSource, SafetySpec, ThermalNoise,
 };
 pub use engine::{
-    CONSTRAINT_MARGIN, Engine, FEASIBILITY_TOLERANCE, GuardStatus, HistoryRow, IMPROVEMENT_FLOOR,
-    MAX_ABORTED_IN_A_ROW, MAX_CONFIRMATION_ATTEMPTS, MAX_RETREATS, MIN_PATIENCE, RETREAT_FRACTION,
-    RecordOutcome, SessionPhase, SessionResult, SessionState, SessionStatus, StopReason,
+    ADAPTATION_IMPROVEMENT_FLOOR, CONSTRAINT_MARGIN, Engine, FEASIBILITY_TOLERANCE, GuardStatus,
+    HistoryRow, IMPROVEMENT_FLOOR, MAX_ABORTED_IN_A_ROW, MAX_CONFIRMATION_ATTEMPTS, MAX_RETREATS,
+    MIN_PATIENCE, RETREAT_FRACTION, RecordOutcome, SessionPhase, SessionResult, SessionState,
+    SessionStatus, StopReason, TIGHT_CONSTRAINT_MARGIN,
 };
 pub use error::SessionError;
 pub use measurement::{
@@ -73,7 +75,7 @@ pub use spec::{
     AUGMENTED_LAGRANGIAN_INITIAL_PENALTY, COURANT_INITIAL_PENALTY, EXPONENTIAL_INITIAL_PENALTY,
     MAX_CYCLE_MOTIONS, MAX_CYCLES_LIMIT, MAX_CYCLES_PER_EVALUATION, MAX_SESSION_KNOTS,
     MAX_SPLINE_WORK, MIN_SAMPLE_PERIOD_S, PenaltyKind, PenaltySpec, SessionKind, SessionSpec,
-    StopRule, max_session_knots,
+    StopRule, Strategy, max_session_knots,
 };
 pub use trace::{
     CycleTrace, DEFAULT_TRACE_SAMPLES, MAX_CYCLE_TRACE_SAMPLES, MAX_TRACE_SAMPLES,

@@ -525,3 +525,38 @@ pub(crate) fn spline_motion(
 pub(crate) fn predicted_cycle_time(motions: &[MotionRequest]) -> f64 {
     motions.iter().map(|m| m.duration_s + m.dwell_s).sum()
 }
+
+/// What the cell's model predicts of one cycle of `motions`, dwells included (holding the
+/// gravity torque at each motion's end; Coulomb friction is 0 at rest) and no PLC wait: cycle
+/// time [s] and the scaled constraint (T_pred − T_max)/(T_max − γ − T_amb) per point [-], the
+/// quantities a measured cycle gives (eq. 1 and 7).
+pub(crate) fn predict_cycle(
+    cell: &CellModel,
+    prepared: &[PreparedMotion],
+    motions: &[MotionRequest],
+) -> (f64, Vec<f64>) {
+    let axes = cell.axes();
+    let mut torque_sq = DVector::zeros(axes);
+    let mut velocity_sq = DVector::zeros(axes);
+    let cycle_time = predicted_cycle_time(motions);
+    for (request, motion) in motions.iter().zip(prepared) {
+        let (t, v) = request.profile().thermal_integrals(&motion.path);
+        torque_sq += t;
+        velocity_sq += v;
+        if request.dwell_s > 0.0 {
+            let end = DVector::from_column_slice(&request.end);
+            let zero = DVector::zeros(axes);
+            let hold = cell.robot().torque(&end, &zero, &zero);
+            torque_sq += hold.map(|x| x * x) * request.dwell_s;
+        }
+    }
+    let thermal = cell.thermal();
+    let temperature =
+        thermal.stabilized_temperature(&(torque_sq / cycle_time), &(velocity_sq / cycle_time));
+    let headroom = thermal.headroom();
+    let max_c = thermal.max_c();
+    let constraints = (0..thermal.points())
+        .map(|j| (temperature[j] - max_c[j]) / headroom[j])
+        .collect();
+    (cycle_time, constraints)
+}

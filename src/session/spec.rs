@@ -139,6 +139,18 @@ impl Default for StopRule {
     }
 }
 
+/// How the upper level picks the next cycle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Strategy {
+    /// The cell's model, corrected by what was measured, proposes each cycle (modifier
+    /// adaptation); NEWUOA takes over when the measurements say the model is too wrong to help.
+    /// BANG-zero-BANG sessions only.
+    Model,
+    /// NEWUOA inside the penalty method (§5.2), the paper's upper level.
+    DerivativeFree,
+}
+
 /// Everything a session needs besides its cell and task.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -163,6 +175,11 @@ pub struct SessionSpec {
     /// Confidence, confirmations, thermal noise and live guard.
     #[serde(default)]
     pub safety: SafetySpec,
+    /// Upper-level strategy; `None` for the default, `derivative_free` (the model strategy is
+    /// faster on a cell that its model describes well, but under measurement noise it still
+    /// ends without a confirmed gain in about a third of the runs measured).
+    #[serde(default)]
+    pub strategy: Option<Strategy>,
 }
 
 fn default_rho_begin() -> f64 {
@@ -230,7 +247,13 @@ impl SessionSpec {
             cycles_per_evaluation: default_cycles_per_evaluation(),
             sample_period_s: default_sample_period(),
             safety: SafetySpec::default(),
+            strategy: None,
         }
+    }
+
+    /// The strategy the session runs: the one asked for, or `derivative_free`.
+    pub fn strategy(&self) -> Strategy {
+        self.strategy.unwrap_or(Strategy::DerivativeFree)
     }
 
     /// Initial σ of every constraint [-].
@@ -290,6 +313,17 @@ impl SessionSpec {
                 }
                 positive("generator.budget_span", *budget_span)?;
             }
+        }
+        if let (SessionKind::Spline { .. }, Some(Strategy::Model)) =
+            (&self.generator, self.strategy)
+        {
+            // Each model evaluation of a spline point solves a spline per motion: the model's
+            // optimum would take minutes per cycle.
+            return Err(SessionError::spec(
+                "strategy",
+                "model is available for bang_zero_bang sessions; spline sessions run \
+                 derivative_free",
+            ));
         }
         if let Some(sigma) = self.penalty.initial_penalty {
             positive("penalty.initial_penalty", sigma)?;

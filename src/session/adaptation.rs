@@ -1,0 +1,582 @@
+//! Modifier adaptation: the cell's model proposes the cycles, corrected by what was measured
+//! (Marchetti, Chachuat & Bonvin, "Modifier-adaptation methodology for real-time optimization",
+//! Ind. Eng. Chem. Res. 48, 2009).
+//!
+//! The upper level is problem (7): minimize the cycle time over the parameter box subject to
+//! c̃_j ≤ 0 at every thermal point. The model predicts the cycle time and every c̃_j of any
+//! parameter vector without running the robot; a measured cycle says how far off it is. At the
+//! centre p_c (the fastest point measured within the limits) the mismatch δ(p) = measured −
+//! predicted of the objective and of each constraint is taken affine, δ(p) ≈ ε + gᵀ(p − p_c),
+//! ε and g fitted by least squares to the measured points nearest p_c with g of least norm in
+//! the directions they do not span: zero-order modifiers from one point, first-order ones as
+//! points accrue, and no cycle spent on finite differences. The next cycle is the optimum of the
+//! corrected model inside a trust region around p_c, found by the derivative-free optimizer of
+//! the upper level on the model alone (no robot cycle).
+//!
+//! The trust region (in units of the box, ∞-norm) starts as the whole box, so an exact model
+//! hands out its optimum on the first proposal. It grows when a proposal measured within the
+//! limits gains about what was predicted and shrinks to half the step otherwise. The strategy
+//! ends converged when the corrected model predicts no gain beyond the noise or the trust region
+//! is down to the session's `rho_end`, and hands over to the derivative-free optimizer when
+//! [`MAX_REJECTIONS`] proposals in a row were not better than the centre by more than the
+//! noise explains: the model is then too wrong to help.
+
+use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
+
+use crate::optim::{
+    BoxTransform, ConstrainedAsk, ConstrainedOptimizer, ConstrainedSettings, Evaluation,
+    NewuoaSettings, PenaltyMethod,
+};
+
+/// Proposals in a row not better than the centre after which the model is judged too wrong and
+/// the derivative-free optimizer takes over.
+pub const MAX_REJECTIONS: u32 = 4;
+/// A proposal whose measured gain is at least this fraction of the predicted one grows the
+/// trust region [-].
+const GOOD_AGREEMENT: f64 = 0.5;
+/// A measurement within this many standard deviations of the corrected model's prediction is
+/// explained by the noise [-].
+const EXPLAINED_BY_NOISE: f64 = 3.0;
+/// Accuracy of the model's optimum, relative to the trust region's half-width [-].
+const INNER_RHO_END: f64 = 1e-4;
+/// Model evaluations allowed per proposal, per parameter.
+const INNER_EVALUATIONS_PER_PARAMETER: usize = 150;
+/// Largest violation of a corrected constraint accepted at the model's optimum [-]: well under
+/// the session's margin below the limit.
+const INNER_FEASIBILITY: f64 = 1e-6;
+/// Weight of the least-norm regularization of the fitted gradients, relative to the squared
+/// spread of the points [-].
+const RIDGE: f64 = 1e-8;
+/// Prior scale of a mismatch's change over the width of the box, in units of the objective
+/// and of the scaled constraints [-]: noisy points tilt the corrected model only where their
+/// spread beats the noise at that scale.
+const MISMATCH_SCALE: f64 = 0.3;
+
+/// One measured point: parameters, the measured and the predicted evaluation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Observed {
+    /// The caller's name for the point (the session's history row).
+    tag: usize,
+    point: Vec<f64>,
+    measured: Evaluation,
+    model: Evaluation,
+    feasible: bool,
+}
+
+/// The proposal being measured.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Proposal {
+    point: Vec<f64>,
+    /// Corrected-model objective at the proposal [-].
+    predicted: f64,
+    /// Corrected-model constraints at the proposal [-].
+    predicted_constraints: Vec<f64>,
+    /// Standard deviation of one evaluation when proposed: objective, then constraints [-].
+    noise: Vec<f64>,
+    /// Measured objective of the centre when proposed [-].
+    center: f64,
+}
+
+/// What the strategy asks for next.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Next {
+    /// Measure this point.
+    Cycle(Vec<f64>),
+    /// The corrected model predicts no gain beyond the noise at the centre.
+    Converged,
+    /// The model is too wrong to help; the reason, for the operator.
+    HandOver(String),
+}
+
+/// Modifier adaptation as an ask/tell state machine over the session's parameter box.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Adaptation {
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    observed: Vec<Observed>,
+    center: Option<usize>,
+    /// Trust-region half-width in units of the box width, ∞-norm [-].
+    radius: f64,
+    /// Smallest trust region, in the same units [-].
+    radius_end: f64,
+    /// Smallest predicted gain worth a cycle, in units of the objective [-].
+    threshold: f64,
+    proposal: Option<Proposal>,
+    rejections: u32,
+}
+
+impl Adaptation {
+    /// A strategy over the box [`lower`, `upper`] that stops proposing steps shorter than
+    /// `radius_end` (box units) or gains below `threshold` (objective units).
+    pub(crate) fn new(lower: Vec<f64>, upper: Vec<f64>, radius_end: f64, threshold: f64) -> Self {
+        Self {
+            lower,
+            upper,
+            observed: Vec::new(),
+            center: None,
+            radius: 1.0,
+            radius_end,
+            threshold,
+            proposal: None,
+            rejections: 0,
+        }
+    }
+
+    /// Trust-region half-width in units of the box width [-].
+    pub(crate) fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// The tag of the centre, the fastest point measured within the limits.
+    pub(crate) fn center_tag(&self) -> Option<usize> {
+        self.center.map(|c| self.observed[c].tag)
+    }
+
+    /// Tells the measurement of `point` (its mean evaluation as the optimizer sees it, `None`
+    /// when it failed), what the model predicted there, and whether it was screened within the
+    /// limits.
+    pub(crate) fn tell(
+        &mut self,
+        tag: usize,
+        point: &[f64],
+        measured: Option<Evaluation>,
+        model: Option<Evaluation>,
+        feasible: bool,
+    ) {
+        let proposal = self.proposal.take();
+        let step = proposal
+            .as_ref()
+            .zip(self.center_point())
+            .map(|(p, c)| self.distance(&p.point, c));
+        let (Some(measured), Some(model)) = (measured, model) else {
+            self.reject(step);
+            return;
+        };
+        let objective = measured.objective;
+        // A centre must meet the constraints as aimed (the optimizer's view, noise allowance
+        // included), not only the screening: its corrected model is anchored there. The start
+        // is the centre until one does.
+        let aimed = measured.constraints.iter().all(|c| *c <= 0.0);
+        let better = feasible
+            && (self.center.is_none()
+                || (aimed
+                    && (!self.center_aimed()
+                        || self
+                            .center
+                            .is_some_and(|c| objective < self.observed[c].measured.objective))));
+        self.observed.push(Observed {
+            tag,
+            point: point.to_vec(),
+            measured,
+            model,
+            feasible,
+        });
+        if !better {
+            // A miss the noise explains says nothing against the model: it only shrinks the
+            // trust region, so that a noisy session converges instead of handing over.
+            let explained = proposal.as_ref().is_some_and(|p| {
+                let o = self.observed.last().expect("just pushed");
+                let sigma = |k: usize| p.noise.get(k).copied().unwrap_or(0.0);
+                o.measured.objective - p.predicted <= EXPLAINED_BY_NOISE * sigma(0) + self.threshold
+                    && o.measured
+                        .constraints
+                        .iter()
+                        .zip(&p.predicted_constraints)
+                        .enumerate()
+                        .all(|(j, (m, c))| m - c <= EXPLAINED_BY_NOISE * sigma(j + 1))
+            });
+            self.reject(step);
+            if explained {
+                self.rejections -= 1;
+            }
+            return;
+        }
+        let first = self.center.is_none();
+        self.center = Some(self.observed.len() - 1);
+        if first {
+            return;
+        }
+        self.rejections = 0;
+        if let (Some(p), Some(step)) = (proposal, step) {
+            let predicted = p.center - p.predicted;
+            let actual = p.center - objective;
+            if predicted > 0.0 && actual >= GOOD_AGREEMENT * predicted {
+                self.radius = self.radius.max(2.0 * step).min(1.0);
+            }
+        }
+    }
+
+    fn reject(&mut self, step: Option<f64>) {
+        if self.center.is_none() {
+            return;
+        }
+        self.rejections += 1;
+        if let Some(step) = step {
+            self.radius = (0.5 * step).min(self.radius);
+        } else {
+            self.radius *= 0.5;
+        }
+    }
+
+    /// Whether the centre meets the constraints as aimed.
+    fn center_aimed(&self) -> bool {
+        self.center.is_some_and(|c| {
+            self.observed[c]
+                .measured
+                .constraints
+                .iter()
+                .all(|c| *c <= 0.0)
+        })
+    }
+
+    fn center_point(&self) -> Option<&[f64]> {
+        self.center.map(|c| self.observed[c].point.as_slice())
+    }
+
+    /// ∞-norm distance in units of the box width [-].
+    fn distance(&self, a: &[f64], b: &[f64]) -> f64 {
+        a.iter()
+            .zip(b)
+            .zip(self.lower.iter().zip(&self.upper))
+            .map(|((a, b), (l, u))| (a - b).abs() / (u - l))
+            .fold(0.0, f64::max)
+    }
+
+    /// The next point to measure: the optimum of the corrected model in the trust region.
+    /// `model` predicts the optimizer's evaluation of a point (`None` if no motion can be
+    /// generated there).
+    /// `noise` is the standard deviation of one measured evaluation: the objective's, then each
+    /// constraint's [-]; it sets how far the fitted gradients may trust nearby points.
+    pub(crate) fn next(
+        &mut self,
+        model: &mut dyn FnMut(&[f64]) -> Option<Evaluation>,
+        noise: &[f64],
+    ) -> Next {
+        let Some(center) = self.center else {
+            return Next::HandOver("no point measured within the limits yet".into());
+        };
+        if self.rejections >= MAX_REJECTIONS {
+            return Next::HandOver(format!(
+                "the cell's model, corrected by the measurements, proposed {MAX_REJECTIONS} \
+                 cycles in a row that were not faster within the limits"
+            ));
+        }
+        if self.radius < self.radius_end {
+            return self.converged();
+        }
+        let (objective_fit, constraint_fits) = self.modifiers(center, noise);
+        let c = &self.observed[center];
+        let x_c = c.point.clone();
+        let f_c = c.measured.objective;
+        let corrected = |x: &[f64], e: &Evaluation| -> Evaluation {
+            let d: Vec<f64> = x.iter().zip(&x_c).map(|(a, b)| a - b).collect();
+            Evaluation {
+                objective: e.objective + objective_fit.at(&d),
+                constraints: e
+                    .constraints
+                    .iter()
+                    .zip(&constraint_fits)
+                    .map(|(c, fit)| c + fit.at(&d))
+                    .collect(),
+            }
+        };
+        let Some(optimum) = self.solve(&x_c, model, &corrected) else {
+            return self.converged();
+        };
+        let predicted_constraints = model(&optimum.0)
+            .map(|e| corrected(&optimum.0, &e).constraints)
+            .unwrap_or_default();
+        let step = self.distance(&optimum.0, &x_c);
+        // A centre over the aim must be left even for a slower cycle.
+        let gain_needed = self.center_aimed();
+        if step < self.radius_end || (gain_needed && f_c - optimum.1 <= self.threshold) {
+            return self.converged();
+        }
+        self.proposal = Some(Proposal {
+            point: optimum.0.clone(),
+            predicted: optimum.1,
+            predicted_constraints,
+            noise: noise.to_vec(),
+            center: f_c,
+        });
+        Next::Cycle(optimum.0)
+    }
+
+    /// The end of the strategy: converged, unless no measured point improved on the start
+    /// (nothing better within the aim), when the derivative-free optimizer gets its turn.
+    fn converged(&self) -> Next {
+        if self.center == Some(0) && self.observed.len() > 1 {
+            Next::HandOver(
+                "the cell's model, corrected by the measurements, found no cycle faster than \
+                 the start within the limits as aimed"
+                    .into(),
+            )
+        } else {
+            Next::Converged
+        }
+    }
+
+    /// Affine fits of the mismatch of the objective and of each constraint at the centre.
+    fn modifiers(&self, center: usize, noise: &[f64]) -> (AffineFit, Vec<AffineFit>) {
+        let c = &self.observed[center];
+        let n = c.point.len();
+        // The centre and its 2n nearest neighbours (box units), the centre first.
+        let mut order: Vec<usize> = (0..self.observed.len()).filter(|i| *i != center).collect();
+        order.sort_by(|a, b| {
+            let da = self.distance(&self.observed[*a].point, &c.point);
+            let db = self.distance(&self.observed[*b].point, &c.point);
+            da.total_cmp(&db).then(a.cmp(b))
+        });
+        order.truncate(2 * n);
+        order.insert(0, center);
+        let displacements: Vec<Vec<f64>> = order
+            .iter()
+            .map(|i| {
+                self.observed[*i]
+                    .point
+                    .iter()
+                    .zip(&c.point)
+                    .map(|(a, b)| a - b)
+                    .collect()
+            })
+            .collect();
+        let widths: Vec<f64> = self
+            .lower
+            .iter()
+            .zip(&self.upper)
+            .map(|(l, u)| u - l)
+            .collect();
+        let fit = |value: &dyn Fn(&Observed) -> f64, sigma: f64| {
+            let values: Vec<f64> = order.iter().map(|i| value(&self.observed[*i])).collect();
+            // Prior on the mismatch gradient: about MISMATCH_SCALE over the box width; the
+            // ridge is the noise over that prior, so noisy neighbours cannot tilt the model.
+            let ridge: Vec<f64> = widths.iter().map(|w| sigma * w / MISMATCH_SCALE).collect();
+            AffineFit::least_norm(&displacements, &values, &ridge)
+        };
+        let sigma = |k: usize| noise.get(k).copied().unwrap_or(0.0);
+        let objective = fit(&|o| o.measured.objective - o.model.objective, sigma(0));
+        let constraints = (0..c.measured.constraints.len())
+            .map(|j| {
+                fit(
+                    &|o| o.measured.constraints[j] - o.model.constraints[j],
+                    sigma(j + 1),
+                )
+            })
+            .collect();
+        (objective, constraints)
+    }
+
+    /// Minimizes the corrected model in the trust region around `x_c`; the point and its
+    /// corrected objective, or `None` when no feasible point better than the centre is found.
+    fn solve(
+        &self,
+        x_c: &[f64],
+        model: &mut dyn FnMut(&[f64]) -> Option<Evaluation>,
+        corrected: &dyn Fn(&[f64], &Evaluation) -> Evaluation,
+    ) -> Option<(Vec<f64>, f64)> {
+        let n = x_c.len();
+        let lower: Vec<f64> = (0..n)
+            .map(|k| {
+                let w = self.upper[k] - self.lower[k];
+                (x_c[k] - self.radius * w).max(self.lower[k])
+            })
+            .collect();
+        let upper: Vec<f64> = (0..n)
+            .map(|k| {
+                let w = self.upper[k] - self.lower[k];
+                (x_c[k] + self.radius * w).min(self.upper[k])
+            })
+            .collect();
+        let m = self.observed[0].measured.constraints.len();
+        let settings = ConstrainedSettings {
+            method: PenaltyMethod::AugmentedLagrangian,
+            constraints: m,
+            feasibility_tolerance: INNER_FEASIBILITY,
+            bounds: Some(BoxTransform::new(lower, upper).ok()?),
+            newuoa: NewuoaSettings {
+                interpolation_points: None,
+                rho_begin: 0.5,
+                rho_end: INNER_RHO_END,
+                max_evaluations: INNER_EVALUATIONS_PER_PARAMETER * n.max(1),
+                noise_std: 0.0,
+            },
+            ..ConstrainedSettings::default()
+        };
+        let mut inner = ConstrainedOptimizer::new(x_c, settings).ok()?;
+        let mut best: Option<(Vec<f64>, f64)> = None;
+        while let ConstrainedAsk::Evaluate(query) = inner.ask() {
+            let told = match model(&query.point) {
+                Some(e) => {
+                    let e = corrected(&query.point, &e);
+                    let feasible = e.constraints.iter().all(|c| *c <= INNER_FEASIBILITY);
+                    if feasible && best.as_ref().is_none_or(|b| e.objective < b.1) {
+                        best = Some((query.point.clone(), e.objective));
+                    }
+                    inner.tell(query.seq, e)
+                }
+                None => inner.tell_failed(query.seq),
+            };
+            told.ok()?;
+        }
+        best
+    }
+}
+
+/// An affine model δ(x_c + d) ≈ ε + gᵀd of a mismatch.
+#[derive(Debug, Clone, PartialEq)]
+struct AffineFit {
+    offset: f64,
+    gradient: Vec<f64>,
+}
+
+impl AffineFit {
+    fn at(&self, d: &[f64]) -> f64 {
+        self.offset + self.gradient.iter().zip(d).map(|(g, d)| g * d).sum::<f64>()
+    }
+
+    /// Least squares over the points (displacements from the centre, values), the gradient
+    /// regularized toward least norm so that directions the points do not span get none.
+    /// `ridge` per component adds to the least-norm regularization: the noise of the values
+    /// over the prior scale of that gradient component.
+    fn least_norm(displacements: &[Vec<f64>], values: &[f64], ridge: &[f64]) -> Self {
+        let rows = displacements.len();
+        let n = displacements.first().map_or(0, Vec::len);
+        if rows < 2 || n == 0 {
+            return Self {
+                offset: values.first().copied().unwrap_or(0.0),
+                gradient: vec![0.0; n],
+            };
+        }
+        let spread = displacements
+            .iter()
+            .flatten()
+            .map(|d| d * d)
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE);
+        let floor = (RIDGE * spread).sqrt();
+        // Rows of the data, then one ridge row per gradient component (none on the offset).
+        let mut a = DMatrix::zeros(rows + n, n + 1);
+        let mut b = DVector::zeros(rows + n);
+        for (r, (d, v)) in displacements.iter().zip(values).enumerate() {
+            a[(r, 0)] = 1.0;
+            for k in 0..n {
+                a[(r, k + 1)] = d[k];
+            }
+            b[r] = *v;
+        }
+        for k in 0..n {
+            a[(rows + k, k + 1)] = floor.max(ridge.get(k).copied().unwrap_or(0.0));
+        }
+        match a.svd(true, true).solve(&b, 1e-14) {
+            Ok(x) if x.iter().all(|v| v.is_finite()) => Self {
+                offset: x[0],
+                gradient: x.iter().skip(1).copied().collect(),
+            },
+            _ => Self {
+                offset: values[0],
+                gradient: vec![0.0; n],
+            },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_fit_recovers_an_affine_mismatch_and_leaves_unseen_directions_flat() {
+        // δ = 0.3 + 2 d₀ − d₁ seen along d₀ and d₁ only; d₂ never moves.
+        let d = vec![
+            vec![0.0, 0.0, 0.0],
+            vec![0.1, 0.0, 0.0],
+            vec![0.0, 0.2, 0.0],
+            vec![-0.1, 0.1, 0.0],
+        ];
+        let v: Vec<f64> = d.iter().map(|d| 0.3 + 2.0 * d[0] - d[1]).collect();
+        let fit = AffineFit::least_norm(&d, &v, &[]);
+        assert!((fit.offset - 0.3).abs() < 1e-6, "{fit:?}");
+        assert!((fit.gradient[0] - 2.0).abs() < 1e-5, "{fit:?}");
+        assert!((fit.gradient[1] + 1.0).abs() < 1e-5, "{fit:?}");
+        assert!(fit.gradient[2].abs() < 1e-12, "{fit:?}");
+    }
+
+    /// min x₀ + x₁ s.t. x₀² + x₁² ≤ 2 on [−2, 2]², x* = (−1, −1); the model is the plant
+    /// shifted: objective + 0.5, constraint − 0.4 (so the model alone would overshoot).
+    fn plant(x: &[f64]) -> Evaluation {
+        Evaluation {
+            objective: x[0] + x[1],
+            constraints: vec![x[0] * x[0] + x[1] * x[1] - 2.0],
+        }
+    }
+
+    fn shifted_model(x: &[f64]) -> Option<Evaluation> {
+        let p = plant(x);
+        Some(Evaluation {
+            objective: p.objective + 0.5,
+            constraints: vec![p.constraints[0] - 0.4],
+        })
+    }
+
+    fn run(model: &mut dyn FnMut(&[f64]) -> Option<Evaluation>, x0: &[f64]) -> (Vec<f64>, usize) {
+        let mut a = Adaptation::new(vec![-2.0; 2], vec![2.0; 2], 1e-6, 1e-9);
+        let p = plant(x0);
+        a.tell(0, x0, Some(p.clone()), model(x0), p.constraints[0] <= 1e-6);
+        let mut measured = 1;
+        loop {
+            match a.next(model, &[]) {
+                Next::Cycle(x) => {
+                    let p = plant(&x);
+                    let feasible = p.constraints[0] <= 1e-6;
+                    a.tell(measured, &x, Some(p), model(&x), feasible);
+                    measured += 1;
+                    assert!(measured < 60, "no convergence");
+                }
+                Next::Converged => break,
+                Next::HandOver(reason) => panic!("{reason}"),
+            }
+        }
+        (a.observed[a.center.unwrap()].point.clone(), measured)
+    }
+
+    #[test]
+    fn an_exact_model_hands_out_its_optimum_on_the_first_proposal() {
+        let mut exact = |x: &[f64]| Some(plant(x));
+        let (x, measured) = run(&mut exact, &[0.0, 0.0]);
+        assert!(
+            (x[0] + 1.0).abs() < 1e-3 && (x[1] + 1.0).abs() < 1e-3,
+            "{x:?}"
+        );
+        assert_eq!(measured, 2, "one proposal beyond the start");
+    }
+
+    #[test]
+    fn zero_order_modifiers_correct_a_biased_model() {
+        let (x, measured) = run(&mut shifted_model, &[0.0, 0.0]);
+        let plant_value = plant(&x);
+        assert!(plant_value.constraints[0] <= 1e-6, "{x:?}");
+        assert!(
+            (x[0] + 1.0).abs() < 1e-3 && (x[1] + 1.0).abs() < 1e-3,
+            "{x:?}"
+        );
+        assert!(measured <= 6, "{measured} measured points");
+    }
+
+    #[test]
+    fn first_order_modifiers_correct_a_model_with_a_wrong_gradient() {
+        // The model's constraint is tilted: its optimum is off x*; the measured points' fit of
+        // the mismatch gradient moves the corrected optimum onto x*.
+        let mut tilted = |x: &[f64]| {
+            let p = plant(x);
+            Some(Evaluation {
+                objective: p.objective,
+                constraints: vec![p.constraints[0] + 0.3 * (x[0] - x[1])],
+            })
+        };
+        let (x, measured) = run(&mut tilted, &[0.0, 0.0]);
+        assert!(plant(&x).constraints[0] <= 1e-6, "{x:?}");
+        let distance = ((x[0] + 1.0).powi(2) + (x[1] + 1.0).powi(2)).sqrt();
+        assert!(distance < 2e-2, "{x:?} after {measured} points");
+    }
+}
