@@ -51,6 +51,81 @@ pub enum Command {
     /// Create, list and revoke access tokens in the database (works while the service is
     /// stopped, to create the first admin token).
     Token(TokenArgs),
+    /// Drive many sessions of a cycletune server on this machine from simulated gateways and
+    /// report posts per second, latency percentiles, memory and database growth.
+    Loadtest(LoadtestArgs),
+}
+
+/// Options of `cycletune loadtest`.
+#[derive(Debug, Args)]
+pub struct LoadtestArgs {
+    /// Base URL of the server, on a loopback address.
+    #[arg(long, default_value = "http://127.0.0.1:8080")]
+    pub server: String,
+    /// Token to send as `Authorization: Bearer` (an engineer token; none needed on loopback).
+    #[arg(long, env = "CYCLETUNE_TOKEN", hide_env_values = true)]
+    pub token: Option<String>,
+    /// Active sessions, one per cell.
+    #[arg(long, default_value_t = 100)]
+    pub sessions: usize,
+    /// Concurrent gateways, each with one request in flight.
+    #[arg(long, default_value_t = 4)]
+    pub gateways: usize,
+    /// How long the gateways post [s].
+    #[arg(long, default_value_t = 20.0)]
+    pub duration: f64,
+    /// What the gateways post: `mean-squares` or `traces`.
+    #[arg(long, value_enum, default_value_t = LoadForm::MeanSquares)]
+    pub form: LoadForm,
+    /// Trace samples per axis (`--form traces`).
+    #[arg(long, default_value_t = 4000)]
+    pub samples: usize,
+    /// Process id of the server, for its resident memory and CPU.
+    #[arg(long)]
+    pub server_pid: Option<u32>,
+    /// The server's database file, opened read-only for its growth per post.
+    #[arg(long)]
+    pub database: Option<PathBuf>,
+    /// `GET /v1/fleet` requests after the run (and as many with `If-None-Match`).
+    #[arg(long, default_value_t = 20)]
+    pub fleet_requests: usize,
+    /// Query string of those requests (`limit=1000`).
+    #[arg(long)]
+    pub fleet_query: Option<String>,
+}
+
+/// What the gateways of a load test post.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum LoadForm {
+    /// Mean squares per axis.
+    MeanSquares,
+    /// Raw traces of every axis.
+    Traces,
+}
+
+impl LoadtestArgs {
+    /// The load test these options describe.
+    pub fn options(&self) -> Result<crate::loadtest::LoadOptions, String> {
+        if !(self.duration.is_finite() && self.duration > 0.0) {
+            return Err(format!("--duration {} must be > 0", self.duration));
+        }
+        Ok(crate::loadtest::LoadOptions {
+            server: self.server.clone(),
+            token: self.token.clone(),
+            sessions: self.sessions,
+            gateways: self.gateways,
+            duration: Duration::from_secs_f64(self.duration.min(1e6)),
+            form: match self.form {
+                LoadForm::MeanSquares => crate::loadtest::DutyForm::MeanSquares,
+                LoadForm::Traces => crate::loadtest::DutyForm::Traces,
+            },
+            samples: self.samples,
+            server_pid: self.server_pid,
+            database: self.database.clone(),
+            fleet_requests: self.fleet_requests,
+            fleet_query: self.fleet_query.clone(),
+        })
+    }
 }
 
 /// Options of `cycletune token`.

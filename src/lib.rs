@@ -18,6 +18,8 @@ pub mod demo;
 pub mod gateway;
 /// Optimization sessions as jobs: one tokio task per active session, recovery by replay.
 pub mod jobs;
+/// Sizing: simulated gateways against a server on this machine (`cycletune loadtest`).
+pub mod loadtest;
 /// Physics: thermal model, robot dynamics, geometric paths.
 pub mod model;
 /// Optimizers: NEWUOA, penalties and augmented Lagrangian (§5), SQP (§4.2.2).

@@ -37,7 +37,9 @@ async fn run() -> ExitCode {
     let cli = Cli::parse();
     let default_filter = match cli.command {
         Command::Serve(_) => DEFAULT_LOG_FILTER,
-        Command::Sim(_) | Command::Demo(_) | Command::Token(_) => QUIET_LOG_FILTER,
+        Command::Sim(_) | Command::Demo(_) | Command::Token(_) | Command::Loadtest(_) => {
+            QUIET_LOG_FILTER
+        }
     };
     // The service logs to stdout, as containers expect; the other commands print their
     // results there (a token's secret, a report), so their log goes to stderr.
@@ -50,6 +52,10 @@ async fn run() -> ExitCode {
         Command::Sim(args) => sim(args).await,
         Command::Demo(args) => demo(args).await,
         Command::Token(args) => token(args).await,
+        Command::Loadtest(args) => match args.options() {
+            Ok(options) => cycletune::loadtest::run_and_print(options).await,
+            Err(message) => Err(message),
+        },
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
