@@ -199,13 +199,13 @@ async fn an_integer_may_be_written_with_a_zero_fraction() {
     assert_eq!(reply.status, 200, "{}", reply.text);
     assert_eq!(reply.json["cycle"], request.cycle);
     assert_ne!(server.snapshot().await, before, "the measurement is stored");
-    let stored: String = sqlx::query_scalar("select body from measurement where cycle = ?")
+    let stored: Vec<u8> = sqlx::query_scalar("select data from measurement where cycle = ?")
         .bind(request.cycle as i64)
         .fetch_one(server.store.pool())
         .await
         .unwrap();
-    let replayed: cycletune::session::Measurement =
-        serde_json::from_str(&stored).expect("the stored body replays");
+    let replayed =
+        cycletune::store::encoding::decode(&stored).expect("the stored measurement replays");
     assert_eq!(
         serde_json::to_value(replayed).unwrap()["cycle"],
         request.cycle

@@ -299,16 +299,21 @@ async fn duplicate_stale_out_of_order_and_malformed_posts() {
     assert_problem(&reply, 415, None);
     assert_eq!(server.snapshot().await, before);
 
-    // The pending cycle: stored, byte for byte.
+    // The pending cycle: stored as its values, bit for bit.
     let first = server.raw_json(Method::POST, &cycles, body.clone()).await;
     assert_eq!(first.status, 200, "{}", first.text);
     assert_eq!(first.json["cycle"], 1);
     assert_eq!(first.json["next_cycle"], 2);
-    let stored: String = sqlx::query_scalar("select body from measurement where cycle = 1")
+    let stored: Vec<u8> = sqlx::query_scalar("select data from measurement where cycle = 1")
         .fetch_one(server.store.pool())
         .await
         .unwrap();
-    assert_eq!(stored.as_bytes(), &body[..]);
+    let stored = cycletune::store::encoding::decode(&stored).expect("the stored values");
+    let posted: cycletune::session::Measurement = serde_json::from_slice(&body).unwrap();
+    assert_eq!(
+        serde_json::to_string(&stored).unwrap(),
+        serde_json::to_string(&posted).unwrap()
+    );
     let after_first = server.snapshot().await;
     assert_ne!(after_first, before);
 

@@ -50,7 +50,7 @@ impl<T: Serialize> IntoResponse for Json<T> {
 }
 
 /// Accepts `application/json` and any `application/*+json`, with parameters (`charset`).
-fn check_content_type(headers: &HeaderMap) -> Result<(), ApiError> {
+pub(crate) fn check_content_type(headers: &HeaderMap) -> Result<(), ApiError> {
     let Some(value) = headers.get(header::CONTENT_TYPE) else {
         return Err(ApiError::UnsupportedMediaType {
             detail: "the request has no Content-Type; send the body as application/json".to_owned(),

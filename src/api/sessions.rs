@@ -13,23 +13,20 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use axum::Extension;
-use axum::body::{Body, Bytes};
-use axum::extract::{FromRequest, Path, Query, Request, State};
+use axum::body::Bytes;
+use axum::extract::{Path, Query, State};
 use axum::http::{HeaderMap, StatusCode, header};
 use axum::response::sse::{Event, KeepAlive, Sse};
 use axum::response::{IntoResponse, Response};
-use serde::de::DeserializeOwned;
 use serde::{Deserialize, Deserializer, Serialize};
-use serde_json::Value;
 
 use super::auth::Caller;
 use super::{ApiError, AppState, Json, parse_id};
 use crate::jobs::{Control, JobError, NextCycle, SessionFeed, SessionProfiles, SessionView};
-use crate::model::SampledTrace;
 use crate::session::{
     CycleRequest, DEFAULT_TRACE_SAMPLES, HistoryRow, MAX_TRACE_SAMPLES, MIN_TRACE_SAMPLES,
-    MeasuredDuty, Measurement, PenaltySpec, RecordOutcome, SafetySpec, SessionKind, SessionResult,
-    SessionSpec, SessionStatus, StopReason, StopRule,
+    Measurement, PenaltySpec, RecordOutcome, SafetySpec, SessionKind, SessionResult, SessionSpec,
+    SessionStatus, StopReason, StopRule,
 };
 use crate::store::sessions::{self, MeasurementOrigin, SessionLifecycle, SessionRecord};
 
@@ -221,144 +218,6 @@ impl From<JobError> for ApiError {
     }
 }
 
-/// Reads a measurement body (already known to be a JSON object) as [`Measurement`], naming the
-/// path of any error: serde's internally tagged enums buffer the object and lose the path, so
-/// the tags `status` and `duty.kind` are looked up first, in any order, and the members of the
-/// variant are read with their paths.
-fn read_measurement(body: Value) -> Result<Measurement, ApiError> {
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    struct Completed {
-        cycle: u64,
-        cycle_time_s: f64,
-        duty: Value,
-        motor_temperature_c: Option<Vec<f64>>,
-    }
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    struct Aborted {
-        cycle: u64,
-        reason: String,
-        motor_temperature_c: Option<Vec<f64>>,
-    }
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    struct Traces {
-        timestamps: Vec<f64>,
-        torque: Vec<Vec<f64>>,
-        velocity: Vec<Vec<f64>>,
-    }
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    struct MeanSquares {
-        mean_sq_torque: Vec<f64>,
-        mean_sq_velocity: Vec<f64>,
-    }
-    let (status, members) = tagged(body, "", "status", &["completed", "aborted"])?;
-    if status == "aborted" {
-        let Aborted {
-            cycle,
-            reason,
-            motor_temperature_c,
-        } = members_as("", members)?;
-        return Ok(Measurement::Aborted {
-            cycle,
-            reason,
-            motor_temperature_c,
-        });
-    }
-    let Completed {
-        cycle,
-        cycle_time_s,
-        duty,
-        motor_temperature_c,
-    } = members_as("", members)?;
-    let (kind, members) = tagged(duty, "duty.", "kind", &["traces", "mean_squares"])?;
-    let duty = if kind == "traces" {
-        let Traces {
-            timestamps,
-            torque,
-            velocity,
-        } = members_as("duty.", members)?;
-        MeasuredDuty::Traces(SampledTrace {
-            timestamps,
-            torque,
-            velocity,
-        })
-    } else {
-        let MeanSquares {
-            mean_sq_torque,
-            mean_sq_velocity,
-        } = members_as("duty.", members)?;
-        MeasuredDuty::MeanSquares {
-            mean_sq_torque,
-            mean_sq_velocity,
-        }
-    };
-    Ok(Measurement::Completed {
-        cycle,
-        cycle_time_s,
-        duty,
-        motor_temperature_c,
-    })
-}
-
-/// Splits the tag `tag` (one of `kinds`) from the other members of the object `value`, found at
-/// `prefix` in the body.
-fn tagged(
-    value: Value,
-    prefix: &str,
-    tag: &str,
-    kinds: &[&str],
-) -> Result<(String, serde_json::Map<String, Value>), ApiError> {
-    let invalid = |field: String, detail: String| ApiError::Validation { field, detail };
-    let object = prefix.trim_end_matches('.');
-    let Value::Object(mut members) = value else {
-        return Err(invalid(
-            object.to_owned(),
-            format!("{object}: must be an object with a {tag:?} member"),
-        ));
-    };
-    let field = format!("{prefix}{tag}");
-    let kind = match members.remove(tag) {
-        Some(Value::String(kind)) if kinds.contains(&kind.as_str()) => kind,
-        Some(other) => {
-            return Err(invalid(
-                field.clone(),
-                format!("{field}: {other} is not one of {}", kinds.join(", ")),
-            ));
-        }
-        None => return Err(invalid(field.clone(), format!("{field}: missing"))),
-    };
-    Ok((kind, members))
-}
-
-/// The members of an object found at `prefix` in the body, as `T`; errors name their path.
-fn members_as<T: DeserializeOwned>(
-    prefix: &str,
-    members: serde_json::Map<String, Value>,
-) -> Result<T, ApiError> {
-    serde_path_to_error::deserialize(Value::Object(members)).map_err(|err| {
-        let path = err.path().to_string();
-        let path = if path == "." { String::new() } else { path };
-        let message = err.inner().to_string();
-        // A missing member's path ends at the object that lacks it.
-        let missing = message
-            .strip_prefix("missing field `")
-            .and_then(|rest| rest.split('`').next());
-        let inner = match (missing, path.is_empty()) {
-            (Some(name), true) => name.to_owned(),
-            (Some(name), false) => format!("{path}.{name}"),
-            (None, _) => path,
-        };
-        let field = format!("{prefix}{inner}").trim_end_matches('.').to_owned();
-        ApiError::Validation {
-            detail: format!("{field}: {message}"),
-            field,
-        }
-    })
-}
-
 /// Serializes a shared value without copying it.
 struct Shared<T>(std::sync::Arc<T>);
 
@@ -505,33 +364,31 @@ pub(super) async fn record(
     body: Bytes,
 ) -> Result<Json<RecordOutcome>, ApiError> {
     let session_id = parse_id("session", &session_id)?;
-    // The same checks and errors as every other body, on a copy of the bytes that are stored.
-    let mut request = Request::new(Body::from(body.clone()));
-    *request.headers_mut() = headers;
-    let Json(mut body_value) = Json::<Value>::from_request(request, &()).await?;
-    let mut text = String::from_utf8(body.to_vec()).map_err(|err| ApiError::MalformedJson {
-        detail: format!("the request body is not UTF-8: {err}"),
-    })?;
-    // `"cycle": 864.0` is cycle 864 (the one integer of a measurement); the body is then stored
-    // as it was read, so that it replays.
-    if let Some(cycle) = body_value.get_mut("cycle")
-        && super::json::integral_numbers_as_integers(cycle)
-    {
-        text = body_value.to_string();
-    }
-    let measurement = read_measurement(body_value)?;
-    // What is stored must replay: the engine's own reading of the body has to agree (it refuses
-    // repeated members, which the reading above lets the last one win).
-    if serde_json::from_str::<Measurement>(&text).ok().as_ref() != Some(&measurement) {
-        return Err(ApiError::Validation {
-            field: String::new(),
-            detail: "the measurement repeats a member or cannot be read back unambiguously"
-                .to_owned(),
+    super::json::check_content_type(&headers)?;
+    // JSON text is UTF-8 (RFC 8259 §8.1); a bad byte anywhere is a 400, as for every body.
+    if let Err(err) = std::str::from_utf8(&body) {
+        return Err(ApiError::MalformedJson {
+            detail: format!(
+                "the request body is not valid UTF-8: invalid byte at offset {}",
+                err.valid_up_to()
+            ),
         });
     }
+    // One pass from the bytes to the typed measurement, which is what is stored.
+    let measurement = Measurement::from_json(&body).map_err(|err| {
+        if err.malformed {
+            ApiError::MalformedJson { detail: err.detail }
+        } else {
+            ApiError::Validation {
+                field: err.field,
+                detail: err.detail,
+            }
+        }
+    })?;
+    drop(body);
     let outcome = state
         .sessions
-        .record(session_id, measurement, text, &caller.name)
+        .record(session_id, measurement, &caller.name)
         .await?;
     Ok(Json(outcome))
 }
@@ -541,12 +398,12 @@ pub(super) async fn history(
     Path(session_id): Path<String>,
 ) -> Result<Json<HistoryBody>, ApiError> {
     let session_id = parse_id("session", &session_id)?;
-    let view = state.sessions.view(session_id).await?;
+    let history = state.sessions.history(session_id).await?;
     let mut conn = state.store.read().await?;
     let measurements = sessions::measurement_origins(&mut conn, session_id).await?;
     Ok(Json(HistoryBody {
         session_id,
-        history: view.progress.history.clone(),
+        history,
         measurements,
     }))
 }

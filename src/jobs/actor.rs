@@ -9,22 +9,24 @@ use tokio::sync::{mpsc, oneshot, watch};
 use super::error::JobError;
 use super::view::{Progress, SessionView, lifecycle};
 use super::{Control, Inner, load_parts, replay};
-use crate::session::{Engine, Measurement, RecordOutcome};
-use crate::store::sessions::{self, SessionLifecycle, SessionProgress};
-use crate::store::{Store, StoreError};
+use crate::session::{Engine, HistoryRow, Measurement, RecordOutcome};
+use crate::store::sessions::{self, EncodedMeasurement, SessionLifecycle, SessionProgress};
+use crate::store::{ProgressWrite, Store};
 
 /// Commands waiting for an actor beyond this number make their senders wait.
 const COMMAND_QUEUE: usize = 16;
 
 /// What the actor of a session is asked to do.
 pub(crate) enum Command {
-    /// Record the measurement of a cycle; `body` is the request body as posted, `posted_by`
-    /// the name of the token that posted it.
+    /// Record the measurement of a cycle; `posted_by` is the name of the token that posted it.
     Record {
         measurement: Measurement,
-        body: String,
         posted_by: String,
         reply: oneshot::Sender<Result<RecordOutcome, JobError>>,
+    },
+    /// The history of the session, one row per evaluation.
+    History {
+        reply: oneshot::Sender<Result<Vec<HistoryRow>, JobError>>,
     },
     /// Pause, resume or cancel.
     Control {
@@ -109,12 +111,21 @@ impl Actor {
         match command {
             Command::Record {
                 measurement,
-                body,
                 posted_by,
                 reply,
             } => {
-                let outcome = self.record(measurement, body, posted_by).await;
+                let outcome = self.record(measurement, posted_by).await;
                 let _ = reply.send(outcome);
+            }
+            Command::History { reply } => {
+                let history = match &self.engine {
+                    Some(engine) => Ok(engine.history().to_vec()),
+                    None => Err(JobError::Internal(format!(
+                        "session {} has no engine",
+                        self.session_id
+                    ))),
+                };
+                let _ = reply.send(history);
             }
             Command::Control { action, reply } => {
                 let outcome = self.control(action).await;
@@ -130,7 +141,6 @@ impl Actor {
     async fn record(
         &mut self,
         measurement: Measurement,
-        body: String,
         posted_by: String,
     ) -> Result<RecordOutcome, JobError> {
         let state = self.state();
@@ -147,8 +157,11 @@ impl Actor {
         }
         // Generating the next motions (splines: one SQP per motion) is numerical work: off the
         // async threads.
+        // The stored form is computed there too, once the engine has accepted the measurement.
         let joined = tokio::task::spawn_blocking(move || {
-            let outcome = engine.record(&measurement);
+            let outcome = engine
+                .record(&measurement)
+                .map(|outcome| (outcome, EncodedMeasurement::of(&measurement)));
             (engine, outcome)
         })
         .await;
@@ -167,13 +180,13 @@ impl Actor {
         let outcome = outcome.map_err(JobError::from_measurement);
         let next_state = lifecycle(engine.status().state, state);
         self.engine = Some(engine);
-        let outcome = outcome?;
+        let (outcome, encoded) = outcome?;
         let engine = self.engine.as_ref().expect("just put back");
         let progress = Arc::new(Progress::of(engine, next_state));
         let pending = engine.pending().cloned().map(Arc::new);
         let row = progress.row(next_state).map_err(JobError::Internal)?;
         match self
-            .persist(Some((outcome.cycle, &body, &posted_by)), &row)
+            .persist(Some((outcome.cycle, encoded, posted_by)), row.clone())
             .await
         {
             Ok(updated_at) => {
@@ -205,27 +218,27 @@ impl Actor {
             (current.progress.clone(), current.pending.clone())
         };
         let row = progress.row(target).map_err(JobError::Internal)?;
-        let updated_at = self.persist(None, &row).await?;
+        let updated_at = self.persist(None, row.clone()).await?;
         self.publish(&row, updated_at, progress, pending);
         Ok(self.view.borrow().clone())
     }
 
     /// Stores the measurement `cycle` with its body and poster (if any) and the row, in one
-    /// transaction.
+    /// transaction (grouped with other sessions' writes); returns once it has committed.
     async fn persist(
         &self,
-        measurement: Option<(u64, &str, &str)>,
-        row: &SessionProgress,
+        measurement: Option<(u64, EncodedMeasurement, String)>,
+        row: SessionProgress,
     ) -> Result<String, JobError> {
-        let mut tx = self.store.write().await?;
-        if let Some((cycle, body, posted_by)) = measurement {
-            sessions::insert_measurement(&mut tx, self.session_id, cycle, body, posted_by).await?;
-        }
-        let updated_at = sessions::update(&mut tx, self.session_id, row)
+        let write = ProgressWrite {
+            session_id: self.session_id,
+            measurement,
+            progress: row,
+        };
+        self.store
+            .commit_progress(write)
             .await?
-            .ok_or_else(|| JobError::Internal(format!("session {} vanished", self.session_id)))?;
-        tx.commit().await.map_err(StoreError::from)?;
-        Ok(updated_at)
+            .ok_or_else(|| JobError::Internal(format!("session {} vanished", self.session_id)))
     }
 
     fn publish(

@@ -36,8 +36,8 @@ pub use view::{Progress, SessionProfiles, SessionView};
 
 use crate::cell::{CellSpec, TaskSpec};
 use crate::session::{
-    CellModel, CycleRequest, CycleTrace, Engine, Measurement, MotionRequest, RecordOutcome,
-    SessionSpec, trace_motions,
+    CellModel, CycleRequest, CycleTrace, Engine, HistoryRow, Measurement, MotionRequest,
+    RecordOutcome, SessionSpec, trace_motions,
 };
 use crate::store::sessions::{self, SessionLifecycle, SessionRecord, StoredMeasurement};
 use crate::store::{Store, StoreError, cells, tasks};
@@ -184,7 +184,9 @@ pub(crate) fn replay(stored: &StoredSession) -> Result<Engine, JobError> {
                 index + 1
             )));
         }
-        let measurement: Measurement = serde_json::from_str(&entry.body)
+        let measurement = entry
+            .body
+            .measurement()
             .map_err(|err| broken(format!("stored cycle {} unreadable: {err}", entry.cycle)))?;
         engine.record(&measurement).map_err(|err| {
             broken(format!(
@@ -425,14 +427,12 @@ impl Sessions {
         })
     }
 
-    /// Records the measurement of a cycle; `body` is the request body exactly as posted, the
-    /// copy that is stored, and `posted_by` the name of the token that posted it. A re-post of
-    /// a recorded cycle returns its outcome again.
+    /// Records the measurement of a cycle, `posted_by` being the name of the token that posted
+    /// it; answers once it is stored. A re-post of a recorded cycle returns its outcome again.
     pub async fn record(
         &self,
         session_id: i64,
         measurement: Measurement,
-        body: String,
         posted_by: &str,
     ) -> Result<RecordOutcome, JobError> {
         for _ in 0..LOOKUP_ATTEMPTS {
@@ -441,7 +441,6 @@ impl Sessions {
                     let (reply, answer) = tokio::sync::oneshot::channel();
                     let command = Command::Record {
                         measurement: measurement.clone(),
-                        body: body.clone(),
                         posted_by: posted_by.to_owned(),
                         reply,
                     };
@@ -464,6 +463,35 @@ impl Sessions {
                         record.state,
                         &measurement,
                     );
+                }
+            }
+        }
+        Err(self.unavailable(session_id))
+    }
+
+    /// The history of the session `session_id`, one row per evaluation: from its engine while it
+    /// is active, as stored at its end otherwise.
+    pub async fn history(&self, session_id: i64) -> Result<Vec<HistoryRow>, JobError> {
+        for _ in 0..LOOKUP_ATTEMPTS {
+            match self.find(session_id).await? {
+                Found::Active(handle) => {
+                    let (reply, answer) = tokio::sync::oneshot::channel();
+                    if handle
+                        .commands
+                        .send(Command::History { reply })
+                        .await
+                        .is_err()
+                    {
+                        continue;
+                    }
+                    match answer.await {
+                        Ok(history) => return history,
+                        Err(_) => continue,
+                    }
+                }
+                Found::Ended(record) => {
+                    let view = self.ended_view(*record).await?;
+                    return Ok(view.progress.history.clone());
                 }
             }
         }

@@ -9,19 +9,24 @@ use crate::store::sessions::{SessionLifecycle, SessionProgress, SessionRecord};
 
 /// What the engine says of a session: status, history and result. Stored as JSON when the
 /// session ends, so that an ended session is read without replaying it.
+///
+/// The view of an active session is published on every measurement; it holds no history, which
+/// only its engine keeps (one copy, appended to in place): copying a growing history into each
+/// new view would cost a session time and memory quadratic in its cycles. Its history is asked
+/// of its actor when a client reads it ([`super::Sessions::history`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Progress {
     /// Status for dashboards.
     pub status: SessionStatus,
-    /// One row per evaluation.
+    /// One row per evaluation once the session has ended; empty while it is active.
     pub history: Vec<HistoryRow>,
     /// The best feasible cycle so far, `None` before any.
     pub result: Option<SessionResult>,
 }
 
 impl Progress {
-    /// The engine's view of its session in the state `state`. A cancelled session has no
-    /// pending cycle, and its best cycle so far is final.
+    /// The engine's view of its session in the state `state`, with its history once it has
+    /// ended. A cancelled session has no pending cycle, and its best cycle so far is final.
     pub(crate) fn of(engine: &Engine, state: SessionLifecycle) -> Self {
         let mut status = engine.status();
         let mut result = engine.result();
@@ -33,7 +38,11 @@ impl Progress {
         }
         Self {
             status,
-            history: engine.history().to_vec(),
+            history: if state.is_active() {
+                Vec::new()
+            } else {
+                engine.history().to_vec()
+            },
             result,
         }
     }

@@ -212,8 +212,12 @@ impl SampledTrace {
                 reason: format!("at least 2 samples are needed, got {n}"),
             });
         }
+        // The field names are built only for the sample at fault: a valid trace of 50 000
+        // samples costs one comparison per sample, no allocation.
         for (i, t) in self.timestamps.iter().enumerate() {
-            finite(format!("timestamps[{i}]"), *t)?;
+            if !t.is_finite() {
+                finite(format!("timestamps[{i}]"), *t)?;
+            }
             if i > 0 && *t <= self.timestamps[i - 1] {
                 return Err(ModelError::Invalid {
                     field: format!("timestamps[{i}]"),
@@ -243,10 +247,14 @@ impl SampledTrace {
         for (name, signal) in [("torque", &self.torque), ("velocity", &self.velocity)] {
             for (k, samples) in signal.iter().enumerate() {
                 shape(format!("{name}[{k}]"), n, samples.len())?;
-                for (i, v) in samples.iter().enumerate() {
+                // NaN is neither finite nor within the bound.
+                if let Some(i) = samples
+                    .iter()
+                    .position(|v| !(v.is_finite() && v.abs() <= MAX_SAMPLE_MAGNITUDE))
+                {
                     let field = format!("{name}[{k}][{i}]");
-                    finite(field.clone(), *v)?;
-                    at_most(field, v.abs(), MAX_SAMPLE_MAGNITUDE)?;
+                    finite(field.clone(), samples[i])?;
+                    at_most(field, samples[i].abs(), MAX_SAMPLE_MAGNITUDE)?;
                 }
             }
         }

@@ -43,7 +43,7 @@ mod binding;
 mod confidence;
 mod engine;
 mod error;
-mod measurement;
+pub(crate) mod measurement;
 mod plan;
 mod spec;
 mod trace;
@@ -64,6 +64,7 @@ pub use engine::{
 pub use error::SessionError;
 pub use measurement::{
     CycleEvaluation, MAX_REASON_CHARS, MeasuredDuty, Measurement, TRACE_COVERAGE_TOLERANCE,
+    WireError,
 };
 pub use plan::{
     CellModel, CyclePurpose, CycleRequest, JointCaps, MotionRequest, MotionSamples, MotionSettings,

@@ -30,6 +30,9 @@ pub enum StoreError {
         /// What failed.
         reason: String,
     },
+    /// The group commit of session progress failed, or its writer has stopped.
+    #[error("database write failed: {0}")]
+    Writer(String),
     /// A value could not be serialized for storage.
     #[error("cannot encode a value for storage: {0}")]
     Encode(String),

@@ -111,13 +111,34 @@ pub struct SessionProgress {
     pub final_view: Option<String>,
 }
 
+/// How a measurement is stored.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StoredBody {
+    /// Its JSON text as posted (measurements stored before the values were).
+    Json(String),
+    /// Its values, as [`super::encoding::encode`] writes them.
+    Values(Vec<u8>),
+}
+
+impl StoredBody {
+    /// The measurement it holds.
+    pub fn measurement(&self) -> Result<crate::session::Measurement, String> {
+        match self {
+            Self::Json(text) => {
+                crate::session::Measurement::from_json(text.as_bytes()).map_err(|err| err.detail)
+            }
+            Self::Values(bytes) => super::encoding::decode(bytes).map_err(|err| err.to_string()),
+        }
+    }
+}
+
 /// A stored measurement.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StoredMeasurement {
     /// Cycle number k it answers.
     pub cycle: u64,
-    /// The body as posted.
-    pub body: String,
+    /// The measurement.
+    pub body: StoredBody,
     /// Time it was stored, UTC, RFC 3339.
     pub created_at: String,
 }
@@ -337,13 +358,27 @@ pub async fn measurements(
     session_id: i64,
 ) -> Result<Vec<StoredMeasurement>, StoreError> {
     let query = sqlx::query(
-        "select cycle, body, created_at from measurement where session_id = ? order by cycle",
+        "select cycle, body, data, created_at from measurement where session_id = ? \
+         order by cycle",
     )
     .bind(session_id);
     rows::all(conn, query, |row| {
+        let cycle = cycle_of(row, session_id)?;
+        let data: Option<Vec<u8>> = row.try_get("data")?;
+        let body =
+            match data {
+                Some(bytes) => StoredBody::Values(bytes),
+                None => StoredBody::Json(row.try_get::<Option<String>, _>("body")?.ok_or_else(
+                    || StoreError::Corrupt {
+                        table: "measurement",
+                        id: session_id,
+                        reason: format!("cycle {cycle} has neither values nor a body"),
+                    },
+                )?),
+            };
         Ok(StoredMeasurement {
-            cycle: cycle_of(row, session_id)?,
-            body: row.try_get("body")?,
+            cycle,
+            body,
             created_at: row.try_get("created_at")?,
         })
     })
@@ -360,25 +395,50 @@ fn cycle_of(row: &SqliteRow, session_id: i64) -> Result<u64, StoreError> {
     })
 }
 
-/// Stores the measurement of cycle `cycle` of the session `session_id`, with its body as posted
-/// and the name of the token that posted it.
+/// Stores the measurement of cycle `cycle` of the session `session_id`: its values as
+/// [`super::encoding::encode`] wrote them, their fingerprint, and the name of the token that
+/// posted it.
 pub async fn insert_measurement(
     conn: &mut SqliteConnection,
     session_id: i64,
     cycle: u64,
-    body: &str,
+    values: &EncodedMeasurement,
     posted_by: &str,
 ) -> Result<(), StoreError> {
     let cycle = i64::try_from(cycle)
         .map_err(|_| StoreError::Encode(format!("cycle {cycle} exceeds the storable range")))?;
-    sqlx::query("insert into measurement (session_id, cycle, body, posted_by) values (?, ?, ?, ?)")
-        .bind(session_id)
-        .bind(cycle)
-        .bind(body)
-        .bind(posted_by)
-        .execute(&mut *conn)
-        .await?;
+    sqlx::query(
+        "insert into measurement (session_id, cycle, data, digest, posted_by) \
+         values (?, ?, ?, ?, ?)",
+    )
+    .bind(session_id)
+    .bind(cycle)
+    .bind(&values.data[..])
+    // The fingerprint's bits, as SQLite integers are signed.
+    .bind(values.digest as i64)
+    .bind(posted_by)
+    .execute(&mut *conn)
+    .await?;
     Ok(())
+}
+
+/// A measurement ready to store.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct EncodedMeasurement {
+    /// Its values, as [`super::encoding::encode`] writes them.
+    pub data: Vec<u8>,
+    /// Their 64-bit fingerprint, as the engine compares re-posts.
+    pub digest: u64,
+}
+
+impl EncodedMeasurement {
+    /// The stored form of `measurement`.
+    pub fn of(measurement: &crate::session::Measurement) -> Self {
+        Self {
+            data: super::encoding::encode(measurement),
+            digest: crate::session::measurement::fingerprint(measurement),
+        }
+    }
 }
 
 /// Who posted a stored measurement, and when.

@@ -263,7 +263,8 @@ impl TestServer {
              || coalesce(nominal_cycle_time_s, '-') || '|' || coalesce(best_cycle_time_s, '-') \
              || '|' || coalesce(final_view, '-') || '|' || created_at || '|' || updated_at \
              as line from session order by session_id",
-            "select measurement_id || '|' || session_id || '|' || cycle || '|' || body || '|' \
+            "select measurement_id || '|' || session_id || '|' || cycle || '|' \
+             || coalesce(body, hex(data)) || '|' || coalesce(digest, '-') || '|' \
              || coalesce(posted_by, '-') || '|' || created_at as line from measurement \
              order by measurement_id",
             // Access control (issue 14).

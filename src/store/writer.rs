@@ -1,0 +1,130 @@
+//! Group commit of session progress: one task takes the writes of every session's actor from a
+//! queue and commits each group of them in one transaction on the write connection.
+//!
+//! While a transaction commits, the next writes queue up; the task then takes all of them, up to
+//! [`MAX_GROUP`], into the next transaction. Each write runs inside a savepoint, so that one
+//! refused write (its session vanished, a constraint) is rolled back alone and the others still
+//! commit. Each requester is answered after the commit, never before: an acknowledged
+//! measurement is in the database, whatever happens to the process afterwards.
+
+use sqlx::{Sqlite, SqlitePool, Transaction};
+use tokio::sync::{mpsc, oneshot};
+
+use super::StoreError;
+use super::sessions::{self, EncodedMeasurement, SessionProgress};
+
+/// Most writes committed in one transaction.
+pub const MAX_GROUP: usize = 256;
+
+/// Writes waiting for the writer beyond this number make their senders wait.
+const QUEUE: usize = 4096;
+
+/// What a measurement or an operator's command made of a session.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProgressWrite {
+    /// Key of the session.
+    pub session_id: i64,
+    /// The measurement to append, if any: its cycle number, its stored form and the name of the
+    /// token that posted it.
+    pub measurement: Option<(u64, EncodedMeasurement, String)>,
+    /// The session's row after it.
+    pub progress: SessionProgress,
+}
+
+type Reply = oneshot::Sender<Result<Option<String>, StoreError>>;
+
+/// The sending side of the writer task's queue.
+#[derive(Debug, Clone)]
+pub(super) struct Queue {
+    sender: mpsc::Sender<(ProgressWrite, Reply)>,
+}
+
+impl Queue {
+    /// Starts the writer task on the write connection of `writer`.
+    pub(super) fn spawn(writer: SqlitePool) -> Self {
+        let (sender, receiver) = mpsc::channel(QUEUE);
+        tokio::spawn(run(writer, receiver));
+        Self { sender }
+    }
+
+    /// Queues `write` and waits for its transaction to commit.
+    pub(super) async fn submit(&self, write: ProgressWrite) -> Result<Option<String>, StoreError> {
+        let (reply, answer) = oneshot::channel();
+        let closed = || StoreError::Writer("the database writer has stopped".to_owned());
+        self.sender
+            .send((write, reply))
+            .await
+            .map_err(|_| closed())?;
+        answer.await.map_err(|_| closed())?
+    }
+}
+
+async fn run(writer: SqlitePool, mut receiver: mpsc::Receiver<(ProgressWrite, Reply)>) {
+    let mut group = Vec::with_capacity(MAX_GROUP);
+    while receiver.recv_many(&mut group, MAX_GROUP).await > 0 {
+        let outcomes = commit_group(&writer, &group).await;
+        for ((_, reply), outcome) in group.drain(..).zip(outcomes) {
+            let _ = reply.send(outcome);
+        }
+    }
+}
+
+/// Runs every write of `group` in one transaction; the outcome of each, in order. A failed
+/// commit fails them all.
+async fn commit_group(
+    writer: &SqlitePool,
+    group: &[(ProgressWrite, Reply)],
+) -> Vec<Result<Option<String>, StoreError>> {
+    let mut tx = match writer.begin_with("begin immediate").await {
+        Ok(tx) => tx,
+        Err(err) => return group.iter().map(|_| Err(shared(&err))).collect(),
+    };
+    let mut outcomes = Vec::with_capacity(group.len());
+    for (write, _) in group {
+        outcomes.push(one(&mut tx, write).await);
+    }
+    match tx.commit().await {
+        Ok(()) => outcomes,
+        Err(err) => {
+            tracing::error!(%err, writes = group.len(), "group commit failed");
+            group.iter().map(|_| Err(shared(&err))).collect()
+        }
+    }
+}
+
+/// One write inside its savepoint, rolled back alone when it fails.
+async fn one(
+    tx: &mut Transaction<'static, Sqlite>,
+    write: &ProgressWrite,
+) -> Result<Option<String>, StoreError> {
+    sqlx::query("savepoint progress").execute(&mut **tx).await?;
+    let outcome = async {
+        if let Some((cycle, body, posted_by)) = &write.measurement {
+            sessions::insert_measurement(tx, write.session_id, *cycle, body, posted_by).await?;
+        }
+        let updated_at = sessions::update(tx, write.session_id, &write.progress).await?;
+        if updated_at.is_none() && write.measurement.is_some() {
+            // No row to update: the measurement goes too.
+            return Err(StoreError::Writer(format!(
+                "session {} vanished",
+                write.session_id
+            )));
+        }
+        Ok(updated_at)
+    }
+    .await;
+    let end = match outcome {
+        Ok(_) => "release progress",
+        Err(_) => "rollback to progress",
+    };
+    sqlx::query(end).execute(&mut **tx).await?;
+    if outcome.is_err() {
+        sqlx::query("release progress").execute(&mut **tx).await?;
+    }
+    outcome
+}
+
+/// A copy of an error that several requesters share.
+fn shared(err: &sqlx::Error) -> StoreError {
+    StoreError::Writer(err.to_string())
+}
