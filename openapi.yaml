@@ -1056,6 +1056,9 @@ paths:
       tags: [sessions]
       operationId: listSessions
       summary: Sessions, oldest first, a page at a time
+      description: |
+        Filtered by cell, state and cell name. The answer carries an `ETag`; sent back in
+        `If-None-Match`, it is answered 304 without a body while the page is unchanged.
       parameters:
         - $ref: "#/components/parameters/After"
         - $ref: "#/components/parameters/Limit"
@@ -1073,13 +1076,26 @@ paths:
           description: Only the sessions in this state.
           schema:
             $ref: "#/components/schemas/SessionState"
+        - name: q
+          in: query
+          required: false
+          description: Only the sessions of cells whose name contains this text, ignoring ASCII case.
+          schema:
+            type: string
+            maxLength: 200
+        - $ref: "#/components/parameters/IfNoneMatch"
       responses:
         "200":
           description: The sessions.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
           content:
             application/json:
               schema:
                 $ref: "#/components/schemas/SessionList"
+        "304":
+          $ref: "#/components/responses/NotModified"
         "422":
           $ref: "#/components/responses/Invalid"
         "401":
@@ -1092,18 +1108,51 @@ paths:
     get:
       tags: [sessions]
       operationId: fleet
-      summary: Every cell with its latest session, for fleet dashboards
+      summary: The cells with their latest session, a page at a time, for fleet dashboards
       description: |
         One row per cell, in key order: its key, its name and its latest session as
         `GET /v1/sessions/{session_id}` returns it (the active one when the cell has one), or
-        null before its first session. One request serves a whole fleet's overview.
+        null before its first session. Filtered by the state of the latest session, by cell
+        and by name; a page at a time (`after` the last cell key of the page before). The
+        answer carries an `ETag`; sent back in `If-None-Match`, it is answered 304 without a
+        body while the page is unchanged, so that polling an unchanged fleet moves no data.
+      parameters:
+        - $ref: "#/components/parameters/After"
+        - $ref: "#/components/parameters/Limit"
+        - name: cell
+          in: query
+          required: false
+          description: Only this cell.
+          schema:
+            type: integer
+            format: int64
+            minimum: 1
+        - name: state
+          in: query
+          required: false
+          description: Only the cells whose latest session is in this state.
+          schema:
+            $ref: "#/components/schemas/SessionState"
+        - name: q
+          in: query
+          required: false
+          description: Only the cells whose name contains this text, ignoring ASCII case.
+          schema:
+            type: string
+            maxLength: 200
+        - $ref: "#/components/parameters/IfNoneMatch"
       responses:
         "200":
           description: The fleet.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
           content:
             application/json:
               schema:
                 $ref: "#/components/schemas/Fleet"
+        "304":
+          $ref: "#/components/responses/NotModified"
         "422":
           $ref: "#/components/responses/Invalid"
         "401":
@@ -1471,6 +1520,13 @@ paths:
           $ref: "#/components/responses/Timeout"
 components:
   parameters:
+    IfNoneMatch:
+      name: If-None-Match
+      in: header
+      required: false
+      description: The `ETag` of an earlier answer; 304 without a body while it still matches.
+      schema:
+        type: string
     After:
       name: after
       in: query
@@ -1528,7 +1584,18 @@ components:
       in: cookie
       name: cycletune_token
       description: The same token, kept by the dashboard's login (`POST /v1/login`).
+  headers:
+    ETag:
+      description: A digest of the answer's bytes; send it back in `If-None-Match`.
+      schema:
+        type: string
+      example: '"1c4-8f0c2e4d9a1b3c57"'
   responses:
+    NotModified:
+      description: The answer is unchanged since the `ETag` sent in `If-None-Match`; no body.
+      headers:
+        ETag:
+          $ref: "#/components/headers/ETag"
     Unauthenticated:
       description: |
         No token where one is needed, or an unknown, revoked or expired one (never echoed).

@@ -67,6 +67,6 @@ async fn every_cell_comes_with_its_latest_session() {
     assert_eq!(cells[2]["session"]["progress"]["cycles_used"], 2);
     assert_eq!(server.snapshot().await, before, "reading changes nothing");
 
-    let reply = server.get("/v1/fleet?cell=1").await;
-    assert_problem(&reply, 422, Some("cell"));
+    let reply = server.get("/v1/fleet?colour=red").await;
+    assert_problem(&reply, 422, Some("colour"));
 }

@@ -125,13 +125,63 @@ function cellRow(cell) {
   return row;
 }
 
+// The cells page shows one page of the fleet: CELLS_PER_PAGE cells after the key `after` of
+// its address, filtered by its `q` (name) and `state`, as GET /v1/fleet answers them.
+const CELLS_PER_PAGE = 100;
+// The ETag of the fleet page shown: while the fleet is unchanged, the poll is answered 304
+// without a body and nothing is redrawn.
+let shownFleet = null;
+
+function fleetPath() {
+  const own = new URLSearchParams(location.search);
+  const query = new URLSearchParams({ limit: String(CELLS_PER_PAGE) });
+  for (const name of ["after", "q", "state"]) {
+    const value = own.get(name);
+    if (value) query.set(name, value);
+  }
+  return `/v1/fleet?${query}`;
+}
+
+// Links to the first and the next page, keeping the filters.
+function drawPager(cells) {
+  const pager = document.getElementById("pager");
+  if (!pager) return;
+  const own = new URLSearchParams(location.search);
+  const links = [];
+  if (own.get("after")) {
+    const first = new URLSearchParams(own);
+    first.delete("after");
+    links.push(el("a", { href: `/?${first}` }, "First page"));
+  }
+  if (cells.length === CELLS_PER_PAGE) {
+    const next = new URLSearchParams(own);
+    next.set("after", String(cells[cells.length - 1].cell_id));
+    links.push(el("a", { href: `/?${next}` }, `Next ${CELLS_PER_PAGE} cells`));
+  }
+  pager.replaceChildren(...links);
+}
+
 async function refreshCells() {
-  const fleet = await getJson("/v1/fleet");
-  const rows = (fleet ? fleet.cells : []).map(cellRow);
+  const path = fleetPath();
+  const headers = { accept: "application/json" };
+  if (shownFleet && shownFleet.path === path) headers["if-none-match"] = shownFleet.etag;
+  const response = await fetch(path, { cache: "no-store", headers });
+  if (response.status === 401) {
+    toLogin();
+    throw new Error("not logged in");
+  }
+  if (response.status === 304) return;
+  if (!response.ok) throw new Error(`${path}: HTTP ${response.status}`);
+  const fleet = await response.json();
+  const etag = response.headers.get("etag");
+  shownFleet = etag ? { path, etag } : null;
+  const cells = fleet ? fleet.cells : [];
+  const rows = cells.map(cellRow);
   const body = document.getElementById("cells-body");
   if (!rows.length) rows.push(el("tr", {}, el("td", { colspan: 8 }, "No cell registered yet.")));
   body.replaceChildren(...rows);
   labelCells(document.getElementById("cells"));
+  drawPager(cells);
 }
 
 // Copies each column header onto its cells, so a phone can show rows as labelled cards.

@@ -1,15 +1,23 @@
-//! `GET /v1/fleet`: every cell with its latest session, in one answer, so that a fleet dashboard
-//! asks once per refresh instead of twice per cell.
+//! `GET /v1/fleet`: the cells with their latest session, a page at a time, so that a fleet
+//! dashboard asks once per refresh instead of twice per cell.
+//!
+//! Filters: `state` (of the latest session), `cell` (one cell), `q` (cells whose name contains
+//! it, ignoring ASCII case); pages: `after` (the last cell key of the previous page) and `limit`.
+//! The answer carries an `ETag` (a digest of its bytes); a request whose `If-None-Match` names
+//! it is answered `304 Not Modified` without a body, so that a dashboard that polls an unchanged
+//! fleet moves no data.
 
 use std::collections::HashMap;
 
 use axum::extract::{Query, State};
+use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
+use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 
-use super::sessions::{SessionBody, unknown_parameter};
-use super::{ApiError, AppState, Json};
+use super::sessions::{SessionBody, parse_state, unknown_parameter};
+use super::{ApiError, AppState};
 use crate::jobs::JobError;
-use crate::store::{cells, sessions};
+use crate::store::sessions::{self, FleetFilter};
 
 /// One cell of the fleet.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -22,35 +30,66 @@ pub struct FleetCell {
     pub session: Option<SessionBody>,
 }
 
-/// Every cell, in key order.
+/// A page of cells, in key order.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FleetBody {
     /// The cells.
     pub cells: Vec<FleetCell>,
 }
 
+/// Longest name search `q` [characters].
+pub const MAX_SEARCH_CHARS: usize = 200;
+
+/// The name search `q`: refused when longer than [`MAX_SEARCH_CHARS`].
+pub(super) fn parse_search(value: &str) -> Result<Option<String>, ApiError> {
+    let chars = value.chars().count();
+    if chars > MAX_SEARCH_CHARS {
+        return Err(ApiError::Validation {
+            field: "q".to_owned(),
+            detail: format!("q: {chars} characters, at most {MAX_SEARCH_CHARS}"),
+        });
+    }
+    Ok((!value.is_empty()).then(|| value.to_owned()))
+}
+
+/// A cell key given as a query parameter.
+pub(super) fn parse_cell(value: &str) -> Result<i64, ApiError> {
+    value
+        .parse::<i64>()
+        .ok()
+        .filter(|id| *id > 0)
+        .ok_or_else(|| ApiError::Validation {
+            field: "cell".to_owned(),
+            detail: format!("cell: {value:?} is not a cell key"),
+        })
+}
+
 pub(super) async fn fleet(
     State(state): State<AppState>,
+    headers: HeaderMap,
     Query(query): Query<HashMap<String, String>>,
-) -> Result<Json<FleetBody>, ApiError> {
-    if let Some(name) = query.keys().next() {
-        return Err(unknown_parameter(name, "no query parameter"));
+) -> Result<Response, ApiError> {
+    let mut filter = FleetFilter::default();
+    let mut page = super::Page::default();
+    for (name, value) in &query {
+        if page.take(name, value)? {
+            continue;
+        }
+        match name.as_str() {
+            "cell" => filter.cell_id = Some(parse_cell(value)?),
+            "state" => filter.state = Some(parse_state(value)?),
+            "q" => filter.name_contains = parse_search(value)?,
+            other => return Err(unknown_parameter(other, "state, cell, q, after, limit")),
+        }
     }
-    let (cells, latest) = {
+    let rows = {
         let mut conn = state.store.read().await?;
-        (
-            cells::list(&mut conn).await?,
-            sessions::latest_per_cell(&mut conn).await?,
-        )
+        sessions::fleet(&mut conn, &filter, page.after, page.limit).await?
     };
-    let latest: HashMap<i64, i64> = latest
-        .iter()
-        .map(|record| (record.cell_id, record.session_id))
-        .collect();
-    let mut out = Vec::with_capacity(cells.len());
-    for cell in cells {
-        let session = match latest.get(&cell.cell_id) {
-            Some(&session_id) => match state.sessions.view(session_id).await {
+    let mut out = Vec::with_capacity(rows.len());
+    for row in rows {
+        let session = match row.session_id {
+            Some(session_id) => match state.sessions.view(session_id).await {
                 Ok(view) => Some(SessionBody::from(&*view)),
                 // Deleted since the list was read.
                 Err(JobError::SessionNotFound(_)) => None,
@@ -58,11 +97,88 @@ pub(super) async fn fleet(
             },
             None => None,
         };
+        // The state may have changed since the page was read: the filter holds for the answer.
+        if let Some(wanted) = filter.state
+            && session.as_ref().map(|s| s.state) != Some(wanted)
+        {
+            continue;
+        }
         out.push(FleetCell {
-            cell_id: cell.cell_id,
-            name: cell.spec.name,
+            cell_id: row.cell_id,
+            name: row.name,
             session,
         });
     }
-    Ok(Json(FleetBody { cells: out }))
+    conditional_json(&headers, &FleetBody { cells: out })
+}
+
+/// `value` as a JSON answer with an `ETag` (a digest of its bytes) and `Cache-Control:
+/// no-cache` (keep it, but ask again), or `304 Not Modified` when `If-None-Match` names it.
+pub(super) fn conditional_json(
+    headers: &HeaderMap,
+    value: &impl Serialize,
+) -> Result<Response, ApiError> {
+    let body = serde_json::to_vec(value).map_err(|err| ApiError::internal(err.to_string()))?;
+    let tag = entity_tag(&body);
+    let tag_value =
+        HeaderValue::from_str(&tag).map_err(|err| ApiError::internal(err.to_string()))?;
+    let cache = HeaderValue::from_static("no-cache");
+    if matches_if_none_match(headers, &tag) {
+        let mut response = StatusCode::NOT_MODIFIED.into_response();
+        response.headers_mut().insert(header::ETAG, tag_value);
+        response.headers_mut().insert(header::CACHE_CONTROL, cache);
+        return Ok(response);
+    }
+    let mut response = (
+        [(
+            header::CONTENT_TYPE,
+            HeaderValue::from_static("application/json"),
+        )],
+        body,
+    )
+        .into_response();
+    response.headers_mut().insert(header::ETAG, tag_value);
+    response.headers_mut().insert(header::CACHE_CONTROL, cache);
+    Ok(response)
+}
+
+/// A strong entity tag of `body`: its length and a 64-bit FNV-1a digest, quoted.
+pub(crate) fn entity_tag(body: &[u8]) -> String {
+    const OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+    const PRIME: u64 = 0x0000_0100_0000_01b3;
+    let digest = body
+        .iter()
+        .fold(OFFSET, |h, b| (h ^ u64::from(*b)).wrapping_mul(PRIME));
+    format!("\"{:x}-{digest:016x}\"", body.len())
+}
+
+/// Whether `If-None-Match` lists `tag` (compared weakly, as RFC 9110 §13.1.2 says) or is `*`.
+fn matches_if_none_match(headers: &HeaderMap, tag: &str) -> bool {
+    headers
+        .get_all(header::IF_NONE_MATCH)
+        .iter()
+        .filter_map(|value| value.to_str().ok())
+        .flat_map(|value| value.split(','))
+        .map(|candidate| candidate.trim())
+        .any(|candidate| candidate == "*" || candidate.trim_start_matches("W/") == tag)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn if_none_match_compares_weakly_and_takes_lists() {
+        let tag = entity_tag(b"{}");
+        let mut headers = HeaderMap::new();
+        assert!(!matches_if_none_match(&headers, &tag));
+        headers.insert(
+            header::IF_NONE_MATCH,
+            HeaderValue::from_str(&format!("\"other\", W/{tag}")).unwrap(),
+        );
+        assert!(matches_if_none_match(&headers, &tag));
+        headers.insert(header::IF_NONE_MATCH, HeaderValue::from_static("\"x\""));
+        assert!(!matches_if_none_match(&headers, &tag));
+        assert_ne!(entity_tag(b"{}"), entity_tag(b"[]"));
+    }
 }

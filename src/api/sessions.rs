@@ -251,48 +251,43 @@ pub(super) async fn start(
     ))
 }
 
+/// A session state given as a query parameter.
+pub(super) fn parse_state(value: &str) -> Result<SessionLifecycle, ApiError> {
+    SessionLifecycle::parse(value).ok_or_else(|| {
+        let names: Vec<&str> = SessionLifecycle::ALL.iter().map(|s| s.as_str()).collect();
+        ApiError::Validation {
+            field: "state".to_owned(),
+            detail: format!("state: {value:?} is not one of {}", names.join(", ")),
+        }
+    })
+}
+
 pub(super) async fn list(
     State(state): State<AppState>,
+    headers: HeaderMap,
     Query(query): Query<HashMap<String, String>>,
-) -> Result<Json<SessionList>, ApiError> {
-    let mut cell = None;
-    let mut lifecycle = None;
+) -> Result<Response, ApiError> {
+    let mut filter = sessions::SessionFilter::default();
     let mut page = super::Page::default();
     for (name, value) in &query {
         if page.take(name, value)? {
             continue;
         }
         match name.as_str() {
-            "cell" => {
-                cell = Some(
-                    value
-                        .parse::<i64>()
-                        .ok()
-                        .filter(|id| *id > 0)
-                        .ok_or_else(|| ApiError::Validation {
-                            field: "cell".to_owned(),
-                            detail: format!("cell: {value:?} is not a cell key"),
-                        })?,
-                );
-            }
-            "state" => {
-                lifecycle = Some(SessionLifecycle::parse(value).ok_or_else(|| {
-                    let names: Vec<&str> =
-                        SessionLifecycle::ALL.iter().map(|s| s.as_str()).collect();
-                    ApiError::Validation {
-                        field: "state".to_owned(),
-                        detail: format!("state: {value:?} is not one of {}", names.join(", ")),
-                    }
-                })?);
-            }
-            other => return Err(unknown_parameter(other, "cell, state, after, limit")),
+            "cell" => filter.cell_id = Some(super::fleet::parse_cell(value)?),
+            "state" => filter.state = Some(parse_state(value)?),
+            "q" => filter.cell_name_contains = super::fleet::parse_search(value)?,
+            other => return Err(unknown_parameter(other, "cell, state, q, after, limit")),
         }
     }
     let mut conn = state.store.read().await?;
-    let records = sessions::list(&mut conn, cell, lifecycle, page.after, page.limit).await?;
-    Ok(Json(SessionList {
-        sessions: records.into_iter().map(SessionSummary::from).collect(),
-    }))
+    let records = sessions::list(&mut conn, &filter, page.after, page.limit).await?;
+    super::fleet::conditional_json(
+        &headers,
+        &SessionList {
+            sessions: records.into_iter().map(SessionSummary::from).collect(),
+        },
+    )
 }
 
 pub(super) async fn get(

@@ -238,12 +238,21 @@ pub async fn get(
     rows::optional(conn, query, record).await
 }
 
-/// At most `limit` sessions with a key above `after`, oldest first, of the cell `cell_id` and
-/// in the state `state` when given.
+/// Which sessions a listing shows.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct SessionFilter {
+    /// Only the sessions of this cell.
+    pub cell_id: Option<i64>,
+    /// Only the sessions in this state.
+    pub state: Option<SessionLifecycle>,
+    /// Only the sessions of cells whose name contains this, ignoring ASCII case.
+    pub cell_name_contains: Option<String>,
+}
+
+/// At most `limit` sessions with a key above `after`, oldest first, that pass `filter`.
 pub async fn list(
     conn: &mut SqliteConnection,
-    cell_id: Option<i64>,
-    state: Option<SessionLifecycle>,
+    filter: &SessionFilter,
     after: i64,
     limit: u32,
 ) -> Result<Vec<SessionRecord>, StoreError> {
@@ -251,13 +260,69 @@ pub async fn list(
         "select ",
         columns!(),
         " from session where (?1 is null or cell_id = ?1) and (?2 is null or state = ?2) \
-         and session_id > ?3 order by session_id limit ?4"
+         and (?3 is null or cell_id in \
+              (select cell_id from cell where instr(lower(name), lower(?3)) > 0)) \
+         and session_id > ?4 order by session_id limit ?5"
     ))
-    .bind(cell_id)
-    .bind(state.map(SessionLifecycle::as_str))
+    .bind(filter.cell_id)
+    .bind(filter.state.map(SessionLifecycle::as_str))
+    .bind(filter.cell_name_contains.as_deref())
     .bind(after)
     .bind(limit);
     rows::all(conn, query, record).await
+}
+
+/// Which cells the fleet shows.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct FleetFilter {
+    /// Only this cell.
+    pub cell_id: Option<i64>,
+    /// Only the cells whose latest session is in this state.
+    pub state: Option<SessionLifecycle>,
+    /// Only the cells whose name contains this, ignoring ASCII case.
+    pub name_contains: Option<String>,
+}
+
+/// A cell of the fleet and its latest session, if any.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FleetRow {
+    /// Key of the cell.
+    pub cell_id: i64,
+    /// Its name.
+    pub name: String,
+    /// Its latest session (its active one, when it has one).
+    pub session_id: Option<i64>,
+}
+
+/// At most `limit` cells with a key above `after`, in key order, that pass `filter`, each with
+/// its latest session.
+pub async fn fleet(
+    conn: &mut SqliteConnection,
+    filter: &FleetFilter,
+    after: i64,
+    limit: u32,
+) -> Result<Vec<FleetRow>, StoreError> {
+    let query = sqlx::query(
+        "select cell.cell_id, cell.name, latest.session_id, latest.state from cell \
+         left join session as latest on latest.session_id = \
+             (select max(session_id) from session where session.cell_id = cell.cell_id) \
+         where (?1 is null or cell.cell_id = ?1) and (?2 is null or latest.state = ?2) \
+         and (?3 is null or instr(lower(cell.name), lower(?3)) > 0) \
+         and cell.cell_id > ?4 order by cell.cell_id limit ?5",
+    )
+    .bind(filter.cell_id)
+    .bind(filter.state.map(SessionLifecycle::as_str))
+    .bind(filter.name_contains.as_deref())
+    .bind(after)
+    .bind(limit);
+    rows::all(conn, query, |row| {
+        Ok(FleetRow {
+            cell_id: row.try_get("cell_id")?,
+            name: row.try_get("name")?,
+            session_id: row.try_get("session_id")?,
+        })
+    })
+    .await
 }
 
 /// The latest session of every cell that has one, in cell order: its active session when it
