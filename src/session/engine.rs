@@ -954,6 +954,26 @@ impl Engine {
                     self.conclude(state, reason);
                 }
             }
+            // The model's search ended without a confirmed gain (a candidate read hot on its
+            // fresh cycles): the derivative-free optimizer gets its turn, from the nominal.
+            _ if self.adaptation.is_some()
+                && !self.handed_over
+                && self.best.is_none_or(|b| b == 0)
+                && self.recorded.len() as u64 + 1 + 2 * confirmations
+                    < self.spec.stop.max_cycles =>
+            {
+                self.adaptation = None;
+                self.handed_over = true;
+                self.concluding = None;
+                self.message = Some(
+                    "the cell's model, corrected by the measurements, found no cycle that fresh \
+                     cycles confirmed under the limits; the derivative-free optimizer takes over \
+                     from the nominal settings"
+                        .into(),
+                );
+                let x0 = self.history[0].parameters.clone();
+                self.start_derivative_free(0, x0);
+            }
             _ => {
                 let (state, reason) = self.with_evidence(state, reason);
                 if self.best.is_none_or(|b| b == 0) && self.candidate.is_some() {
