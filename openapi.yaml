@@ -1057,6 +1057,9 @@ paths:
       tags: [sessions]
       operationId: listSessions
       summary: Sessions, oldest first, a page at a time
+      description: |
+        Filtered by cell, state and cell name. The answer carries an `ETag`; sent back in
+        `If-None-Match`, it is answered 304 without a body while the page is unchanged.
       parameters:
         - $ref: "#/components/parameters/After"
         - $ref: "#/components/parameters/Limit"
@@ -1074,13 +1077,26 @@ paths:
           description: Only the sessions in this state.
           schema:
             $ref: "#/components/schemas/SessionState"
+        - name: q
+          in: query
+          required: false
+          description: Only the sessions of cells whose name contains this text, ignoring ASCII case.
+          schema:
+            type: string
+            maxLength: 200
+        - $ref: "#/components/parameters/IfNoneMatch"
       responses:
         "200":
           description: The sessions.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
           content:
             application/json:
               schema:
                 $ref: "#/components/schemas/SessionList"
+        "304":
+          $ref: "#/components/responses/NotModified"
         "422":
           $ref: "#/components/responses/Invalid"
         "401":
@@ -1093,18 +1109,51 @@ paths:
     get:
       tags: [sessions]
       operationId: fleet
-      summary: Every cell with its latest session, for fleet dashboards
+      summary: The cells with their latest session, a page at a time, for fleet dashboards
       description: |
         One row per cell, in key order: its key, its name and its latest session as
         `GET /v1/sessions/{session_id}` returns it (the active one when the cell has one), or
-        null before its first session. One request serves a whole fleet's overview.
+        null before its first session. Filtered by the state of the latest session, by cell
+        and by name; a page at a time (`after` the last cell key of the page before). The
+        answer carries an `ETag`; sent back in `If-None-Match`, it is answered 304 without a
+        body while the page is unchanged, so that polling an unchanged fleet moves no data.
+      parameters:
+        - $ref: "#/components/parameters/After"
+        - $ref: "#/components/parameters/Limit"
+        - name: cell
+          in: query
+          required: false
+          description: Only this cell.
+          schema:
+            type: integer
+            format: int64
+            minimum: 1
+        - name: state
+          in: query
+          required: false
+          description: Only the cells whose latest session is in this state.
+          schema:
+            $ref: "#/components/schemas/SessionState"
+        - name: q
+          in: query
+          required: false
+          description: Only the cells whose name contains this text, ignoring ASCII case.
+          schema:
+            type: string
+            maxLength: 200
+        - $ref: "#/components/parameters/IfNoneMatch"
       responses:
         "200":
           description: The fleet.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
           content:
             application/json:
               schema:
                 $ref: "#/components/schemas/Fleet"
+        "304":
+          $ref: "#/components/responses/NotModified"
         "422":
           $ref: "#/components/responses/Invalid"
         "401":
@@ -1472,6 +1521,13 @@ paths:
           $ref: "#/components/responses/Timeout"
 components:
   parameters:
+    IfNoneMatch:
+      name: If-None-Match
+      in: header
+      required: false
+      description: The `ETag` of an earlier answer; 304 without a body while it still matches.
+      schema:
+        type: string
     After:
       name: after
       in: query
@@ -1529,7 +1585,18 @@ components:
       in: cookie
       name: cycletune_token
       description: The same token, kept by the dashboard's login (`POST /v1/login`).
+  headers:
+    ETag:
+      description: A digest of the answer's bytes; send it back in `If-None-Match`.
+      schema:
+        type: string
+      example: '"1c4-8f0c2e4d9a1b3c57"'
   responses:
+    NotModified:
+      description: The answer is unchanged since the `ETag` sent in `If-None-Match`; no body.
+      headers:
+        ETag:
+          $ref: "#/components/headers/ETag"
     Unauthenticated:
       description: |
         No token where one is needed, or an unknown, revoked or expired one (never echoed).
@@ -2696,6 +2763,17 @@ components:
           description: Sample period of the gateway, for the samples of spline motions [s].
         safety:
           $ref: "#/components/schemas/SafetySettings"
+        strategy:
+          type: [string, "null"]
+          enum: [model, derivative_free, null]
+          description: |
+            How the next cycle is picked. `model`: the cell's model, corrected by what was
+            measured (modifier adaptation), proposes each cycle, and NEWUOA takes over when the
+            model proves too wrong (BANG-zero-BANG sessions only). `derivative_free`: NEWUOA inside
+            the penalty method, the paper's upper level. Absent or null: `derivative_free`.
+            On a noise-free simulated cell the model strategy ends within 0.03 % of the best
+            BANG-zero-BANG cycle in 7 cycles where `derivative_free` takes 65 or more; under
+            measurement noise it stays within the limits but may end without a confirmed gain.
     SafetySettings:
       type: object
       additionalProperties: false
@@ -2751,6 +2829,10 @@ components:
           type: number
         safety:
           $ref: "#/components/schemas/SafetySettings"
+        strategy:
+          type: [string, "null"]
+          enum: [model, derivative_free, null]
+          description: The strategy asked for; null for the default (`derivative_free`).
     SessionGenerator:
       description: How motions are generated and which parameters are optimized, tagged by `kind`.
       oneOf:
@@ -2997,7 +3079,7 @@ components:
           type: integer
         trust_radius:
           type: [number, "null"]
-          description: NEWUOA's trust-region radius, in units of the box half-width [-].
+          description: Trust-region radius of the running strategy [-]; NEWUOA's in units of the box half-width, the model strategy's in units of the box width.
         message:
           type: [string, "null"]
           description: A sentence for the operator when something needs attention.
@@ -3024,6 +3106,16 @@ components:
         guard_cycles:
           type: integer
           description: Cycles handed out by the live guard so far.
+        strategy:
+          type: string
+          enum: [model, derivative_free]
+          description: The upper-level strategy running now; `derivative_free` once the model strategy handed over (the message says why).
+        improving_cycles:
+          type: integer
+          description: Cycles of start, retreat and optimizer points that became the fastest cycle screened within the limits.
+        exploring_cycles:
+          type: integer
+          description: Cycles of start, retreat and optimizer points that did not (the rest are the nominal's, confirmations and the guard's).
     ThermalNoise:
       type: object
       description: The noise of one cycle's predicted stabilized temperature, as the session knows it.

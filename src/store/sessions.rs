@@ -111,13 +111,34 @@ pub struct SessionProgress {
     pub final_view: Option<String>,
 }
 
+/// How a measurement is stored.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StoredBody {
+    /// Its JSON text as posted (measurements stored before the values were).
+    Json(String),
+    /// Its values, as [`super::encoding::encode`] writes them.
+    Values(Vec<u8>),
+}
+
+impl StoredBody {
+    /// The measurement it holds.
+    pub fn measurement(&self) -> Result<crate::session::Measurement, String> {
+        match self {
+            Self::Json(text) => {
+                crate::session::Measurement::from_json(text.as_bytes()).map_err(|err| err.detail)
+            }
+            Self::Values(bytes) => super::encoding::decode(bytes).map_err(|err| err.to_string()),
+        }
+    }
+}
+
 /// A stored measurement.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StoredMeasurement {
     /// Cycle number k it answers.
     pub cycle: u64,
-    /// The body as posted.
-    pub body: String,
+    /// The measurement.
+    pub body: StoredBody,
     /// Time it was stored, UTC, RFC 3339.
     pub created_at: String,
 }
@@ -217,12 +238,21 @@ pub async fn get(
     rows::optional(conn, query, record).await
 }
 
-/// At most `limit` sessions with a key above `after`, oldest first, of the cell `cell_id` and
-/// in the state `state` when given.
+/// Which sessions a listing shows.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct SessionFilter {
+    /// Only the sessions of this cell.
+    pub cell_id: Option<i64>,
+    /// Only the sessions in this state.
+    pub state: Option<SessionLifecycle>,
+    /// Only the sessions of cells whose name contains this, ignoring ASCII case.
+    pub cell_name_contains: Option<String>,
+}
+
+/// At most `limit` sessions with a key above `after`, oldest first, that pass `filter`.
 pub async fn list(
     conn: &mut SqliteConnection,
-    cell_id: Option<i64>,
-    state: Option<SessionLifecycle>,
+    filter: &SessionFilter,
     after: i64,
     limit: u32,
 ) -> Result<Vec<SessionRecord>, StoreError> {
@@ -230,13 +260,69 @@ pub async fn list(
         "select ",
         columns!(),
         " from session where (?1 is null or cell_id = ?1) and (?2 is null or state = ?2) \
-         and session_id > ?3 order by session_id limit ?4"
+         and (?3 is null or cell_id in \
+              (select cell_id from cell where instr(lower(name), lower(?3)) > 0)) \
+         and session_id > ?4 order by session_id limit ?5"
     ))
-    .bind(cell_id)
-    .bind(state.map(SessionLifecycle::as_str))
+    .bind(filter.cell_id)
+    .bind(filter.state.map(SessionLifecycle::as_str))
+    .bind(filter.cell_name_contains.as_deref())
     .bind(after)
     .bind(limit);
     rows::all(conn, query, record).await
+}
+
+/// Which cells the fleet shows.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct FleetFilter {
+    /// Only this cell.
+    pub cell_id: Option<i64>,
+    /// Only the cells whose latest session is in this state.
+    pub state: Option<SessionLifecycle>,
+    /// Only the cells whose name contains this, ignoring ASCII case.
+    pub name_contains: Option<String>,
+}
+
+/// A cell of the fleet and its latest session, if any.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FleetRow {
+    /// Key of the cell.
+    pub cell_id: i64,
+    /// Its name.
+    pub name: String,
+    /// Its latest session (its active one, when it has one).
+    pub session_id: Option<i64>,
+}
+
+/// At most `limit` cells with a key above `after`, in key order, that pass `filter`, each with
+/// its latest session.
+pub async fn fleet(
+    conn: &mut SqliteConnection,
+    filter: &FleetFilter,
+    after: i64,
+    limit: u32,
+) -> Result<Vec<FleetRow>, StoreError> {
+    let query = sqlx::query(
+        "select cell.cell_id, cell.name, latest.session_id, latest.state from cell \
+         left join session as latest on latest.session_id = \
+             (select max(session_id) from session where session.cell_id = cell.cell_id) \
+         where (?1 is null or cell.cell_id = ?1) and (?2 is null or latest.state = ?2) \
+         and (?3 is null or instr(lower(cell.name), lower(?3)) > 0) \
+         and cell.cell_id > ?4 order by cell.cell_id limit ?5",
+    )
+    .bind(filter.cell_id)
+    .bind(filter.state.map(SessionLifecycle::as_str))
+    .bind(filter.name_contains.as_deref())
+    .bind(after)
+    .bind(limit);
+    rows::all(conn, query, |row| {
+        Ok(FleetRow {
+            cell_id: row.try_get("cell_id")?,
+            name: row.try_get("name")?,
+            session_id: row.try_get("session_id")?,
+        })
+    })
+    .await
 }
 
 /// The latest session of every cell that has one, in cell order: its active session when it
@@ -337,13 +423,27 @@ pub async fn measurements(
     session_id: i64,
 ) -> Result<Vec<StoredMeasurement>, StoreError> {
     let query = sqlx::query(
-        "select cycle, body, created_at from measurement where session_id = ? order by cycle",
+        "select cycle, body, data, created_at from measurement where session_id = ? \
+         order by cycle",
     )
     .bind(session_id);
     rows::all(conn, query, |row| {
+        let cycle = cycle_of(row, session_id)?;
+        let data: Option<Vec<u8>> = row.try_get("data")?;
+        let body =
+            match data {
+                Some(bytes) => StoredBody::Values(bytes),
+                None => StoredBody::Json(row.try_get::<Option<String>, _>("body")?.ok_or_else(
+                    || StoreError::Corrupt {
+                        table: "measurement",
+                        id: session_id,
+                        reason: format!("cycle {cycle} has neither values nor a body"),
+                    },
+                )?),
+            };
         Ok(StoredMeasurement {
-            cycle: cycle_of(row, session_id)?,
-            body: row.try_get("body")?,
+            cycle,
+            body,
             created_at: row.try_get("created_at")?,
         })
     })
@@ -360,25 +460,50 @@ fn cycle_of(row: &SqliteRow, session_id: i64) -> Result<u64, StoreError> {
     })
 }
 
-/// Stores the measurement of cycle `cycle` of the session `session_id`, with its body as posted
-/// and the name of the token that posted it.
+/// Stores the measurement of cycle `cycle` of the session `session_id`: its values as
+/// [`super::encoding::encode`] wrote them, their fingerprint, and the name of the token that
+/// posted it.
 pub async fn insert_measurement(
     conn: &mut SqliteConnection,
     session_id: i64,
     cycle: u64,
-    body: &str,
+    values: &EncodedMeasurement,
     posted_by: &str,
 ) -> Result<(), StoreError> {
     let cycle = i64::try_from(cycle)
         .map_err(|_| StoreError::Encode(format!("cycle {cycle} exceeds the storable range")))?;
-    sqlx::query("insert into measurement (session_id, cycle, body, posted_by) values (?, ?, ?, ?)")
-        .bind(session_id)
-        .bind(cycle)
-        .bind(body)
-        .bind(posted_by)
-        .execute(&mut *conn)
-        .await?;
+    sqlx::query(
+        "insert into measurement (session_id, cycle, data, digest, posted_by) \
+         values (?, ?, ?, ?, ?)",
+    )
+    .bind(session_id)
+    .bind(cycle)
+    .bind(&values.data[..])
+    // The fingerprint's bits, as SQLite integers are signed.
+    .bind(values.digest as i64)
+    .bind(posted_by)
+    .execute(&mut *conn)
+    .await?;
     Ok(())
+}
+
+/// A measurement ready to store.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct EncodedMeasurement {
+    /// Its values, as [`super::encoding::encode`] writes them.
+    pub data: Vec<u8>,
+    /// Their 64-bit fingerprint, as the engine compares re-posts.
+    pub digest: u64,
+}
+
+impl EncodedMeasurement {
+    /// The stored form of `measurement`.
+    pub fn of(measurement: &crate::session::Measurement) -> Self {
+        Self {
+            data: super::encoding::encode(measurement),
+            digest: crate::session::measurement::fingerprint(measurement),
+        }
+    }
 }
 
 /// Who posted a stored measurement, and when.
