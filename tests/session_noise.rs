@@ -151,8 +151,8 @@ fn spline_results_stay_under_the_limit_whatever_the_noise_second_half() {
     matrix(true, SEEDS / 2 + 1..=SEEDS);
 }
 
-/// The model strategy (opt-in) under the same noise: never over the limit. It may end without a
-/// confirmed gain (the nominal is then the result), which is why it is not the default.
+/// The model strategy (opt-in) under the same noise: never over the limit, and a confirmed
+/// gain in most runs (one seed of 20 ends on the nominal, which is why it is not the default).
 #[test]
 fn model_strategy_results_stay_under_the_limit_whatever_the_noise() {
     let spec = || {
@@ -181,6 +181,7 @@ fn model_strategy_results_stay_under_the_limit_whatever_the_noise() {
     );
     assert!(exact.excess_k <= 1e-9, "noise-free result over the limit");
     assert!(exact.gain > 0.1, "noise-free gain {}", exact.gain);
+    assert!(gained >= SEEDS as usize - 2, "{gained} of {SEEDS} gained");
     assert_eq!(over, 0, "results over the limit by more than 0.05 K");
     assert!(worst <= 0.5);
 }
