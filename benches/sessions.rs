@@ -291,7 +291,10 @@ fn strategy_run(
         let status = engine.status();
         screened.push(status.candidate_cycle_time_s.unwrap_or(f64::INFINITY));
     }
-    let result = engine.result().expect("a confirmed result");
+    // A cell whose nominal is over its limit may end with nothing confirmed.
+    let Some(result) = engine.result() else {
+        return (screened, f64::INFINITY, f64::NAN, engine.cycles_used());
+    };
     let request = cycletune::session::CycleRequest {
         cycle: 1,
         evaluation: result.evaluation,
