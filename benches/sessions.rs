@@ -100,22 +100,7 @@ fn run_with(spec: SessionSpec, load_factor: f64, seed: u64, plant: bool) -> Run 
         .iter()
         .position(|t| *t <= target)
         .map_or(engine.cycles_used(), |k| k as u64 + 1);
-    // The result's true margin to the limit, from the simulated cell's own physics.
-    let request = cycletune::session::CycleRequest {
-        cycle: 1,
-        evaluation: result.evaluation,
-        sample: 0,
-        purpose: cycletune::session::CyclePurpose::Confirm,
-        parameters: result.parameters.clone(),
-        predicted_cycle_time_s: result.cycle_time_s,
-        motions: result.motions.clone(),
-    };
-    let truth = sim.true_temperature(&request).unwrap();
-    let worst_margin = truth
-        .iter()
-        .zip(&result.max_temperature_c)
-        .map(|(t, m)| m - t)
-        .fold(f64::INFINITY, f64::min);
+    let worst_margin = true_margin(&sim, &result);
     Run {
         cycles_to_one_percent: reached,
         cycles: engine.cycles_used(),
@@ -295,6 +280,13 @@ fn strategy_run(
     let Some(result) = engine.result() else {
         return (screened, f64::INFINITY, f64::NAN, engine.cycles_used());
     };
+    let margin = true_margin(&sim, &result);
+    (screened, result.cycle_time_s, margin, engine.cycles_used())
+}
+
+/// The result's smallest true margin to the limit over the points, from the simulated cell's
+/// own physics [K].
+fn true_margin(sim: &SimulatedCell, result: &cycletune::session::SessionResult) -> f64 {
     let request = cycletune::session::CycleRequest {
         cycle: 1,
         evaluation: result.evaluation,
@@ -305,12 +297,11 @@ fn strategy_run(
         motions: result.motions.clone(),
     };
     let truth = sim.true_temperature(&request).unwrap();
-    let margin = truth
+    truth
         .iter()
         .zip(&result.max_temperature_c)
         .map(|(t, m)| m - t)
-        .fold(f64::INFINITY, f64::min);
-    (screened, result.cycle_time_s, margin, engine.cycles_used())
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// Cycles to the first cycle screened within the limits and within `relative` of `optimum`.
