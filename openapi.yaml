@@ -1209,6 +1209,18 @@ paths:
           schema:
             type: number
             minimum: 0
+        - name: sample_period_s
+          in: query
+          required: false
+          description: |
+            Add to every motion, whatever its law, its joint positions and velocities at this
+            period (`samples`) [s], for a gateway that streams set points instead of typing
+            the BANG-zero-BANG percentages into the controller. In [0.0001, 1]; at most
+            100 000 instants per answer.
+          schema:
+            type: number
+            minimum: 0.0001
+            maximum: 1
       responses:
         "200":
           description: The cycle to run.
@@ -2165,6 +2177,13 @@ components:
             default_acceleration:
               type: [number, "null"]
               description: Acceleration limit for joints whose URDF gives none [rad/s²].
+            acceleration:
+              type: array
+              items: {type: number, exclusiveMinimum: 0}
+              description: |
+                Acceleration limit per moving joint, as the controller's data sheet gives them
+                [rad/s²]: one per moving joint, in chain order; it wins over the URDF and
+                `default_acceleration`. The same limit caps the deceleration.
             payload:
               $ref: "#/components/schemas/RigidBody"
               description: |
@@ -3327,6 +3346,35 @@ components:
           $ref: "#/components/schemas/TimeLaw"
         settings:
           $ref: "#/components/schemas/MotionSettings"
+        samples:
+          $ref: "#/components/schemas/JointSamples"
+    JointSamples:
+      type: object
+      description: |
+        Joint positions and velocities of a motion every `period_s` from its start, the last
+        sample at its end, whatever the law: present only when `next` is asked for them with
+        `sample_period_s`.
+      required: [period_s, time_s, position, velocity]
+      properties:
+        period_s:
+          type: number
+          description: Sample period [s].
+        time_s:
+          type: array
+          items: {type: number}
+          description: Sample times from the start of the motion [s].
+        position:
+          type: array
+          description: position[axis][sample] [rad].
+          items:
+            type: array
+            items: {type: number}
+        velocity:
+          type: array
+          description: velocity[axis][sample] [rad/s].
+          items:
+            type: array
+            items: {type: number}
     MotionSettings:
       description: What the controller runs, tagged by `kind`.
       oneOf:
@@ -3490,7 +3538,12 @@ components:
             minimum: -60
             maximum: 400
     MeasuredDuty:
-      description: Torques and velocities over the cycle, tagged by `kind`.
+      description: |
+        Torques and velocities over the whole cycle, tagged by `kind`: from the start of the
+        first motion to the start of the next cycle, dwells and PLC waits included. During a
+        dwell the motors still hold the arm against gravity: the torque then is the holding
+        torque (large on a shoulder axis), the velocity 0, and both belong in the means, since
+        the stabilized temperature of eq. (1) is driven by the mean over the cycle period.
       oneOf:
         - $ref: "#/components/schemas/TracesDuty"
         - $ref: "#/components/schemas/MeanSquaresDuty"
@@ -3538,14 +3591,18 @@ components:
           const: mean_squares
         mean_sq_torque:
           type: array
-          description: Mean over the cycle of the squared torque, per axis [N²·m²].
+          description: |
+            Mean over the whole cycle (dwells and waits included, with the holding torque while
+            at rest) of the squared torque, (1/t_c)·∫Γ_k² dt per axis [N²·m²].
           items:
             type: number
             minimum: 0
             maximum: 1.0e12
         mean_sq_velocity:
           type: array
-          description: Mean over the cycle of the squared velocity, per axis [rad²/s²].
+          description: |
+            Mean over the whole cycle of the squared velocity, (1/t_c)·∫q̇_k² dt per axis
+            (0 while at rest) [rad²/s²].
           items:
             type: number
             minimum: 0

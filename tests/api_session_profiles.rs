@@ -396,6 +396,7 @@ fn the_last_sample_of_a_motion_is_its_end() {
                 velocity: Vec::new(),
             },
         },
+        samples: None,
     };
     let traces = cycletune::session::trace_motions(&cell, &[motion], 11).unwrap();
     let trace = &traces[0];

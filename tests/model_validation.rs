@@ -250,3 +250,41 @@ fn robot_and_path_kinds_round_trip_through_json() {
     .unwrap();
     assert!(path.build().is_ok());
 }
+
+#[test]
+fn urdf_per_joint_accelerations_win_and_must_match_the_chain() {
+    let two = urdf(
+        &(joint("j1", "revolute", "a", "b") + &joint("j2", "revolute", "b", "c")),
+        &["a", "b", "c"],
+    );
+    let options = UrdfOptions {
+        default_acceleration: Some(5.0),
+        acceleration: vec![3.0, 7.5],
+        ..UrdfOptions::default()
+    };
+    let arm = SerialArm::from_urdf(&two, &options).unwrap();
+    let accelerations: Vec<f64> = arm.limits().iter().map(|l| l.acceleration).collect();
+    assert_eq!(accelerations, vec![3.0, 7.5]);
+
+    // Without the per-joint list every joint takes the default.
+    let options = UrdfOptions {
+        default_acceleration: Some(5.0),
+        ..UrdfOptions::default()
+    };
+    let arm = SerialArm::from_urdf(&two, &options).unwrap();
+    assert!(arm.limits().iter().all(|l| l.acceleration == 5.0));
+
+    // One entry for a two-joint chain, or a non-positive entry, names the option.
+    for (list, field) in [
+        (vec![3.0], "options.acceleration"),
+        (vec![3.0, 0.0], "options.acceleration[1]"),
+        (vec![f64::NAN, 2.0], "options.acceleration[0]"),
+    ] {
+        let options = UrdfOptions {
+            acceleration: list,
+            ..UrdfOptions::default()
+        };
+        let err = SerialArm::from_urdf(&two, &options).unwrap_err();
+        assert_eq!(err.field(), field, "{err}");
+    }
+}

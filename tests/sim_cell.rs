@@ -527,6 +527,7 @@ fn motion_request(start: &[f64], end: &[f64], dwell_s: f64, law: TimeLaw) -> Mot
         duration_s: law.duration(),
         law,
         settings: settings(),
+        samples: None,
     }
 }
 

@@ -24,9 +24,9 @@ use super::auth::Caller;
 use super::{ApiError, AppState, Json, parse_id};
 use crate::jobs::{Control, JobError, NextCycle, SessionFeed, SessionProfiles, SessionView};
 use crate::session::{
-    CycleRequest, DEFAULT_TRACE_SAMPLES, HistoryRow, MAX_TRACE_SAMPLES, MIN_TRACE_SAMPLES,
-    Measurement, PenaltySpec, RecordOutcome, SafetySpec, SessionKind, SessionResult, SessionSpec,
-    SessionStatus, StopReason, StopRule, Strategy,
+    CycleRequest, DEFAULT_TRACE_SAMPLES, HistoryRow, MAX_TRACE_SAMPLES, MIN_SAMPLE_PERIOD_S,
+    MIN_TRACE_SAMPLES, Measurement, PenaltySpec, RecordOutcome, SafetySpec, SessionKind,
+    SessionResult, SessionSpec, SessionStatus, StopReason, StopRule, Strategy,
 };
 use crate::store::sessions::{self, MeasurementOrigin, SessionLifecycle, SessionRecord};
 
@@ -313,6 +313,7 @@ pub(super) async fn next(
         .request_timeout
         .saturating_sub(LONG_POLL_MARGIN);
     let mut wait = Duration::ZERO;
+    let mut sample_period = None;
     for (name, value) in &query {
         match name.as_str() {
             "wait_s" => {
@@ -337,11 +338,26 @@ pub(super) async fn next(
                     }
                 };
             }
-            other => return Err(unknown_parameter(other, "wait_s")),
+            "sample_period_s" => {
+                let seconds = value.parse::<f64>().ok().filter(|s| {
+                    s.is_finite() && (MIN_SAMPLE_PERIOD_S..=MAX_NEXT_SAMPLE_PERIOD_S).contains(s)
+                });
+                sample_period = Some(seconds.ok_or_else(|| ApiError::Validation {
+                    field: "sample_period_s".to_owned(),
+                    detail: format!(
+                        "sample_period_s: {value:?} must be a number of seconds in \
+                         [{MIN_SAMPLE_PERIOD_S}, {MAX_NEXT_SAMPLE_PERIOD_S}]"
+                    ),
+                })?);
+            }
+            other => return Err(unknown_parameter(other, "wait_s, sample_period_s")),
         }
     }
     match state.sessions.next(session_id, wait).await? {
-        NextCycle::Run(request) => Ok(Json(Shared::<CycleRequest>(request)).into_response()),
+        NextCycle::Run(request) => match sample_period {
+            None => Ok(Json(Shared::<CycleRequest>(request)).into_response()),
+            Some(period) => Ok(Json(with_joint_samples(&request, period)?).into_response()),
+        },
         NextCycle::Ended(_) => Ok(StatusCode::NO_CONTENT.into_response()),
         NextCycle::Paused => Err(ApiError::Conflict {
             detail: format!(
@@ -352,6 +368,43 @@ pub(super) async fn next(
         }
         .with_member("state", SessionLifecycle::Paused.as_str())),
     }
+}
+
+/// Longest sample period `next` takes [s].
+const MAX_NEXT_SAMPLE_PERIOD_S: f64 = 1.0;
+
+/// Most joint-sample instants in one answer of `next`, over all its motions: a 4 ms gateway
+/// gets 400 s of motion.
+const MAX_NEXT_JOINT_SAMPLES: usize = 100_000;
+
+/// The cycle with every motion's joint positions and velocities at `period` [s].
+fn with_joint_samples(request: &CycleRequest, period: f64) -> Result<CycleRequest, ApiError> {
+    let instants: f64 = request
+        .motions
+        .iter()
+        .map(|m| (m.duration_s / period).floor() + 2.0)
+        .sum();
+    if instants > MAX_NEXT_JOINT_SAMPLES as f64 {
+        return Err(ApiError::Validation {
+            field: "sample_period_s".to_owned(),
+            detail: format!(
+                "sample_period_s: {period} s gives {instants:.0} samples over the cycle's \
+                 motions, more than the {MAX_NEXT_JOINT_SAMPLES} one answer carries; ask for a \
+                 longer period"
+            ),
+        });
+    }
+    let mut cycle = request.clone();
+    for motion in &mut cycle.motions {
+        let samples = motion
+            .joint_samples(period)
+            .map_err(|e| ApiError::Validation {
+                field: "sample_period_s".to_owned(),
+                detail: format!("sample_period_s: motion {}: {e}", motion.motion),
+            })?;
+        motion.samples = Some(samples);
+    }
+    Ok(cycle)
 }
 
 pub(super) async fn record(

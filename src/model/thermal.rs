@@ -146,10 +146,13 @@ impl ThermalModel {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ThermalModelSpec {
-    /// Thermal resistances to Joule losses A, one row per point, one column per axis [K/(N·m)²].
+    /// Thermal resistances to Joule losses A, one row per point, one column per axis [K/(N·m)²];
+    /// a flat list is the per-axis shorthand: point j heated by axis j alone.
+    #[serde(deserialize_with = "matrix_or_diagonal")]
     pub a: Vec<Vec<f64>>,
     /// Thermal resistances to friction losses B, one row per point, one column per axis
-    /// [K/(rad/s)²].
+    /// [K/(rad/s)²]; a flat list is the per-axis shorthand, as for `a`.
+    #[serde(deserialize_with = "matrix_or_diagonal")]
     pub b: Vec<Vec<f64>>,
     /// Constant rise γ per point [K].
     pub gamma: Vec<f64>,
@@ -157,6 +160,36 @@ pub struct ThermalModelSpec {
     pub ambient_temperature_c: f64,
     /// Maximum authorized temperature T_max per point [°C].
     pub max_temperature_c: Vec<f64>,
+}
+
+/// Reads a matrix given as rows, or as the flat list of its diagonal: a model with one point
+/// per axis, each heated by its own axis only, is then written without its zeros.
+fn matrix_or_diagonal<'de, D: serde::Deserializer<'de>>(
+    deserializer: D,
+) -> Result<Vec<Vec<f64>>, D::Error> {
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum Form {
+        Rows(Vec<Vec<f64>>),
+        Diagonal(Vec<f64>),
+    }
+    let form = Form::deserialize(deserializer).map_err(|_| {
+        serde::de::Error::custom(
+            "expected rows of numbers, one row per point and one column per axis, or a flat \
+             list of numbers, one point per axis heated by that axis alone",
+        )
+    })?;
+    Ok(match form {
+        Form::Rows(rows) => rows,
+        Form::Diagonal(diagonal) => {
+            let n = diagonal.len();
+            diagonal
+                .iter()
+                .enumerate()
+                .map(|(j, &d)| (0..n).map(|k| if k == j { d } else { 0.0 }).collect())
+                .collect()
+        }
+    })
 }
 
 impl ThermalModelSpec {
@@ -258,6 +291,38 @@ mod tests {
         let mut nan = spec;
         nan.a[1][0] = f64::NAN;
         assert_eq!(nan.build(2).unwrap_err().field(), "a[1][0]");
+    }
+
+    #[test]
+    fn per_axis_shorthand_is_the_diagonal_matrix() {
+        let short: ThermalModelSpec = serde_json::from_str(
+            r#"{"a": [0.01, 0.02, 0.03], "b": [[0.1, 0, 0], [0, 0.2, 0], [0, 0, 0.3]],
+                "gamma": [1, 2, 3], "ambient_temperature_c": 25,
+                "max_temperature_c": [80, 80, 80]}"#,
+        )
+        .unwrap();
+        let full: ThermalModelSpec = serde_json::from_str(
+            r#"{"a": [[0.01, 0, 0], [0, 0.02, 0], [0, 0, 0.03]], "b": [0.1, 0.2, 0.3],
+                "gamma": [1, 2, 3], "ambient_temperature_c": 25,
+                "max_temperature_c": [80, 80, 80]}"#,
+        )
+        .unwrap();
+        assert_eq!(short, full);
+        let model = short.build(3).unwrap();
+        // Only axis 1's losses heat point 1: I = (1, 4, 9) → A·I = (0.01, 0.08, 0.27).
+        let t = model
+            .stabilized_temperature(&DVector::from_vec(vec![1.0, 4.0, 9.0]), &DVector::zeros(3));
+        for (j, rise) in [0.01, 0.08, 0.27].iter().enumerate() {
+            assert!((t[j] - (25.0 + rise + (j + 1) as f64)).abs() < 1e-12);
+        }
+        // Three points on a six-axis arm is a shape error naming the row.
+        assert_eq!(short.build(6).unwrap_err().field(), "a[0]");
+        let err = serde_json::from_str::<ThermalModelSpec>(
+            r#"{"a": [1, [2]], "b": [1], "gamma": [1], "ambient_temperature_c": 25,
+                "max_temperature_c": [80]}"#,
+        )
+        .unwrap_err();
+        assert!(err.to_string().contains("flat list"), "{err}");
     }
 
     #[test]

@@ -36,6 +36,11 @@ pub struct UrdfOptions {
     /// Acceleration limit for joints whose URDF gives none [rad/s²].
     #[serde(default)]
     pub default_acceleration: Option<f64>,
+    /// Acceleration limit per moving joint, as the controller's data sheet gives them
+    /// [rad/s²]; when set, one per moving joint, and it wins over the URDF and
+    /// `default_acceleration`. Empty means those.
+    #[serde(default)]
+    pub acceleration: Vec<f64>,
     /// Payload on the flange, in the frame of the tip link (the last link of the chain, past
     /// any fixed flange or tool links).
     #[serde(default)]
@@ -53,6 +58,7 @@ impl Default for UrdfOptions {
             rotor_inertia: Vec::new(),
             gear_ratio: Vec::new(),
             default_acceleration: None,
+            acceleration: Vec::new(),
             payload: None,
         }
     }
@@ -244,8 +250,20 @@ impl SerialArm {
                     } else {
                         (limit.lower, limit.upper)
                     };
-                    let acceleration = if limit.acceleration.is_finite() && limit.acceleration > 0.0
-                    {
+                    let acceleration = if let Some(&a) = options.acceleration.get(k) {
+                        if !(a.is_finite() && a > 0.0) {
+                            return Err(ModelError::OutOfRange {
+                                field: format!("options.acceleration[{k}]"),
+                                value: a,
+                                requirement: "must be finite and positive",
+                            });
+                        }
+                        a
+                    } else if !options.acceleration.is_empty() {
+                        // A list shorter than the chain: it is refused below, once the chain's
+                        // length is known; any valid value stands in until then.
+                        1.0
+                    } else if limit.acceleration.is_finite() && limit.acceleration > 0.0 {
                         limit.acceleration
                     } else {
                         options.default_acceleration.ok_or_else(|| ModelError::Invalid {
@@ -305,6 +323,13 @@ impl SerialArm {
                 field: "options.rotor_inertia".into(),
                 expected: chain.len(),
                 actual: options.rotor_inertia.len(),
+            });
+        }
+        if !options.acceleration.is_empty() && options.acceleration.len() != chain.len() {
+            return Err(ModelError::Shape {
+                field: "options.acceleration".into(),
+                expected: chain.len(),
+                actual: options.acceleration.len(),
             });
         }
         if options.gear_ratio.len() > chain.len() {

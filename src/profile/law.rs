@@ -284,6 +284,15 @@ impl Profile {
         dynamics: &dyn PathDynamics,
         period: f64,
     ) -> Result<Vec<JointState>, ProfileError> {
+        Ok(self
+            .sample_times(period)?
+            .into_iter()
+            .map(|t| self.joint_state(dynamics, t))
+            .collect())
+    }
+
+    /// The instants [`Profile::sample`] uses: every `period` [s] from 0, and t_f last.
+    pub fn sample_times(&self, period: f64) -> Result<Vec<f64>, ProfileError> {
         positive("sample_period", period)?;
         let duration = self.duration();
         let count = (duration / period).floor() as usize + 1;
@@ -294,13 +303,11 @@ impl Profile {
                 requirement: "is too small: more than 1000000 samples",
             });
         }
-        let mut out: Vec<JointState> = (0..count)
-            .map(|i| self.joint_state(dynamics, i as f64 * period))
-            .collect();
+        let mut times: Vec<f64> = (0..count).map(|i| i as f64 * period).collect();
         if (count - 1) as f64 * period < duration * (1.0 - 1e-12) {
-            out.push(self.joint_state(dynamics, duration));
+            times.push(duration);
         }
-        Ok(out)
+        Ok(times)
     }
 
     /// Thermal integrals, constraint row of problem (6), stabilized temperatures and peaks.

@@ -7,7 +7,7 @@ use super::error::SessionError;
 use crate::cell::{CellSpec, Motion, NominalSettings, TaskSpec};
 use crate::model::{JointLimits, LinearPath, ReducedPath, RobotDynamics, ThermalModel};
 use crate::profile::{
-    BangZeroBangLimits, Profile, ProfileError, SplineSettings, TimeLaw, bang_zero_bang,
+    BangZeroBangLimits, PathState, Profile, ProfileError, SplineSettings, TimeLaw, bang_zero_bang,
     optimal_spline,
 };
 
@@ -209,9 +209,37 @@ pub struct MotionRequest {
     pub law: TimeLaw,
     /// What the controller runs.
     pub settings: MotionSettings,
+    /// Joint positions and velocities at a period the gateway asked for in `next`
+    /// (`sample_period_s`), whatever the law; absent unless asked.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub samples: Option<MotionSamples>,
 }
 
 impl MotionRequest {
+    /// Joint positions and velocities every `period_s` [s] from the start of the motion, the
+    /// last sample at its end: q = q_start + λ(t)·(q_end − q_start), q̇ = λ̇(t)·(q_end − q_start)
+    /// along the straight path (eq. 37).
+    pub fn joint_samples(&self, period_s: f64) -> Result<MotionSamples, ProfileError> {
+        let profile = self.profile();
+        let time_s = profile.sample_times(period_s)?;
+        let states: Vec<PathState> = time_s.iter().map(|&t| profile.at(t)).collect();
+        let axes = self.start.len();
+        let travel = |k: usize| self.end[k] - self.start[k];
+        Ok(MotionSamples {
+            period_s,
+            position: (0..axes)
+                .map(|k| {
+                    let q0 = self.start[k];
+                    states.iter().map(|s| q0 + travel(k) * s.position).collect()
+                })
+                .collect(),
+            velocity: (0..axes)
+                .map(|k| states.iter().map(|s| travel(k) * s.speed).collect())
+                .collect(),
+            time_s,
+        })
+    }
+
     /// The motion's profile, as generated.
     pub fn profile(&self) -> Profile {
         Profile {
@@ -409,6 +437,7 @@ pub(crate) fn bang_zero_bang_motion(
             path,
             joint,
         },
+        samples: None,
     })
 }
 
@@ -518,6 +547,7 @@ pub(crate) fn spline_motion(
             knot_times_s: knot_times,
             samples,
         },
+        samples: None,
     })
 }
 
