@@ -2037,21 +2037,20 @@ components:
       required: [a, b, gamma, ambient_temperature_c, max_temperature_c]
       properties:
         a:
-          type: array
-          minItems: 1
-          description: A, one row per point, one column per axis [K/(N·m)²].
-          items:
-            type: array
-            items:
-              type: number
+          description: |
+            A, one row per point, one column per axis [K/(N·m)²]; or the per-axis shorthand, a
+            flat list with one entry per axis: one point per axis, heated by that axis alone
+            (the diagonal matrix).
+          anyOf:
+            - $ref: "#/components/schemas/ThermalMatrix"
+            - $ref: "#/components/schemas/ThermalDiagonal"
         b:
-          type: array
-          minItems: 1
-          description: B, one row per point, one column per axis [K/(rad/s)²].
-          items:
-            type: array
-            items:
-              type: number
+          description: |
+            B, one row per point, one column per axis [K/(rad/s)²]; or the per-axis shorthand,
+            as for `a`.
+          anyOf:
+            - $ref: "#/components/schemas/ThermalMatrix"
+            - $ref: "#/components/schemas/ThermalDiagonal"
         gamma:
           type: array
           minItems: 1
@@ -2067,6 +2066,20 @@ components:
           description: Maximum authorized temperature per point [°C].
           items:
             type: number
+    ThermalMatrix:
+      type: array
+      minItems: 1
+      description: One row per point, one column per axis.
+      items:
+        type: array
+        items:
+          type: number
+    ThermalDiagonal:
+      type: array
+      minItems: 1
+      description: One entry per axis; point j is heated by axis j alone.
+      items:
+        type: number
     # Robot kinds, thermal identification and prediction (issue 3), profiles (issue 4).
     SerialArmRobot:
       type: object
