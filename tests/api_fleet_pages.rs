@@ -141,10 +141,29 @@ async fn the_fleet_filters_pages_and_answers_304_while_unchanged() {
             .status,
         200
     );
+    let third = etag(&get_with(&server, "/v1/fleet", None).await);
     assert_eq!(
-        get_with(&server, "/v1/fleet", Some(&second)).await.status,
-        200
+        get_with(&server, "/v1/fleet", Some(&third)).await.status,
+        304
     );
+    // An operator's command, which goes through the session's engine: the old tag is stale
+    // at once, for the fleet and for the session list alike.
+    let listed = get_with(&server, "/v1/sessions", None).await;
+    let paused = server
+        .send(
+            Method::POST,
+            &format!("/v1/sessions/{}/pause", sessions[0]),
+            None,
+            None,
+        )
+        .await;
+    assert_eq!(paused.status, 200, "{}", paused.text);
+    let after = get_with(&server, "/v1/fleet", Some(&third)).await;
+    assert_eq!(after.status, 200);
+    assert_eq!(after.json["cells"][0]["session"]["state"], "paused");
+    let after = get_with(&server, "/v1/sessions", Some(&etag(&listed))).await;
+    assert_eq!(after.status, 200);
+    assert_eq!(after.json["sessions"][0]["state"], "paused");
     server.stop().await;
 }
 

@@ -5,12 +5,14 @@
 //! it, ignoring ASCII case); pages: `after` (the last cell key of the previous page) and `limit`.
 //! The answer carries an `ETag` (a digest of its bytes); a request whose `If-None-Match` names
 //! it is answered `304 Not Modified` without a body, so that a dashboard that polls an unchanged
-//! fleet moves no data.
+//! fleet moves no data. While nothing changed since the same list was last answered, that 304
+//! is given without reading the database or the sessions ([`ListTags`]).
 
 use std::collections::HashMap;
+use std::future::Future;
 
 use axum::extract::{Query, State};
-use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
+use axum::http::{HeaderMap, HeaderValue, StatusCode, Uri, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 
@@ -66,6 +68,7 @@ pub(super) fn parse_cell(value: &str) -> Result<i64, ApiError> {
 
 pub(super) async fn fleet(
     State(state): State<AppState>,
+    uri: Uri,
     headers: HeaderMap,
     Query(query): Query<HashMap<String, String>>,
 ) -> Result<Response, ApiError> {
@@ -82,6 +85,16 @@ pub(super) async fn fleet(
             other => return Err(unknown_parameter(other, "state, cell, q, after, limit")),
         }
     }
+    let key = format!("fleet?{}", uri.query().unwrap_or_default());
+    conditional_list(&state, key, &headers, fleet_page(&state, filter, page)).await
+}
+
+/// One page of the fleet.
+async fn fleet_page(
+    state: &AppState,
+    filter: FleetFilter,
+    page: super::Page,
+) -> Result<FleetBody, ApiError> {
     let rows = {
         let mut conn = state.store.read().await?;
         sessions::fleet(&mut conn, &filter, page.after, page.limit).await?
@@ -109,26 +122,91 @@ pub(super) async fn fleet(
             session,
         });
     }
-    conditional_json(&headers, &FleetBody { cells: out })
+    Ok(FleetBody { cells: out })
+}
+
+/// Most lists whose tags are kept; past it the oldest half is forgotten.
+const MAX_LIST_TAGS: usize = 4096;
+
+/// The entity tag of each list answered lately (by route and query), with the count of
+/// changes read before it was built: while that count stands, the list is still the same, and
+/// a poll that names its tag is answered 304 without reading the database or the sessions.
+#[derive(Debug, Default)]
+pub struct ListTags {
+    tags: std::sync::Mutex<HashMap<String, (u64, String)>>,
+}
+
+impl ListTags {
+    /// The tag of the list `key` if nothing changed since it was built at `changes`.
+    fn unchanged(&self, key: &str, changes: u64) -> Option<String> {
+        let tags = self.tags.lock().ok()?;
+        tags.get(key)
+            .filter(|(built_at, _)| *built_at == changes)
+            .map(|(_, tag)| tag.clone())
+    }
+
+    /// Keeps the tag of the list `key` built after `changes` were counted.
+    fn remember(&self, key: String, changes: u64, tag: String) {
+        if let Ok(mut tags) = self.tags.lock() {
+            if tags.len() >= MAX_LIST_TAGS && !tags.contains_key(&key) {
+                // Forget the lists built longest ago: their counts are the lowest.
+                let mut counts: Vec<u64> = tags.values().map(|(c, _)| *c).collect();
+                counts.sort_unstable();
+                let median = counts[counts.len() / 2];
+                tags.retain(|_, (c, _)| *c > median);
+            }
+            tags.insert(key, (changes, tag));
+        }
+    }
+}
+
+/// Answers the list `key` (route and query) with [`conditional_json`], building it with
+/// `build` only when something changed since it was last answered or the poll names another
+/// tag.
+pub(super) async fn conditional_list<T: Serialize>(
+    state: &AppState,
+    key: String,
+    headers: &HeaderMap,
+    build: impl Future<Output = Result<T, ApiError>>,
+) -> Result<Response, ApiError> {
+    // Read before building: a change counted after this read makes the next poll rebuild.
+    let changes = state.store.changes();
+    if let Some(tag) = state.lists.unchanged(&key, changes)
+        && matches_if_none_match(headers, &tag)
+    {
+        return not_modified(tag);
+    }
+    let (response, tag) = conditional_json(headers, &build.await?)?;
+    state.lists.remember(key, changes, tag);
+    Ok(response)
+}
+
+fn not_modified(tag: String) -> Result<Response, ApiError> {
+    let tag_value =
+        HeaderValue::from_str(&tag).map_err(|err| ApiError::internal(err.to_string()))?;
+    let mut response = StatusCode::NOT_MODIFIED.into_response();
+    response.headers_mut().insert(header::ETAG, tag_value);
+    response
+        .headers_mut()
+        .insert(header::CACHE_CONTROL, HeaderValue::from_static("no-cache"));
+    Ok(response)
 }
 
 /// `value` as a JSON answer with an `ETag` (a digest of its bytes) and `Cache-Control:
-/// no-cache` (keep it, but ask again), or `304 Not Modified` when `If-None-Match` names it.
+/// no-cache` (keep it, but ask again), or `304 Not Modified` when `If-None-Match` names it;
+/// with the tag.
 pub(super) fn conditional_json(
     headers: &HeaderMap,
     value: &impl Serialize,
-) -> Result<Response, ApiError> {
+) -> Result<(Response, String), ApiError> {
     let body = serde_json::to_vec(value).map_err(|err| ApiError::internal(err.to_string()))?;
     let tag = entity_tag(&body);
+    if matches_if_none_match(headers, &tag) {
+        return Ok((not_modified(tag.clone())?, tag));
+    }
     let tag_value =
         HeaderValue::from_str(&tag).map_err(|err| ApiError::internal(err.to_string()))?;
     let cache = HeaderValue::from_static("no-cache");
-    if matches_if_none_match(headers, &tag) {
-        let mut response = StatusCode::NOT_MODIFIED.into_response();
-        response.headers_mut().insert(header::ETAG, tag_value);
-        response.headers_mut().insert(header::CACHE_CONTROL, cache);
-        return Ok(response);
-    }
     let mut response = (
         [(
             header::CONTENT_TYPE,
@@ -139,7 +217,7 @@ pub(super) fn conditional_json(
         .into_response();
     response.headers_mut().insert(header::ETAG, tag_value);
     response.headers_mut().insert(header::CACHE_CONTROL, cache);
-    Ok(response)
+    Ok((response, tag))
 }
 
 /// A strong entity tag of `body`: its length and a 64-bit FNV-1a digest, quoted.

@@ -107,6 +107,8 @@ pub struct AppState {
     /// Turns true when the server starts shutting down, so that event streams end and let the
     /// graceful shutdown finish.
     shutdown: Arc<tokio::sync::watch::Sender<bool>>,
+    /// The entity tags of the lists answered lately, to answer 304 without building a list.
+    lists: Arc<fleet::ListTags>,
 }
 
 impl AppState {
@@ -121,6 +123,7 @@ impl AppState {
             sessions,
             guard,
             shutdown: Arc::new(tokio::sync::watch::Sender::new(false)),
+            lists: Arc::new(fleet::ListTags::default()),
         }
     }
 
@@ -357,12 +360,31 @@ fn guarded(endpoint: Endpoint, state: &AppState) -> MethodRouter<AppState> {
         ))
 }
 
+/// Counts every request that may write once it is over, after its transaction committed (or
+/// when it is dropped: a timeout, a client gone), so that a list read afterwards is never
+/// answered 304 with what was there before.
+async fn note_writes(store: Store, request: Request, next: axum::middleware::Next) -> Response {
+    struct NoteOnDrop(Store);
+    impl Drop for NoteOnDrop {
+        fn drop(&mut self) {
+            self.0.note_change();
+        }
+    }
+    let writes = !matches!(
+        *request.method(),
+        Method::GET | Method::HEAD | Method::OPTIONS
+    );
+    let _note = writes.then(|| NoteOnDrop(store));
+    next.run(request).await
+}
+
 /// The complete application: routes, error mapping and middleware.
 pub fn router(state: AppState) -> Router {
     let limit = state.settings.body_limit_bytes;
     let timeout = state.settings.request_timeout;
     let body_timeout = state.settings.connections.body_timeout;
     let cors = auth::cors_layer(&state.settings.auth);
+    let store = state.store.clone();
     let routes = endpoints()
         .into_iter()
         .fold(Router::new(), |router, endpoint| {
@@ -370,7 +392,10 @@ pub fn router(state: AppState) -> Router {
             router.route(path, guarded(endpoint, &state))
         })
         .fallback(no_route)
-        .with_state(state);
+        .with_state(state)
+        .layer(axum::middleware::from_fn(move |request, next| {
+            note_writes(store.clone(), request, next)
+        }));
     // Layers run outside in: the last one added sees the request first. CORS answers its
     // preflights before anything else looks at them; without allowed origins there is none.
     let routes = match cors {

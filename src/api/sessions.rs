@@ -267,6 +267,7 @@ pub(super) fn parse_state(value: &str) -> Result<SessionLifecycle, ApiError> {
 
 pub(super) async fn list(
     State(state): State<AppState>,
+    uri: axum::http::Uri,
     headers: HeaderMap,
     Query(query): Query<HashMap<String, String>>,
 ) -> Result<Response, ApiError> {
@@ -283,14 +284,15 @@ pub(super) async fn list(
             other => return Err(unknown_parameter(other, "cell, state, q, after, limit")),
         }
     }
-    let mut conn = state.store.read().await?;
-    let records = sessions::list(&mut conn, &filter, page.after, page.limit).await?;
-    super::fleet::conditional_json(
-        &headers,
-        &SessionList {
+    let key = format!("sessions?{}", uri.query().unwrap_or_default());
+    let build = async {
+        let mut conn = state.store.read().await?;
+        let records = sessions::list(&mut conn, &filter, page.after, page.limit).await?;
+        Ok(SessionList {
             sessions: records.into_iter().map(SessionSummary::from).collect(),
-        },
-    )
+        })
+    };
+    super::fleet::conditional_list(&state, key, &headers, build).await
 }
 
 pub(super) async fn get(

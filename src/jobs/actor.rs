@@ -260,6 +260,7 @@ impl Actor {
             progress,
             pending,
         }));
+        self.store.note_change();
     }
 
     /// Rebuilds the engine from the stored log; on failure the actor stops, and the next
@@ -282,6 +283,7 @@ impl Actor {
                     record,
                 };
                 self.view.send_replace(Arc::new(view));
+                self.store.note_change();
                 self.engine = Some(engine);
             }
             Err(err) => {

@@ -27,6 +27,8 @@ pub mod tokens;
 mod writer;
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Duration;
 
 use sqlx::pool::PoolConnection;
@@ -55,6 +57,8 @@ pub struct Store {
     /// The group-commit queue of session progress.
     progress: writer::Queue,
     path: PathBuf,
+    /// Changes made through this process, counted to answer unchanged lists cheaply.
+    changes: Arc<AtomicU64>,
 }
 
 impl Store {
@@ -93,7 +97,20 @@ impl Store {
             pool,
             writer,
             path: path.to_owned(),
+            changes: Arc::new(AtomicU64::new(0)),
         })
+    }
+
+    /// Counts a change that is now visible to readers (a committed write, a session's new
+    /// view); call it after the change, never before.
+    pub fn note_change(&self) {
+        self.changes.fetch_add(1, Ordering::Release);
+    }
+
+    /// How many changes [`Store::note_change`] has counted: equal counts read before two
+    /// answers mean nothing changed in between.
+    pub fn changes(&self) -> u64 {
+        self.changes.load(Ordering::Acquire)
     }
 
     /// The database file.
