@@ -1,5 +1,6 @@
-//! The `cycletune` binary: `demo --quick --out DIR` exits 0, prints its report and writes one
-//! SVG per scenario and one CSV per session; bad options are refused.
+//! The `cycletune` binary: `demo --quick --out DIR` exits 0, prints its report in words for
+//! people (stop reasons, what binds each motion, counted from 1) and writes one SVG per scenario
+//! and one CSV per session; bad options are refused.
 
 use std::process::Command;
 
@@ -31,6 +32,75 @@ fn demo_quick_writes_its_files() {
     );
     let stdout = String::from_utf8(output.stdout).unwrap();
     assert!(stdout.contains("complete algorithm vs model-based optimum"));
+    // Words for people, not Rust's debug text: stop reasons as the API names them, motions,
+    // joints and thermal points counted from 1.
+    assert!(!stdout.contains("Some("), "{stdout}");
+    let stops: Vec<&str> = stdout
+        .lines()
+        .filter_map(|line| line.trim().strip_prefix("stopped ("))
+        .collect();
+    assert_eq!(stops.len(), 5, "one stop line per session: {stdout}");
+    for stop in stops {
+        let reason = stop.split(')').next().unwrap();
+        assert!(
+            !reason.is_empty() && reason.chars().all(|c| c.is_ascii_lowercase() || c == ' '),
+            "{reason:?} in {stdout}"
+        );
+    }
+    let limited: Vec<&str> = stdout
+        .lines()
+        .filter_map(|line| line.trim().strip_prefix("limited by "))
+        .collect();
+    assert_eq!(limited.len(), 5, "{stdout}");
+    for line in limited {
+        assert!(line.starts_with("M1: "), "{line}");
+        assert!(
+            !line.contains("M0") && !line.contains("J0") && !line.contains("P0"),
+            "{line}"
+        );
+    }
+    // The CSV names the purpose of each evaluation as the API's history does.
+    let csv = std::fs::read_to_string(dir.path().join("simple-task-optimal-spline.csv")).unwrap();
+    let purposes: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|line| line.split(',').nth(2).unwrap())
+        .collect();
+    assert_eq!(purposes[0], "nominal", "{csv}");
+    for purpose in purposes {
+        assert!(
+            [
+                "nominal", "start", "retreat", "optimize", "confirm", "guard"
+            ]
+            .contains(&purpose),
+            "{purpose:?}"
+        );
+    }
+}
+
+#[test]
+fn bindings_read_for_people_counted_from_one() {
+    use cycletune::demo::binding_words;
+    use cycletune::session::{Binding, JointQuantity, ScaleBound};
+    assert_eq!(
+        binding_words(&Binding::ThermalLimit { point: 0 }),
+        "thermal limit P1"
+    );
+    assert_eq!(
+        binding_words(&Binding::JointLimit {
+            quantity: JointQuantity::Deceleration,
+            joint: 2
+        }),
+        "J3 deceleration limit"
+    );
+    assert_eq!(
+        binding_words(&Binding::UserBound {
+            bound: ScaleBound::MaxScale,
+            scale: 1.5
+        }),
+        "max_scale 1.5"
+    );
+    assert_eq!(binding_words(&Binding::None), "nothing (could go faster)");
 }
 
 #[test]

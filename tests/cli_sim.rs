@@ -104,3 +104,37 @@ fn sim_without_a_session_is_refused() {
     assert_eq!(output.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&output.stderr).contains("--session"));
 }
+
+#[test]
+fn the_progress_line_shows_the_dashboards_measures_counted_from_one() {
+    use cycletune::gateway::progress_line;
+    let engine = cycletune::session::Engine::new(
+        cycletune::demo::rx90_cell(),
+        &cycletune::demo::simple_task(0.0),
+        cycletune::session::SessionSpec::bang_zero_bang(),
+    )
+    .unwrap();
+    let mut status = engine.status();
+    status.cycles_used = 41;
+    status.current_cycle_time_s = Some(3.3112);
+    status.best_cycle_time_s = Some(3.229);
+    status.gain = Some(0.0523);
+    // Scaled constraints (T_pred − T_max)/headroom: a third left, near the limit, over it.
+    status.constraints = vec![-0.33, -0.031, 0.008];
+    // Temperatures in K would read otherwise: the line shows shares of headroom.
+    status.predicted_temperature_c = vec![60.0, 79.0, 81.0];
+    status.max_temperature_c = vec![100.0, 80.0, 80.0];
+    assert_eq!(
+        progress_line(&status),
+        "cycle   41  last 3.3112 s  best 3.2290 s  gain 5.2 %  headroom left P1 33.0 %, \
+         P2 3.1 % near the limit, P3 -0.8 % over the limit"
+    );
+    status.constraints.clear();
+    status.best_cycle_time_s = None;
+    status.gain = None;
+    assert!(
+        progress_line(&status).ends_with("best -  gain -  headroom left -"),
+        "{}",
+        progress_line(&status)
+    );
+}

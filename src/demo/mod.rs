@@ -34,7 +34,8 @@ use thiserror::Error;
 use crate::cell::TaskSpec;
 use crate::gateway::{GatewayError, LocalSession, Progress, run_gateway};
 use crate::session::{
-    CellModel, Engine, HistoryRow, MotionBinding, SessionError, SessionSpec, StopReason,
+    Binding, CellModel, Engine, HistoryRow, JointQuantity, MotionBinding, ScaleBound, SessionError,
+    SessionSpec, StopReason,
 };
 use crate::sim::{Perturbation, SimError, SimOutput, SimulatedCell};
 
@@ -380,22 +381,17 @@ fn run_scenario(
             }
         };
         if options.progress != Progress::Silent {
-            // The reason as the API names it, in words: "no improvement", not Rust's debug text.
-            let reason = status
-                .stop_reason
-                .and_then(|reason| serde_json::to_value(reason).ok())
-                .and_then(|name| name.as_str().map(|name| name.replace('_', " ")))
-                .unwrap_or_else(|| "still running".to_owned());
             println!(
-                "  stopped ({reason}) after {} cycles {}",
+                "  stopped ({}) after {} cycles {}",
+                stop_words(status.stop_reason),
                 status.cycles_used,
                 status.message.clone().unwrap_or_default()
             );
         }
         let result = result.ok_or_else(|| DemoError::NoResult {
             status: format!(
-                "{:?}: {}",
-                status.stop_reason,
+                "{}: {}",
+                stop_words(status.stop_reason),
                 status.message.clone().unwrap_or_default()
             ),
             scenario: name.into(),
@@ -428,6 +424,40 @@ fn run_scenario(
     })
 }
 
+/// Why a session stopped, in the API's words with spaces: `no improvement`, not Rust's debug
+/// text.
+pub fn stop_words(reason: Option<StopReason>) -> String {
+    reason
+        .and_then(|reason| serde_json::to_value(reason).ok())
+        .and_then(|name| name.as_str().map(|name| name.replace('_', " ")))
+        .unwrap_or_else(|| "still running".to_owned())
+}
+
+/// What keeps a motion from running faster, for people: joints, thermal points and motions
+/// counted from 1 (J1, P1), as the dashboard shows them; the API's members count from 0.
+pub fn binding_words(binding: &Binding) -> String {
+    match binding {
+        Binding::ThermalLimit { point } => format!("thermal limit P{}", point + 1),
+        Binding::JointLimit { quantity, joint } => {
+            let name = match quantity {
+                JointQuantity::Velocity => "velocity",
+                JointQuantity::Acceleration => "acceleration",
+                JointQuantity::Deceleration => "deceleration",
+                JointQuantity::Torque => "torque",
+            };
+            format!("J{} {name} limit", joint + 1)
+        }
+        Binding::UserBound { bound, scale } => {
+            let name = match bound {
+                ScaleBound::MinScale => "min_scale",
+                ScaleBound::MaxScale => "max_scale",
+            };
+            format!("{name} {scale}")
+        }
+        Binding::None => "nothing (could go faster)".into(),
+    }
+}
+
 fn write_file(path: &Path, text: &str) -> Result<(), DemoError> {
     std::fs::write(path, text).map_err(|source| DemoError::Io {
         path: path.to_path_buf(),
@@ -457,10 +487,14 @@ pub fn history_csv(history: &[HistoryRow], max_temperature_c: &[f64]) -> String 
     for row in history {
         let _ = writeln!(
             csv,
-            "{},{},{:?},{},{},{},{}",
+            "{},{},{},{},{},{},{}",
             row.evaluation,
             row.cycles.last().map_or(String::new(), u64::to_string),
-            row.purpose,
+            // The purpose as the API's history names it (`nominal`, `confirm`).
+            serde_json::to_value(row.purpose)
+                .ok()
+                .and_then(|name| name.as_str().map(str::to_owned))
+                .unwrap_or_default(),
             row.cycle_time_s.map_or(String::new(), |t| t.to_string()),
             hottest(row).map_or(String::new(), |t| t.to_string()),
             limit,
@@ -511,13 +545,9 @@ pub fn format_report(report: &DemoReport) -> String {
                 let motions: Vec<String> = s
                     .limited_by
                     .iter()
-                    .map(|m| format!("{}: {}", m.motion, m.binding.describe()))
+                    .map(|m| format!("M{}: {}", m.motion + 1, binding_words(&m.binding)))
                     .collect();
-                let _ = writeln!(
-                    text,
-                    "    limited by (motion: constraint) {}",
-                    motions.join(", ")
-                );
+                let _ = writeln!(text, "    limited by {}", motions.join(", "));
             }
         }
         if let (Some(model), Some(complete)) = (

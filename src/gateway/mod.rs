@@ -4,8 +4,8 @@
 //! A [`SessionLink`] is the session side (`next` and `cycles` of the HTTP contract); a
 //! [`LocalSession`] drives the deterministic engine in process. The cell side is the
 //! simulated cell of [`crate::sim`]. [`run_gateway`] connects the two and reports progress
-//! after every cycle: cycles used, best feasible cycle time t_c [s], and the temperature margin
-//! min_j (T_max,j − T_pred,j) [K] of the last evaluation.
+//! after every cycle as the dashboard shows it: cycles used, the last and the best feasible cycle
+//! time t_c [s], the gain, and the share of each thermal point's headroom left.
 
 mod http;
 
@@ -120,23 +120,45 @@ pub struct GatewayRun {
     pub session_ended: bool,
 }
 
-/// One progress line: cycles, best cycle time and temperature margin.
+/// Share of a thermal point's headroom under which the progress line says it is near its
+/// limit, as the dashboard marks it.
+pub const NEAR_LIMIT: f64 = 0.05;
+
+/// One progress line, with the dashboard's measures: cycles used, the last and the best cycle
+/// time, the gain over nominal, and per thermal point (P1, P2, … counted from 1 as people
+/// count) the share of its temperature headroom the last evaluation left unused.
 pub fn progress_line(status: &SessionStatus) -> String {
-    let best = status
-        .best_cycle_time_s
-        .map_or("-".to_string(), |t| format!("{t:.4} s"));
-    let margin = status
-        .predicted_temperature_c
+    let seconds = |t: Option<f64>| t.map_or("-".to_string(), |t| format!("{t:.4} s"));
+    let gain = status
+        .gain
+        .map_or("-".to_string(), |g| format!("{:.1} %", 100.0 * g));
+    let headroom: Vec<String> = status
+        .constraints
         .iter()
-        .zip(&status.max_temperature_c)
-        .map(|(t, max)| max - t)
-        .fold(None, |acc: Option<f64>, m| {
-            Some(acc.map_or(m, |a| a.min(m)))
-        });
-    let margin = margin.map_or("-".to_string(), |m| format!("{m:+.2} K"));
+        .enumerate()
+        .map(|(point, scaled)| {
+            // The scaled constraint is (T_pred − T_max)/headroom: its opposite is what is left.
+            let left = -scaled;
+            let state = if left < 0.0 {
+                " over the limit"
+            } else if left < NEAR_LIMIT {
+                " near the limit"
+            } else {
+                ""
+            };
+            format!("P{} {:.1} %{state}", point + 1, 100.0 * left)
+        })
+        .collect();
+    let headroom = if headroom.is_empty() {
+        "-".to_string()
+    } else {
+        headroom.join(", ")
+    };
     format!(
-        "cycle {:>4}  best {best}  temperature margin {margin}",
-        status.cycles_used
+        "cycle {:>4}  last {}  best {}  gain {gain}  headroom left {headroom}",
+        status.cycles_used,
+        seconds(status.current_cycle_time_s),
+        seconds(status.best_cycle_time_s),
     )
 }
 
