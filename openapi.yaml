@@ -63,12 +63,7 @@ paths:
           content:
             application/json:
               schema:
-                type: object
-                required: [status]
-                properties:
-                  status:
-                    type: string
-                    const: ok
+                $ref: "#/components/schemas/Health"
         "503":
           $ref: "#/components/responses/Unavailable"
   /:
@@ -1852,6 +1847,14 @@ components:
         received_at:
           type: string
           format: date-time
+    Health:
+      type: object
+      description: The service runs and its database answers.
+      required: [status]
+      properties:
+        status:
+          type: string
+          const: ok
     Problem:
       type: object
       description: |
@@ -2230,6 +2233,7 @@ components:
           description: Fit A >= 0 and B >= 0 (constrained least squares).
     Estimate:
       type: object
+      required: [value, std_error, lower, upper]
       properties:
         value: {type: number}
         std_error: {type: number}
@@ -2237,6 +2241,7 @@ components:
         upper: {type: number, description: "Upper end of the confidence interval."}
     Identification:
       type: object
+      required: [cell_id, applied, a, b, gamma, residual_std_k, degrees_of_freedom, confidence, t_quantile, mean_relative_error, max_relative_error, warnings, at_bound, thermal]
       properties:
         cell_id: {type: integer}
         applied: {type: boolean, description: "True when the fitted model was stored on the cell."}
@@ -2263,6 +2268,7 @@ components:
           description: Parameters whose interval contains zero.
           items:
             type: object
+            required: [parameter, message]
             properties:
               parameter: {type: string}
               message: {type: string}
@@ -2299,11 +2305,11 @@ components:
         quadrature:
           type: [string, "null"]
           enum: [trapezoid, linear_interpolant, simpson, null]
-          default: linear_interpolant
           description: |
             `linear_interpolant`: exact ∫x² of the signal linear between samples, Σ h(a² + ab +
             b²)/3. `trapezoid`: eq. (36), Σ h(a² + b²)/2. `simpson`: composite Simpson on x²,
             evenly spaced timestamps only (steps within 1e-6 of the mean step), else a 422.
+            With a trace only (a 422 with `mean_squares`); absent or null: `linear_interpolant`.
         mean_squares:
           type: [object, "null"]
           additionalProperties: false
@@ -2314,6 +2320,7 @@ components:
             duration: {type: [number, "null"], exclusiveMinimum: 0, maximum: 1.0e6, description: "Cycle time [s]."}
     Prediction:
       type: object
+      required: [cell_id, mean_sq_torque, mean_sq_velocity, duration, stabilized_temperature_c, max_temperature_c, margin_k, constraint, limiting_point, within_limits]
       properties:
         cell_id: {type: integer}
         mean_sq_torque: {type: array, items: {type: number}}
@@ -2585,6 +2592,7 @@ components:
         time: {type: number, description: "When the peak is reached [s]."}
     Profile:
       type: object
+      required: [duration, active_limit, law, evaluation, budget_margin, samples, solver, joint_limits]
       properties:
         duration: {type: number, description: "t_f [s]."}
         active_limit: {type: string, enum: [thermal, velocity, acceleration, torque, none]}
@@ -2597,6 +2605,7 @@ components:
           type: array
           items:
             type: object
+            required: [time, path, position, velocity, acceleration, torque]
             properties:
               time: {type: number}
               path:
@@ -2764,8 +2773,9 @@ components:
         safety:
           $ref: "#/components/schemas/SafetySettings"
         strategy:
-          type: [string, "null"]
-          enum: [model, derivative_free, null]
+          oneOf:
+            - $ref: "#/components/schemas/SessionStrategy"
+            - type: "null"
           description: |
             How the next cycle is picked. `model`: the cell's model, corrected by what was
             measured (modifier adaptation), proposes each cycle, and NEWUOA takes over when the
@@ -2830,9 +2840,14 @@ components:
         safety:
           $ref: "#/components/schemas/SafetySettings"
         strategy:
-          type: [string, "null"]
-          enum: [model, derivative_free, null]
+          oneOf:
+            - $ref: "#/components/schemas/SessionStrategy"
+            - type: "null"
           description: The strategy asked for; null for the default (`derivative_free`).
+    SessionStrategy:
+      type: string
+      enum: [model, derivative_free]
+      description: How a session picks its next cycle, as `SessionStart.strategy` describes.
     SessionGenerator:
       description: How motions are generated and which parameters are optimized, tagged by `kind`.
       oneOf:
@@ -2948,6 +2963,10 @@ components:
         running: waiting for the pending cycle's measurement; paused: held by an operator;
         converged, stopped (stop rule), failed (no feasible start, aborted cycles): ended by the
         optimizer; cancelled: ended by an operator.
+    OptimizerState:
+      type: string
+      enum: [running, converged, stopped, failed]
+      description: The optimizer's state; unlike the session's, never paused or cancelled.
     StopReason:
       type: string
       description: |
@@ -3009,8 +3028,7 @@ components:
       required: [state, phase, cycles_used, evaluations, retreats, constraints, predicted_temperature_c, best_predicted_temperature_c, max_temperature_c, multipliers, penalties, outer_iteration]
       properties:
         state:
-          type: string
-          enum: [running, converged, stopped, failed]
+          $ref: "#/components/schemas/OptimizerState"
           description: The optimizer's own state (a paused or cancelled session's is running).
         stop_reason:
           oneOf:
@@ -3107,8 +3125,7 @@ components:
           type: integer
           description: Cycles handed out by the live guard so far.
         strategy:
-          type: string
-          enum: [model, derivative_free]
+          $ref: "#/components/schemas/SessionStrategy"
           description: The upper-level strategy running now; `derivative_free` once the model strategy handed over (the message says why).
         improving_cycles:
           type: integer
@@ -3567,8 +3584,7 @@ components:
           type: boolean
           description: Whether this cycle completed its evaluation.
         state:
-          type: string
-          enum: [running, converged, stopped, failed]
+          $ref: "#/components/schemas/OptimizerState"
           description: The optimizer's state after the cycle.
         next_cycle:
           type: [integer, "null"]

@@ -1,0 +1,11 @@
+from enum import StrEnum
+
+
+class JointLimitBindingQuantity(StrEnum):
+    ACCELERATION = "acceleration"
+    DECELERATION = "deceleration"
+    TORQUE = "torque"
+    VELOCITY = "velocity"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,10 @@
+from enum import StrEnum
+
+
+class PredictionRequestQuadratureType3Type1(StrEnum):
+    LINEAR_INTERPOLANT = "linear_interpolant"
+    SIMPSON = "simpson"
+    TRAPEZOID = "trapezoid"
+
+    def __str__(self) -> str:
+        return str(self.value)
