@@ -222,9 +222,14 @@ async fn a_point_near_its_limit_is_marked_in_words_not_only_in_colour() {
     let index = format!("{}/", server.base);
     let cells = dump_dom(&browser, &index).await;
     assert_eq!(
-        cells.matches("near the limit\"").count(),
+        cells.matches("near limit\"").count(),
         near,
         "every near point, and only those, says so: {cells}"
+    );
+    assert_eq!(
+        cells.matches("data-safety=\"near\"").count(),
+        near,
+        "{cells}"
     );
     assert!(
         cells.contains("▲ P"),

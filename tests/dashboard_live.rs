@@ -278,6 +278,218 @@ async fn measured_evaluations(server: &TestServer, session_id: i64) -> u64 {
         .count() as u64
 }
 
+/// The JavaScript value of `script` run asynchronously in the page (the script calls `done`).
+async fn eval_async(browser: &Browser<'_>, script: &str) -> Value {
+    browser
+        .command(
+            "POST",
+            "/execute/async",
+            Some(json!({
+                "script": format!("const done = arguments[arguments.length - 1]; {script}"),
+                "args": [],
+            })),
+        )
+        .await
+}
+
+/// `value` with a true minus sign, as the dashboard writes numbers.
+fn signed(value: f64, digits: usize) -> String {
+    format!("{value:.digits$}").replace('-', "\u{2212}")
+}
+
+/// The best-so-far line, the deploy panel, the evaluation table's CSV and the collapsed
+/// optimizer details of a session page showing `session_id`, against the service's own JSON.
+async fn check_engineer_panels(server: &TestServer, browser: &Browser<'_>, session_id: i64) {
+    let history = server
+        .get(&format!("/v1/sessions/{session_id}/history"))
+        .await;
+    let rows = history.json["history"].as_array().expect("history rows");
+    // Best so far: per measured evaluation, the fastest cycle time up to it that the session
+    // holds as its best: the nominal within the limits, then each one confirmed on fresh cycles.
+    let mut expected = Vec::new();
+    let mut best = f64::INFINITY;
+    for row in rows.iter().filter(|row| row["cycle_time_s"].is_number()) {
+        let counts = (row["purpose"] == "nominal" && row["feasible"] == true)
+            || (row["purpose"] == "confirm" && row["confirmed"] == true);
+        if counts {
+            best = best.min(row["cycle_time_s"].as_f64().unwrap());
+        }
+        if best.is_finite() {
+            expected.push(best);
+        }
+    }
+    assert!(expected.len() > 3, "several evaluations within the limits");
+    let line = browser
+        .wait_for(
+            "the best-so-far line over every evaluation",
+            "const line = document.querySelector('#cycle-plot path.best-so-far'); \
+             return line ? JSON.parse(line.dataset.values) : null;",
+            |v| v.as_array().is_some_and(|a| a.len() == expected.len()),
+        )
+        .await;
+    let drawn: Vec<f64> = line
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(
+        drawn, expected,
+        "the best-so-far line steps down at each record"
+    );
+    let status = server.get(&format!("/v1/sessions/{session_id}")).await;
+    assert_eq!(
+        drawn.last().copied(),
+        status.json["progress"]["best_cycle_time_s"].as_f64(),
+        "the line ends at the session's best cycle time"
+    );
+    let legend = browser
+        .eval(
+            "return [...document.querySelectorAll('#cycle-legend [data-legend]')]\
+             .map((li) => li.dataset.legend);",
+        )
+        .await;
+    for entry in [
+        "feasible",
+        "infeasible",
+        "best-so-far",
+        "nominal",
+        "phase-nominal",
+    ] {
+        assert!(
+            legend.as_array().unwrap().iter().any(|v| v == entry),
+            "the cycle-time legend names {entry}: {legend}"
+        );
+    }
+    // The first 2n+1 = 25 evaluations of the derivative-free search build its model: their
+    // band is named, the slower cycles in it are expected.
+    assert_eq!(status.json["progress"]["strategy"], "derivative_free");
+    let model_band = browser
+        .eval("return document.querySelectorAll('#cycle-plot rect[data-phase=\"model\"]').length;")
+        .await;
+    assert!(
+        model_band.as_u64().unwrap() >= 1,
+        "the model building is marked"
+    );
+
+    // The deploy panel: per motion, the settings of the best cycle in % of the joint limits,
+    // and what holds the motion.
+    let result = server
+        .get(&format!("/v1/sessions/{session_id}/result"))
+        .await;
+    assert_eq!(result.status, 200, "{}", result.text);
+    let motions = result.json["motions"].as_array().expect("motions");
+    let shown = browser
+        .wait_for(
+            "the deploy panel of the best cycle",
+            "return [...document.querySelectorAll('#deploy-table tbody tr')].map((tr) => ({\
+               motion: tr.dataset.motion, \
+               settings: [...tr.querySelectorAll('td[data-setting] strong')].map((s) => s.textContent), \
+               held: tr.lastElementChild.textContent}));",
+            |v| v.as_array().is_some_and(|a| a.len() == motions.len()),
+        )
+        .await;
+    for (motion, row) in motions.iter().zip(shown.as_array().unwrap()) {
+        let index = motion["motion"].as_u64().unwrap();
+        assert_eq!(row["motion"], json!((index + 1).to_string()), "{row}");
+        let percent = &motion["settings"]["percent_of_limits"];
+        let typed: Vec<String> = ["acceleration_pct", "velocity_pct", "deceleration_pct"]
+            .iter()
+            .map(|field| format!("{} %", signed(percent[field].as_f64().unwrap(), 1)))
+            .collect();
+        assert_eq!(row["settings"], json!(typed), "motion {index}: {row}");
+        let binding = result.json["limited_by"]
+            .as_array()
+            .expect("limited_by")
+            .iter()
+            .find(|b| b["motion"] == motion["motion"])
+            .expect("a binding per motion");
+        let held = row["held"].as_str().unwrap();
+        let binding = &binding["binding"];
+        let words = match binding["kind"].as_str().unwrap() {
+            "thermal_limit" => format!("P{}", binding["point"].as_u64().unwrap() + 1),
+            "joint_limit" => format!(
+                "J{} {} limit",
+                binding["joint"].as_u64().unwrap() + 1,
+                binding["quantity"].as_str().unwrap()
+            ),
+            "user_bound" => "scale bound".to_owned(),
+            _ => "nothing".to_owned(),
+        };
+        assert!(
+            held.contains(&words),
+            "motion {index} held by {binding}: {held}"
+        );
+    }
+
+    // The evaluation table downloads as CSV: a header and one line per history row.
+    let csv = eval_async(
+        browser,
+        "const link = document.getElementById('history-csv'); \
+         fetch(link.href).then((r) => r.text()).then((text) => done({name: link.download, text}));",
+    )
+    .await;
+    assert_eq!(
+        csv["name"],
+        json!(format!("cycletune-session-{session_id}-evaluations.csv"))
+    );
+    let text = csv["text"].as_str().unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(
+        lines[0].starts_with("evaluation,purpose,phase,role,cycles,cycle_time_s,within_limits"),
+        "{}",
+        lines[0]
+    );
+    let history = server
+        .get(&format!("/v1/sessions/{session_id}/history"))
+        .await;
+    let rows = history.json["history"].as_array().unwrap();
+    assert_eq!(
+        lines.len(),
+        rows.len() + 1,
+        "one line per evaluation: {text}"
+    );
+    for (line, row) in lines[1..].iter().zip(rows) {
+        let fields: Vec<&str> = line.split(',').collect();
+        assert_eq!(fields[0], row["evaluation"].to_string(), "{line}");
+        assert_eq!(fields[1], row["purpose"].as_str().unwrap(), "{line}");
+        match row["cycle_time_s"].as_f64() {
+            Some(t) => assert_eq!(fields[5].parse::<f64>().unwrap(), t, "{line}"),
+            None => assert_eq!(fields[5], "", "{line}"),
+        }
+        assert_eq!(fields[6], row["feasible"].to_string(), "{line}");
+    }
+
+    // Optimizer internals wait in a collapsed section, out of the summary.
+    let details = browser
+        .eval(
+            "return {open: document.getElementById('details').open, \
+             summary: document.getElementById('summary').textContent, \
+             inside: document.getElementById('details').textContent};",
+        )
+        .await;
+    assert_eq!(details["open"], json!(false));
+    for internal in ["Trust radius", "Outer iteration", "Multiplier", "Penalty"] {
+        assert!(
+            !details["summary"].as_str().unwrap().contains(internal),
+            "{details}"
+        );
+        assert!(
+            details["inside"].as_str().unwrap().contains(internal),
+            "{details}"
+        );
+    }
+    let budget = status.json["spec"]["stop"]["max_cycles"].as_u64().unwrap();
+    let cycles = status.json["progress"]["cycles_used"].as_u64().unwrap();
+    assert!(
+        details["summary"]
+            .as_str()
+            .unwrap()
+            .contains(&format!("{cycles} of {budget}")),
+        "cycles used out of the budget up front: {details}"
+    );
+}
+
 /// The `data-points` count of the plot with HTML id `id`, `null` while it is not drawn.
 fn points_of(id: &str) -> String {
     format!(
@@ -375,8 +587,9 @@ async fn the_session_page_follows_the_session_live() {
         }
     }
 
-    // More cycles, and the same page, never reloaded, shows more evaluations.
-    common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 10).await;
+    // More cycles, past the search's model building, and the same page, never reloaded,
+    // shows more evaluations.
+    common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 34).await;
     let later = measured_evaluations(&server, session_id).await;
     assert!(later > first);
     browser
@@ -391,6 +604,10 @@ async fn the_session_page_follows_the_session_live() {
         .await;
     assert!(status.as_str().unwrap().contains("live"), "{status}");
 
+    check_engineer_panels(&server, &browser, session_id).await;
+
+    // The whole page, as a control-room screen shows it when scrolled.
+    browser.resize(1400, 4200).await;
     browser.screenshot("dashboard-screenshot.png").await;
     browser.resize(390, 1600).await;
     browser
@@ -412,7 +629,7 @@ async fn the_session_page_follows_the_session_live() {
         )
         .await;
     let near = browser
-        .eval("return document.body.innerHTML.includes('near the limit');")
+        .eval("return document.querySelectorAll('#cells-body [data-safety=\"ok\"]').length === 0 || document.querySelectorAll('#cells-body [data-safety=\"near\"], #cells-body [data-safety=\"over\"]').length > 0;")
         .await;
     assert_eq!(near, json!(false), "37 % of headroom left is not near");
     browser.screenshot("dashboard-fleet.png").await;
@@ -506,5 +723,112 @@ async fn a_page_of_another_origin_cannot_cancel_a_session() {
     assert_eq!(state.json["state"], "cancelled");
     browser.close().await;
     hostile_server.abort();
+    server.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_point_over_its_limit_reads_the_same_on_both_pages() {
+    let Some(path) = driver_or_skip() else {
+        return;
+    };
+    // Limits at 34.3 °C: the nominal cycle's points (34.22 and 34.38 °C) keep +1.2 % and
+    // −1.2 % of their 6.3 K headroom (34.3 − 3 − 25): one near its limit, one over.
+    let server = TestServer::start().await;
+    let cell = with(
+        with(common::pick_and_place_cell(), "/name", json!(CELL_NAME)),
+        "/thermal/max_temperature_c",
+        json!([34.3, 34.3]),
+    );
+    let (_, _, session_id) = common::start_session(
+        &server,
+        &cell,
+        &common::pick_and_place_task(),
+        &common::augmented_lagrangian_start(),
+    )
+    .await;
+    let mut sim = common::exact_sim(&cell, 1);
+    // The nominal settings are measured three times (to learn the noise) before they count.
+    common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 3).await;
+    let status = server.get(&format!("/v1/sessions/{session_id}")).await;
+    let margins: Vec<f64> = status.json["progress"]["constraints"]
+        .as_array()
+        .unwrap_or_else(|| panic!("constraints in {}", status.text))
+        .iter()
+        .map(|c| -c.as_f64().unwrap())
+        .collect();
+    let badge = |point: usize, margin: f64| {
+        let (symbol, words) = if margin < 0.0 {
+            ("✖", "over limit")
+        } else if margin < 0.05 {
+            ("▲", "near limit")
+        } else {
+            ("✔", "ok")
+        };
+        format!(
+            "{symbol} P{} {} % {words}",
+            point + 1,
+            signed(100.0 * margin, 1)
+        )
+    };
+    let expected: Vec<String> = margins
+        .iter()
+        .enumerate()
+        .map(|(point, margin)| badge(point, *margin))
+        .collect();
+    assert!(
+        margins.iter().any(|m| *m < 0.0) && margins.iter().any(|m| (0.0..0.05).contains(m)),
+        "the setup puts one point over and one near its limit: margins {margins:?}"
+    );
+
+    let driver = Driver::start(&path).await;
+    let browser = driver.browser(1280, 900).await;
+    let page = format!("/sessions/{session_id}");
+    browser
+        .login(&server.base, &server.tokens.viewer, &page)
+        .await;
+    let badges = "return [...document.querySelectorAll('#points-body .safety')]\
+                  .map((b) => b.textContent);";
+    let on_session = browser
+        .wait_for(
+            "the margin of every point on the session page",
+            badges,
+            |v| *v == json!(expected),
+        )
+        .await;
+    let summary = browser
+        .eval("return document.querySelector('#summary .safety-box dd').textContent;")
+        .await;
+    assert_eq!(
+        summary,
+        json!("✖ over limit"),
+        "the summary names the worst state"
+    );
+    browser.screenshot("dashboard-over-limit-session.png").await;
+
+    browser.open(&format!("{}/", server.base)).await;
+    let on_cells = browser
+        .wait_for(
+            "the margin of every point on the cells page",
+            "return [...document.querySelectorAll('#cells-body .safety')].map((b) => b.textContent);",
+            |v| v.as_array().is_some_and(|a| !a.is_empty()),
+        )
+        .await;
+    assert_eq!(on_cells, on_session, "the same words on both pages");
+    let alert = browser
+        .eval(
+            "const row = document.querySelector('#cells-body tr.alert'); \
+             return row ? row.children[1].textContent : null;",
+        )
+        .await;
+    assert!(
+        alert
+            .as_str()
+            .is_some_and(|a| a.starts_with("⚠ over limit")),
+        "the cell stands out as an alert: {alert}"
+    );
+    browser.screenshot("dashboard-over-limit-cells.png").await;
+    let console = browser.console().await;
+    assert!(console.is_empty(), "console entries: {console:#?}");
+    browser.close().await;
     server.stop().await;
 }

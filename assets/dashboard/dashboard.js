@@ -6,7 +6,10 @@
 const POLL_MS = 1500;
 const FALLBACK_POLL_MS = 15000; // session page: events say when to refresh, this is a safety net
 const NEAR_LIMIT = 0.05; // share of a point's temperature headroom under which it is "near"
+// A running session whose gateway posted nothing for this long is flagged as stalled.
+const STALLED_AFTER_MS = 5 * 60 * 1000;
 const SVG_NS = "http://www.w3.org/2000/svg";
+const MINUS = "\u2212";
 
 // The login page, with this page to come back to.
 function toLogin() {
@@ -49,12 +52,21 @@ function sessionId(item) {
   return item.session_id ?? item.id;
 }
 
+function isNumber(value) {
+  return typeof value === "number" && Number.isFinite(value);
+}
+
+// A number with a true minus sign, so that "−0.8" reads the same on every page.
+function signed(text) {
+  return text.startsWith("-") ? MINUS + text.slice(1) : text;
+}
+
 function fmt(value, digits) {
-  return typeof value === "number" && Number.isFinite(value) ? value.toFixed(digits) : "—";
+  return isNumber(value) ? signed(value.toFixed(digits)) : "—";
 }
 
 function pct(value) {
-  return typeof value === "number" && Number.isFinite(value) ? `${(100 * value).toFixed(1)} %` : "—";
+  return isNumber(value) ? `${signed((100 * value).toFixed(1))} %` : "—";
 }
 
 function el(tag, attrs, ...children) {
@@ -73,22 +85,72 @@ function svg(tag, attrs, text) {
   return node;
 }
 
-// Margin of point j: share of its headroom still unused, −c̃_j (c̃ = (T_pred − T_max)/headroom).
+// ---- safety: one reading of a point's margin for every page ------------------------------
+
+// The three safety states, each with its symbol and words; colour only repeats them.
+const SAFETY = {
+  over: { level: "over", symbol: "✖", words: "over limit" },
+  near: { level: "near", symbol: "▲", words: "near limit" },
+  ok: { level: "ok", symbol: "✔", words: "ok" },
+};
+
+// The safety state of a margin (share of a point's temperature headroom still unused).
+function safetyOf(margin) {
+  if (!isNumber(margin)) return null;
+  if (margin < 0) return SAFETY.over;
+  if (margin < NEAR_LIMIT) return SAFETY.near;
+  return SAFETY.ok;
+}
+
+// Margin of point j from its scaled constraint c̃_j = (T_pred − T_max)/headroom: −c̃_j.
+function marginsOf(constraints) {
+  return (constraints || []).map((scaled) => (isNumber(scaled) ? -scaled : null));
+}
+
+// The one badge of a point's margin, the same on the cells page, the session page and the
+// evaluation table: `✖ P1 −0.8 % over limit`, `▲ P2 3.4 % near limit`, `✔ P1 37.0 % ok`.
+function safetyBadge(point, margin) {
+  const state = safetyOf(margin);
+  const name = `P${point + 1}`;
+  if (!state) return el("span", { class: "safety" }, `${name} —`);
+  return el("span", {
+    class: `safety ${state.level}`,
+    "data-safety": state.level,
+    "aria-label": `point ${point + 1}: ${pct(margin)} of headroom left, ${state.words}`,
+  }, `${state.symbol} ${name} ${pct(margin)} ${state.words}`);
+}
+
+// The worst state of a list of margins, for alerts and sorting.
+function worstSafety(margins) {
+  const states = margins.map(safetyOf).filter(Boolean);
+  if (states.includes(SAFETY.over)) return SAFETY.over;
+  if (states.includes(SAFETY.near)) return SAFETY.near;
+  return states.length ? SAFETY.ok : null;
+}
+
 function marginList(constraints) {
   const list = el("ul", { class: "margins" });
-  (constraints || []).forEach((scaled, point) => {
-    const margin = -scaled;
-    const near = margin < NEAR_LIMIT;
-    const over = margin < 0;
-    const mark = over ? "✖ over " : near ? "▲ " : "";
-    const label = `point ${point + 1}: ${pct(margin)} of headroom left${over ? ", over the limit" : near ? ", near the limit" : ""}`;
-    list.append(
-      el("li", { class: `margin${near ? " near" : ""}${over ? " over" : ""}`, "aria-label": label },
-        `${mark}P${point + 1} ${pct(margin)}`),
-    );
-  });
+  marginsOf(constraints).forEach((margin, point) => list.append(el("li", {}, safetyBadge(point, margin))));
   if (!list.childElementCount) list.append(el("li", {}, "—"));
   return list;
+}
+
+// Why a session ended, in words.
+const STOP_WORDS = {
+  converged: "converged: every motion is held by a limit",
+  max_cycles: "cycle budget used up",
+  outer_iterations_exhausted: "outer iterations used up",
+  penalty_too_weak: "the penalty could not enforce the limits",
+  infeasible_start: "no start within the limits was found",
+  too_many_aborted_cycles: "too many aborted cycles",
+  optimizer_failed: "the optimizer failed",
+  no_improvement: "no further improvement beyond the noise",
+  trust_region_exhausted: "the search step became too small",
+};
+
+function stopWords(reason) {
+  if (!reason) return null;
+  return STOP_WORDS[reason] || reason.replace(/_/g, " ");
 }
 
 function stateCell(state) {
@@ -101,22 +163,40 @@ function setUpdated(text) {
 
 // ---- cells page -------------------------------------------------------------------------
 
+// What needs an engineer's attention on a cell, most urgent first: a point over its limit, a
+// failed session, a running session whose gateway has gone quiet.
+function alertsOf(status, now) {
+  if (!status) return [];
+  const alerts = [];
+  if (worstSafety(marginsOf(status.constraints)) === SAFETY.over) alerts.push("over limit");
+  if (status.state === "failed") alerts.push("failed");
+  const updated = Date.parse(status.updated_at);
+  if (status.state === "running" && Number.isFinite(updated) && now - updated > STALLED_AFTER_MS) {
+    alerts.push(`stalled gateway: no cycle for ${Math.round((now - updated) / 60000)} min`);
+  }
+  return alerts;
+}
+
 // One row of the cells page from one entry of GET /v1/fleet.
-function cellRow(cell) {
+function cellRow(cell, now) {
   const status = statusOf(cell.session);
-  const row = el("tr", { "data-cell": cell.cell_id });
+  const alerts = alertsOf(status, now);
+  const row = el("tr", { "data-cell": cell.cell_id, class: alerts.length ? "alert" : null });
   row.append(el("th", { scope: "row" }, cell.name ?? `cell ${cell.cell_id}`));
+  const alertCell = el("td", { class: alerts.length ? "alerts" : "" }, alerts.length ? `⚠ ${alerts.join("; ")}` : "—");
   if (!status) {
-    row.append(el("td", {}, "—"), stateCell(null));
+    row.append(alertCell, el("td", {}, "—"), stateCell(null));
     for (let i = 0; i < 4; i += 1) row.append(el("td", { class: "num" }, "—"));
     row.append(el("td", {}, "—"));
     return row;
   }
   const id = sessionId(status);
+  const budget = status.spec && status.spec.stop ? status.spec.stop.max_cycles : null;
   row.append(
+    alertCell,
     el("td", {}, el("a", { href: `/sessions/${id}` }, `session ${id}`)),
     stateCell(status.state),
-    el("td", { class: "num" }, status.cycles_used ?? "—"),
+    el("td", { class: "num" }, `${status.cycles_used ?? "—"}${isNumber(budget) ? ` / ${budget}` : ""}`),
     el("td", { class: "num" }, fmt(status.current_cycle_time_s, 3)),
     el("td", { class: "num" }, fmt(status.best_cycle_time_s, 3)),
     el("td", { class: "num" }, pct(status.gain)),
@@ -125,16 +205,50 @@ function cellRow(cell) {
   return row;
 }
 
-// The cells page shows one page of the fleet: CELLS_PER_PAGE cells after the key `after` of
-// its address, filtered by its `q` (name) and `state`, as GET /v1/fleet answers them.
-const CELLS_PER_PAGE = 100;
+// Sort keys of the cells page; within a page, as the fleet route pages by cell key.
+const CELL_SORTS = {
+  alerts: (cell, now) => [-alertsOf(statusOf(cell.session), now).length, -safetyRank(cell), cell.name || ""],
+  name: (cell) => [(cell.name || "").toLowerCase()],
+  state: (cell) => [cell.session ? cell.session.state : "~"],
+  gain: (cell) => {
+    const status = statusOf(cell.session);
+    return [status && isNumber(status.gain) ? -status.gain : Infinity];
+  },
+  margin: (cell) => {
+    const margins = marginsOf(statusOf(cell.session) && statusOf(cell.session).constraints).filter(isNumber);
+    return [margins.length ? Math.min(...margins) : Infinity];
+  },
+};
+
+function safetyRank(cell) {
+  const status = statusOf(cell.session);
+  const worst = status ? worstSafety(marginsOf(status.constraints)) : null;
+  return worst === SAFETY.over ? 2 : worst === SAFETY.near ? 1 : 0;
+}
+
+function compareKeys(a, b) {
+  for (let i = 0; i < a.length; i += 1) {
+    if (a[i] < b[i]) return -1;
+    if (a[i] > b[i]) return 1;
+  }
+  return 0;
+}
+
+// The cells page shows one page of the fleet: a page of cells after the key `after` of its
+// address, filtered by its `q` (name) and `state`, as GET /v1/fleet answers them.
+const PAGE_SIZES = [100, 250, 1000];
 // The ETag of the fleet page shown: while the fleet is unchanged, the poll is answered 304
 // without a body and nothing is redrawn.
 let shownFleet = null;
 
+function pageSize() {
+  const asked = Number(new URLSearchParams(location.search).get("limit"));
+  return PAGE_SIZES.includes(asked) ? asked : PAGE_SIZES[0];
+}
+
 function fleetPath() {
   const own = new URLSearchParams(location.search);
-  const query = new URLSearchParams({ limit: String(CELLS_PER_PAGE) });
+  const query = new URLSearchParams({ limit: String(pageSize()) });
   for (const name of ["after", "q", "state"]) {
     const value = own.get(name);
     if (value) query.set(name, value);
@@ -153,12 +267,54 @@ function drawPager(cells) {
     first.delete("after");
     links.push(el("a", { href: `/?${first}` }, "First page"));
   }
-  if (cells.length === CELLS_PER_PAGE) {
+  if (cells.length === pageSize()) {
     const next = new URLSearchParams(own);
     next.set("after", String(cells[cells.length - 1].cell_id));
-    links.push(el("a", { href: `/?${next}` }, `Next ${CELLS_PER_PAGE} cells`));
+    links.push(el("a", { href: `/?${next}` }, `Next ${pageSize()} cells`));
   }
   pager.replaceChildren(...links);
+}
+
+// The filter form shows the filters of the address it was submitted with.
+function fillFilters() {
+  const form = document.getElementById("filters");
+  if (!form) return;
+  const own = new URLSearchParams(location.search);
+  for (const name of ["q", "state", "sort", "limit"]) {
+    const field = form.elements.namedItem(name);
+    if (field && own.get(name)) field.value = own.get(name);
+  }
+  // Sorting needs no new request: the page sorts what it has.
+  form.elements.namedItem("sort").addEventListener("change", () => {
+    const params = new URLSearchParams(location.search);
+    params.set("sort", form.elements.namedItem("sort").value);
+    history.replaceState(null, "", `/?${params}`);
+    if (lastFleet) drawCells(lastFleet);
+  });
+}
+
+let lastFleet = null;
+let lastDrawn = 0;
+
+function drawCells(cells) {
+  const now = Date.now();
+  lastDrawn = now;
+  const sort = CELL_SORTS[new URLSearchParams(location.search).get("sort")] || CELL_SORTS.alerts;
+  const sorted = cells.map((cell) => ({ cell, key: sort(cell, now) }))
+    .sort((a, b) => compareKeys(a.key, b.key) || a.cell.cell_id - b.cell.cell_id)
+    .map((entry) => entry.cell);
+  const rows = sorted.map((cell) => cellRow(cell, now));
+  const body = document.getElementById("cells-body");
+  if (!rows.length) rows.push(el("tr", {}, el("td", { colspan: 9 }, "No cell matches.")));
+  body.replaceChildren(...rows);
+  labelCells(document.getElementById("cells"));
+  const alerting = cells.filter((cell) => alertsOf(statusOf(cell.session), now).length);
+  const banner = document.getElementById("alerts");
+  banner.hidden = !alerting.length;
+  banner.textContent = alerting.length
+    ? `⚠ ${alerting.length} cell${alerting.length > 1 ? "s" : ""} on this page need attention: ${alerting.slice(0, 5).map((c) => c.name).join(", ")}${alerting.length > 5 ? ", …" : ""} (listed first when sorted by alerts)`
+    : "";
+  document.getElementById("count").textContent = `${cells.length} cell${cells.length === 1 ? "" : "s"} on this page`;
 }
 
 async function refreshCells() {
@@ -170,18 +326,18 @@ async function refreshCells() {
     toLogin();
     throw new Error("not logged in");
   }
-  if (response.status === 304) return;
+  if (response.status === 304) {
+    // The data are unchanged, but a quiet gateway becomes stalled with time.
+    if (lastFleet && Date.now() - lastDrawn > 30000) drawCells(lastFleet);
+    return;
+  }
   if (!response.ok) throw new Error(`${path}: HTTP ${response.status}`);
   const fleet = await response.json();
   const etag = response.headers.get("etag");
   shownFleet = etag ? { path, etag } : null;
-  const cells = fleet ? fleet.cells : [];
-  const rows = cells.map(cellRow);
-  const body = document.getElementById("cells-body");
-  if (!rows.length) rows.push(el("tr", {}, el("td", { colspan: 8 }, "No cell registered yet.")));
-  body.replaceChildren(...rows);
-  labelCells(document.getElementById("cells"));
-  drawPager(cells);
+  lastFleet = fleet ? fleet.cells : [];
+  drawCells(lastFleet);
+  drawPager(lastFleet);
 }
 
 // Copies each column header onto its cells, so a phone can show rows as labelled cards.
@@ -196,37 +352,56 @@ function labelCells(table) {
 
 // ---- plots ------------------------------------------------------------------------------
 
-const PLOT = { width: 560, height: 260, left: 56, right: 16, top: 12, bottom: 40 };
-const DASHES = ["", "6 3", "2 3", "10 3 2 3"];
-const JOINT_COLOURS = 6; // .joint-0 … .joint-5 in dashboard.css
+const PLOT = { width: 560, height: 260, left: 56, right: 16, top: 22, bottom: 40 };
+const COLOURS = 6; // .c-0 … .c-5 in dashboard.css, one per joint or thermal point
 
-function niceRange(values) {
-  let low = Math.min(...values);
-  let high = Math.max(...values);
-  if (!Number.isFinite(low) || !Number.isFinite(high)) return [0, 1];
+// Ticks at 1, 2 or 5 × 10^k covering [low, high], and the range they span; the labels carry
+// as many decimals as the step needs, so an axis reads 27 / 30 / 33 °C, never 27.35.
+function niceTicks(low, high, wanted) {
+  if (!Number.isFinite(low) || !Number.isFinite(high)) return niceTicks(0, 1, wanted);
   if (high - low < 1e-9 * Math.max(1, Math.abs(high))) {
-    low -= 0.5;
-    high += 0.5;
+    const half = Math.max(0.5, Math.abs(high) * 0.01);
+    return niceTicks(low - half, high + half, wanted);
   }
-  const pad = 0.06 * (high - low);
-  return [low - pad, high + pad];
+  const raw = (high - low) / Math.max(1, wanted);
+  const magnitude = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 2.5, 5, 10].map((m) => m * magnitude).find((s) => s >= raw) || 10 * magnitude;
+  const first = Math.floor(low / step + 1e-9) * step;
+  const last = Math.ceil(high / step - 1e-9) * step;
+  const decimals = Math.max(0, -Math.floor(Math.log10(step) + 1e-9) + (step / magnitude === 2.5 ? 1 : 0));
+  const ticks = [];
+  for (let t = first; t <= last + step / 2; t += step) ticks.push(t);
+  return { low: first, high: last, ticks, label: (t) => signed(t.toFixed(decimals)) };
 }
 
-// series: [{ label, points: [[x, y, flag]], best }], limits: [{ y, label }]
-// integerX: evaluations from 0; exactX: the x-axis spans the data exactly (time of a motion).
-function drawPlot(container, { label, xLabel, yLabel, series, limits, markers, integerX, exactX, axisColours }) {
+// series: [{ label, points: [[x, y, flag]], colour, dashed, step, cls, markers }]
+// limits: [{ y, colour }] drawn as dashed lines, named in the legend beside the plot;
+// bands: [{ x0, x1, label, cls }] shaded spans of the x axis, named at the top.
+// integerX: evaluations; exactX: the x-axis spans the data exactly (time of a motion).
+function drawPlot(container, { label, xLabel, yLabel, series, limits, bands, integerX, exactX }) {
   const xs = series.flatMap((s) => s.points.map((p) => p[0]));
   const ys = series.flatMap((s) => s.points.map((p) => p[1])).concat((limits || []).map((l) => l.y));
-  let [x0, x1] = integerX
-    ? [Math.min(0, ...xs), Math.max(1, ...xs)]
-    : niceRange(xs.length ? xs : [0, 1]);
-  if (exactX && xs.length && Math.max(...xs) > Math.min(...xs)) [x0, x1] = [Math.min(...xs), Math.max(...xs)];
-  const [y0, y1] = niceRange(ys.length ? ys : [0, 1]);
+  let x;
+  if (exactX && xs.length && Math.max(...xs) > Math.min(...xs)) {
+    const ticks = niceTicks(Math.min(...xs), Math.max(...xs), 5);
+    x = { ...ticks, low: Math.min(...xs), high: Math.max(...xs) };
+    x.ticks = x.ticks.filter((t) => t >= x.low - 1e-9 && t <= x.high + 1e-9);
+  } else if (integerX) {
+    const high = Math.max(1, ...xs);
+    const ticks = niceTicks(0, high, 6);
+    const step = Math.max(1, Math.round(ticks.ticks[1] - ticks.ticks[0]));
+    const list = [];
+    for (let t = 0; t <= high + 0.5; t += step) list.push(t);
+    x = { low: -0.5, high: high + 0.5, ticks: list, label: (t) => String(t) };
+  } else {
+    x = niceTicks(Math.min(...(xs.length ? xs : [0])), Math.max(...(xs.length ? xs : [1])), 5);
+  }
+  const y = niceTicks(Math.min(...(ys.length ? ys : [0])), Math.max(...(ys.length ? ys : [1])), 5);
   const innerW = PLOT.width - PLOT.left - PLOT.right;
   const innerH = PLOT.height - PLOT.top - PLOT.bottom;
-  const sx = (x) => PLOT.left + ((x - x0) / (x1 - x0)) * innerW;
-  const sy = (y) => PLOT.top + (1 - (y - y0) / (y1 - y0)) * innerH;
-  const count = series.reduce((n, s) => n + s.points.length, 0);
+  const sx = (v) => PLOT.left + ((v - x.low) / (x.high - x.low)) * innerW;
+  const sy = (v) => PLOT.top + (1 - (v - y.low) / (y.high - y.low)) * innerH;
+  const count = series.filter((s) => !s.derived).reduce((n, s) => n + s.points.length, 0);
   const root = svg("svg", {
     viewBox: `0 0 ${PLOT.width} ${PLOT.height}`,
     role: "img",
@@ -234,49 +409,69 @@ function drawPlot(container, { label, xLabel, yLabel, series, limits, markers, i
     "data-points": count,
   });
   root.append(svg("title", {}, label));
-  for (let i = 0; i <= 4; i += 1) {
-    const y = y0 + ((y1 - y0) * i) / 4;
-    root.append(svg("line", { class: "grid", x1: PLOT.left, x2: PLOT.width - PLOT.right, y1: sy(y), y2: sy(y) }));
-    root.append(svg("text", { x: PLOT.left - 4, y: sy(y) + 4, "text-anchor": "end" }, y.toPrecision(4)));
-    const x = x0 + ((x1 - x0) * i) / 4;
-    const xText = integerX ? String(Math.round(x)) : x.toPrecision(3);
-    root.append(svg("text", { x: sx(integerX ? Math.round(x) : x), y: PLOT.height - PLOT.bottom + 14, "text-anchor": "middle" }, xText));
+  for (const band of bands || []) {
+    const left = sx(band.x0 - 0.5);
+    const width = Math.max(1, sx(band.x1 + 0.5) - left);
+    root.append(svg("rect", { class: `band ${band.cls}`, x: left.toFixed(1), y: PLOT.top, width: width.toFixed(1), height: innerH, "data-phase": band.cls }));
+    // The band's name goes above the plot area, never over the data; a narrow band keeps it
+    // for the legend only.
+    if (width > 7 * band.label.length) {
+      root.append(svg("text", { class: "band-label", x: (left + width / 2).toFixed(1), y: PLOT.top - 6, "text-anchor": "middle" }, band.label));
+    }
+  }
+  for (const t of y.ticks) {
+    root.append(svg("line", { class: "grid", x1: PLOT.left, x2: PLOT.width - PLOT.right, y1: sy(t), y2: sy(t) }));
+    root.append(svg("text", { x: PLOT.left - 4, y: sy(t) + 4, "text-anchor": "end" }, y.label(t)));
+  }
+  for (const t of x.ticks) {
+    root.append(svg("line", { class: "axis", x1: sx(t), x2: sx(t), y1: PLOT.height - PLOT.bottom, y2: PLOT.height - PLOT.bottom + 4 }));
+    root.append(svg("text", { x: sx(t), y: PLOT.height - PLOT.bottom + 15, "text-anchor": "middle" }, x.label(t)));
   }
   root.append(svg("line", { class: "axis", x1: PLOT.left, x2: PLOT.left, y1: PLOT.top, y2: PLOT.height - PLOT.bottom }));
   root.append(svg("line", { class: "axis", x1: PLOT.left, x2: PLOT.width - PLOT.right, y1: PLOT.height - PLOT.bottom, y2: PLOT.height - PLOT.bottom }));
   root.append(svg("text", { x: PLOT.left + innerW / 2, y: PLOT.height - 6, "text-anchor": "middle" }, xLabel));
   root.append(svg("text", { x: 12, y: PLOT.top + innerH / 2, transform: `rotate(-90 12 ${PLOT.top + innerH / 2})`, "text-anchor": "middle" }, yLabel));
-  // Points sharing a limit share its line and its label.
-  const merged = [];
   for (const limit of limits || []) {
-    const same = merged.find((m) => Math.abs(m.y - limit.y) < 1e-9 * Math.max(1, Math.abs(limit.y)));
-    if (same) same.label += `, ${limit.label.replace(/^limit /, "")}`;
-    else merged.push({ ...limit });
+    root.append(svg("line", { class: `limit ${limit.colour || ""}`, x1: PLOT.left, x2: PLOT.width - PLOT.right, y1: sy(limit.y), y2: sy(limit.y), "data-y": limit.y }));
   }
-  for (const limit of merged) {
-    root.append(svg("line", { class: "limit", x1: PLOT.left, x2: PLOT.width - PLOT.right, y1: sy(limit.y), y2: sy(limit.y) }));
-    root.append(svg("text", { x: PLOT.width - PLOT.right - 2, y: sy(limit.y) - 3, "text-anchor": "end" }, limit.label));
-  }
-  series.forEach((s, index) => {
-    if (!s.points.length) return;
-    const path = s.points.map((p, i) => `${i ? "L" : "M"}${sx(p[0]).toFixed(1)},${sy(p[1]).toFixed(1)}`).join("");
-    const colour = axisColours ? ` joint-${s.axis % JOINT_COLOURS}` : "";
-    const line = svg("path", { class: `series${s.best ? " best" : ""}${colour}`, d: path });
-    line.append(svg("title", {}, s.label));
-    if (!axisColours && !s.best && DASHES[index % DASHES.length]) line.setAttribute("stroke-dasharray", DASHES[index % DASHES.length]);
-    root.append(line);
-    if (markers) {
+  for (const s of series) {
+    if (!s.points.length) continue;
+    const cls = `series ${s.cls || ""} ${s.colour || ""}${s.dashed ? " dashed" : ""}`;
+    if (s.line !== false) {
+      let d = "";
+      s.points.forEach((p, i) => {
+        const px = sx(p[0]).toFixed(1);
+        const py = sy(p[1]).toFixed(1);
+        if (!i) d += `M${px},${py}`;
+        else if (s.step) d += `H${px}V${py}`;
+        else d += `L${px},${py}`;
+      });
+      if (s.step) d += `H${sx(s.points[s.points.length - 1][0] + 0.5).toFixed(1)}`;
+      const line = svg("path", { class: cls, d });
+      if (s.values) line.setAttribute("data-values", JSON.stringify(s.values));
+      line.append(svg("title", {}, s.label));
+      root.append(line);
+    }
+    if (s.markers) {
       for (const p of s.points) {
-        const dot = svg("circle", { class: `point${p[2] === false ? " infeasible" : ""}`, cx: sx(p[0]).toFixed(1), cy: sy(p[1]).toFixed(1), r: 3 });
-        dot.append(svg("title", {}, `${s.label}: evaluation ${p[0]}, ${p[1].toPrecision(5)}${p[2] === false ? " (over the limit)" : ""}`));
+        const infeasible = p[2] === false;
+        const dot = svg("circle", { class: `point ${s.colour || ""}${infeasible ? " infeasible" : ""}`, cx: sx(p[0]).toFixed(1), cy: sy(p[1]).toFixed(1), r: 3.2 });
+        dot.append(svg("title", {}, `${s.label}: evaluation ${p[0]}, ${signed(p[1].toPrecision(5))}${infeasible ? " (over the limit)" : ""}`));
         root.append(dot);
       }
     }
-    const last = s.points[s.points.length - 1];
-    if (series.length > 1 && markers) root.append(svg("text", { x: sx(last[0]) - 4, y: sy(last[1]) - 6, "text-anchor": "end" }, s.label));
-  });
+  }
   container.replaceChildren(root);
   container.setAttribute("data-points", count);
+}
+
+// A legend under a plot: [{ label, swatch: "line" | "dashed" | "dot" | "hollow" | "band", cls }].
+function legend(entries) {
+  const list = el("ul", { class: "legend" });
+  for (const entry of entries) {
+    list.append(el("li", { "data-legend": entry.key || entry.label }, el("span", { class: `swatch ${entry.swatch} ${entry.cls || ""}` }), entry.label));
+  }
+  return list;
 }
 
 // Velocity and torque of each motion, sampled by the service through the cell's dynamics
@@ -295,8 +490,8 @@ function traceSeries(trace, field, isBest) {
   return trace[field].map((values, axis) => ({
     label: `${isBest ? "best " : ""}J${axis + 1}`,
     points: trace.time_s.map((t, i) => [t, values[i]]),
-    best: isBest,
-    axis,
+    dashed: isBest,
+    colour: `c-${axis % COLOURS}`,
   }));
 }
 
@@ -307,12 +502,37 @@ function peakSummary(trace) {
 }
 
 function jointLegend(axes) {
-  const list = el("ul", { class: "legend" });
-  for (let axis = 0; axis < axes; axis += 1) {
-    list.append(el("li", {}, el("span", { class: `swatch joint-${axis % JOINT_COLOURS}` }), `J${axis + 1}`));
+  const entries = [];
+  for (let axis = 0; axis < axes; axis += 1) entries.push({ label: `J${axis + 1}`, swatch: "line", cls: `c-${axis % COLOURS}` });
+  entries.push({ label: "current cycle", swatch: "line" }, { label: "best cycle", swatch: "dashed" });
+  return legend(entries);
+}
+
+// Per sign, the one joint limit the motion comes closest to (as a share of that joint's
+// limit): one line above and one below, named once under the plot.
+function closestLimits(series, limits, unit) {
+  const peaks = { up: [], down: [] };
+  series.forEach((s) => {
+    const axis = Number(s.colour.slice(2));
+    for (const p of s.points) {
+      peaks.up[axis] = Math.max(peaks.up[axis] || 0, p[1]);
+      peaks.down[axis] = Math.max(peaks.down[axis] || 0, -p[1]);
+    }
+  });
+  const lines = [];
+  const words = [];
+  for (const [sign, factor] of [["up", 1], ["down", -1]]) {
+    let best = null;
+    (limits || []).forEach((limit, axis) => {
+      const share = (peaks[sign][axis] || 0) / limit;
+      if (share >= LIMIT_SHOWN_FROM && (!best || share > best.share)) best = { axis, limit, share };
+    });
+    if (best) {
+      lines.push({ y: factor * best.limit });
+      words.push(`${factor > 0 ? "+" : MINUS}${fmt(best.limit, 1)} ${unit} (J${best.axis + 1}, reached to ${(100 * best.share).toFixed(0)} %)`);
+    }
   }
-  list.append(el("li", {}, el("span", { class: "swatch" }), "current cycle"), el("li", {}, el("span", { class: "swatch dashed" }), "best cycle"));
-  return list;
+  return { lines, text: words.length ? `Dashed red: the closest joint limit, ${words.join("; ")}` : "No joint limit within reach (under half of every limit)." };
 }
 
 function drawProfiles(profiles) {
@@ -322,17 +542,15 @@ function drawProfiles(profiles) {
   const count = Math.max(current.length, best.length);
   const figures = [];
   for (let index = 0; index < count; index += 1) {
-    const figure = el("figure", { "data-motion": index + 1 }, el("figcaption", {}, `Motion ${index + 1}`));
+    const figure = el("figure", { "data-motion": index + 1 }, el("figcaption", {}, `Motion M${index + 1}`));
     figure.append(jointLegend((profiles.torque_limit || []).length));
     for (const kind of PROFILE_KINDS) {
       const series = traceSeries(current[index], kind.field, false).concat(traceSeries(best[index], kind.field, true));
-      const peak = Math.max(0, ...series.flatMap((s) => s.points.map((p) => Math.abs(p[1]))));
-      const limits = (profiles[kind.limit] || []).flatMap((limit, axis) =>
-        peak >= LIMIT_SHOWN_FROM * limit ? [{ y: limit, label: `limit J${axis + 1}` }, { y: -limit, label: `limit J${axis + 1}` }] : []);
-      const label = `Motion ${index + 1}: joint ${kind.name} [${kind.unit}] against time [s]`;
+      const limits = closestLimits(series, profiles[kind.limit], kind.unit);
+      const label = `Motion M${index + 1}: joint ${kind.name} [${kind.unit}] against time [s]`;
       const plot = el("div", { class: "plot", id: `${kind.field}-plot-${index + 1}`, "data-kind": kind.field });
-      figure.append(el("p", { class: "hint" }, `Joint ${kind.name} [${kind.unit}]`), plot);
-      drawPlot(plot, { label, xLabel: "time [s]", yLabel: `${kind.name} [${kind.unit}]`, series, limits, markers: false, exactX: true, axisColours: true });
+      figure.append(el("p", { class: "hint" }, `Joint ${kind.name} [${kind.unit}]`), plot, el("p", { class: "hint limit-note" }, limits.text));
+      drawPlot(plot, { label, xLabel: "time [s]", yLabel: `${kind.name} [${kind.unit}]`, series, limits: limits.lines, exactX: true });
     }
     const summary = peakSummary(current[index] || best[index]);
     if (summary) figure.append(el("p", { class: "hint" }, `${current[index] ? "Current" : "Best"} cycle, ${summary}`));
@@ -344,21 +562,15 @@ function drawProfiles(profiles) {
 
 // ---- session page -----------------------------------------------------------------------
 
-/** What keeps one motion from running faster, in words. */
+/** What keeps one motion, or one setting, from running faster, in words. */
 function describeBinding(binding) {
   if (!binding) return "—";
   switch (binding.kind) {
-    case "thermal_limit": return `thermal limit P${binding.point + 1}`;
-    case "joint_limit": return `joint ${binding.joint + 1} ${binding.quantity} limit`;
-    case "user_bound": return `${binding.bound} ${fmt(binding.scale, 2)}`;
+    case "thermal_limit": return `thermal point P${binding.point + 1} at its limit`;
+    case "joint_limit": return `J${binding.joint + 1} ${binding.quantity} limit`;
+    case "user_bound": return `${binding.bound === "max_scale" ? "upper" : "lower"} scale bound (${fmt(binding.scale, 2)} × nominal)`;
     default: return "nothing (could go faster)";
   }
-}
-
-/** Per motion of the best cycle, what binds it. */
-function describeBindings(bindings) {
-  if (!Array.isArray(bindings) || bindings.length === 0) return "—";
-  return bindings.map((m) => `M${m.motion + 1}: ${describeBinding(m.binding)}`).join("; ");
 }
 
 /** The noise of one cycle's temperature prediction: told in K, or learnt relative to the rise. */
@@ -380,8 +592,8 @@ function describeGuard(guard, cycles) {
   return cycles ? `idle (${cycles} guard cycles so far)` : "idle";
 }
 
-function summaryItem(term, value) {
-  return el("div", {}, el("dt", {}, term), el("dd", {}, value));
+function summaryItem(term, value, attrs) {
+  return el("div", attrs || {}, el("dt", {}, term), el("dd", {}, value));
 }
 
 function parameterLabels(count, motions) {
@@ -394,7 +606,7 @@ function parameterLabels(count, motions) {
 function drawParameters(current, best, motions) {
   const count = Math.max(current ? current.length : 0, best ? best.length : 0);
   const labels = parameterLabels(count, motions);
-  const head = el("tr", {}, el("th", { scope: "col" }, "Point"), ...labels.map((l) => el("th", { scope: "col", class: "num" }, l)));
+  const head = el("tr", {}, el("th", { scope: "col" }, "Cycle"), ...labels.map((l) => el("th", { scope: "col", class: "num" }, l)));
   document.getElementById("parameters-head").replaceChildren(head);
   const rows = [];
   for (const [name, values] of [["current", current], ["best", best]]) {
@@ -404,17 +616,251 @@ function drawParameters(current, best, motions) {
   document.getElementById("parameters-body").replaceChildren(...rows);
 }
 
+// The phase of each history row, for the bands of the cycle-time plot and the table: the
+// nominal's cycles, the search for a feasible start, the first 2n+1 evaluations of the
+// derivative-free search (its model is built from them, so they explore on purpose and are
+// often slower than nominal), the optimizer's search, confirmations on fresh cycles and the
+// live guard's cycles.
+const PHASES = {
+  nominal: "nominal cycles",
+  start: "feasible start",
+  model: "model building",
+  optimize: "optimizing",
+  confirm: "confirming",
+  guard: "guard",
+};
+
+function phasesOf(history, strategy) {
+  const optimizeRows = history.filter((row) => row.purpose === "optimize");
+  const n = optimizeRows.length ? optimizeRows[0].parameters.length : 0;
+  const initialSet = strategy === "derivative_free" ? 2 * n + 1 : 0;
+  let optimizeSeen = 0;
+  let candidate = Infinity;
+  return history.map((row) => {
+    let phase = row.purpose === "retreat" ? "start" : row.purpose;
+    if (row.purpose === "optimize") {
+      optimizeSeen += 1;
+      if (optimizeSeen <= initialSet) phase = "model";
+    }
+    // As the session counts its improving and exploring cycles: a start, retreat or optimizer
+    // point improves when it is the fastest screened within the limits so far.
+    let role = null;
+    if (["start", "retreat", "optimize"].includes(row.purpose) && isNumber(row.cycle_time_s)) {
+      role = row.feasible && row.cycle_time_s < candidate ? "improving" : "exploring";
+      if (role === "improving") candidate = row.cycle_time_s;
+    }
+    return { phase: PHASES[phase] ? phase : "optimize", role };
+  });
+}
+
+// Contiguous runs of one phase, as shaded bands.
+function phaseBands(history, phases) {
+  const bands = [];
+  history.forEach((row, i) => {
+    const phase = phases[i].phase;
+    const last = bands[bands.length - 1];
+    if (last && last.cls === phase && row.evaluation === last.x1 + 1) last.x1 = row.evaluation;
+    else bands.push({ x0: row.evaluation, x1: row.evaluation, cls: phase, label: PHASES[phase] });
+  });
+  return bands;
+}
+
+// Step lines over the measured evaluations: per evaluation, the fastest cycle time so far of
+// the rows that `counts` takes, from the first one.
+function runningBest(measured, counts) {
+  const points = [];
+  let best = Infinity;
+  for (const row of measured) {
+    if (counts(row) && row.cycle_time_s < best) best = row.cycle_time_s;
+    if (Number.isFinite(best)) points.push([row.evaluation, best]);
+  }
+  return points;
+}
+
+// The best so far as the session keeps it (its best cycle time and result): the nominal within
+// the limits, then each cycle confirmed within the limits on fresh cycles.
+function bestSoFar(measured) {
+  return runningBest(measured, (row) => (row.purpose === "nominal" && row.feasible) || (row.purpose === "confirm" && row.confirmed === true));
+}
+
+// The fastest cycle screened within the limits, confirmed or not yet.
+function screenedBest(measured) {
+  return runningBest(measured, (row) => row.feasible && row.purpose !== "guard");
+}
+
+function drawCyclePlot(status, history, phases) {
+  const measured = history.filter((row) => isNumber(row.cycle_time_s));
+  const best = bestSoFar(measured);
+  const nominal = isNumber(status.nominal_cycle_time_s) ? [{ y: status.nominal_cycle_time_s, colour: "nominal" }] : [];
+  const bands = phaseBands(history, phases);
+  drawPlot(document.getElementById("cycle-plot"), {
+    label: "Measured cycle time per evaluation",
+    xLabel: "evaluation",
+    yLabel: "cycle time [s]",
+    series: [
+      { label: "cycle time", points: measured.map((row) => [row.evaluation, row.cycle_time_s, row.feasible]), markers: true, line: false },
+      { label: "fastest screened within the limits, confirmed or not", points: screenedBest(measured), step: true, cls: "screened", derived: true },
+      { label: "best so far, confirmed within the limits", points: best, step: true, cls: "best-so-far", derived: true, values: best.map((p) => p[1]) },
+    ],
+    limits: nominal,
+    bands,
+    integerX: true,
+  });
+  const present = [...new Set(bands.map((b) => b.cls))];
+  const entries = [
+    { label: "within the limits", swatch: "dot", key: "feasible" },
+    { label: "over a limit", swatch: "hollow", key: "infeasible" },
+    { label: "best so far (confirmed)", swatch: "line", cls: "best-so-far", key: "best-so-far" },
+    { label: "fastest screened, awaiting confirmation", swatch: "dashed", cls: "screened", key: "screened" },
+    { label: "nominal cycle time", swatch: "dashed", cls: "nominal", key: "nominal" },
+    ...present.map((cls) => ({ label: PHASES[cls], swatch: "band", cls, key: `phase-${cls}` })),
+  ];
+  document.getElementById("cycle-legend").replaceChildren(legend(entries));
+  const note = phases.some((p) => p.phase === "model")
+    ? "Model building: the search first measures 2n+1 spread settings to fit its model; slower cycles there are expected, not a fault."
+    : "";
+  document.getElementById("cycle-note").textContent = note;
+}
+
+function drawTemperaturePlot(status, measured) {
+  const limits = status.max_temperature_c || [];
+  const series = limits.map((_, j) => ({
+    label: `P${j + 1}`,
+    colour: `c-${j % COLOURS}`,
+    markers: true,
+    points: measured.filter((row) => row.predicted_temperature_c && row.predicted_temperature_c.length > j)
+      .map((row) => [row.evaluation, row.predicted_temperature_c[j], row.constraints[j] <= 0]),
+  }));
+  // Points sharing a limit share its line.
+  const groups = [];
+  limits.forEach((y, j) => {
+    const same = groups.find((g) => Math.abs(g.y - y) < 1e-9 * Math.max(1, Math.abs(y)));
+    if (same) same.points.push(j);
+    else groups.push({ y, points: [j] });
+  });
+  drawPlot(document.getElementById("temperature-plot"), {
+    label: "Predicted stabilized temperature per evaluation, with the limit of each point",
+    xLabel: "evaluation",
+    yLabel: "temperature [°C]",
+    series,
+    limits: groups.map((g) => ({ y: g.y, colour: groups.length > 1 ? `c-${g.points[0] % COLOURS}` : "" })),
+    integerX: true,
+  });
+  const entries = series.map((s) => ({ label: s.label, swatch: "line", cls: s.colour }));
+  for (const g of groups) {
+    entries.push({ label: `limit ${g.points.map((j) => `P${j + 1}`).join(", ")}: ${fmt(g.y, 1)} °C`, swatch: "dashed", cls: groups.length > 1 ? `c-${g.points[0] % COLOURS}` : "limit" });
+  }
+  entries.push({ label: "over the limit", swatch: "hollow" });
+  document.getElementById("temperature-legend").replaceChildren(legend(entries));
+}
+
+// The deploy panel: per motion of the best cycle, the settings as typed into the controller
+// (% of the joint limits) and what holds each one.
+function drawDeploy(result, status) {
+  const host = document.getElementById("deploy");
+  if (!result) {
+    host.replaceChildren(el("p", { class: "hint" }, "Nothing to deploy yet: no cycle has been measured within the limits."));
+    return;
+  }
+  const bindings = new Map((result.limited_by || []).map((b) => [b.motion, b]));
+  const confirmed = isNumber(result.measurements) ? `, confirmed on ${result.measurements} fresh cycle${result.measurements === 1 ? "" : "s"}` : "";
+  const heading = el("p", { class: "deploy-head" },
+    `${result.is_final ? "Final result" : "Best so far (the session is still running)"}: evaluation ${result.evaluation}, `
+    + `cycle time ${fmt(result.cycle_time_s, 3)} s against ${fmt(result.nominal_cycle_time_s, 3)} s nominal (gain ${pct(result.gain)})${confirmed}.`);
+  const head = el("tr", {},
+    el("th", { scope: "col" }, "Motion"),
+    el("th", { scope: "col", class: "num" }, "Acceleration [% of joint limits]"),
+    el("th", { scope: "col", class: "num" }, "Velocity [% of joint limits]"),
+    el("th", { scope: "col", class: "num" }, "Deceleration [% of joint limits]"),
+    el("th", { scope: "col" }, "Held by"));
+  const rows = (result.motions || []).map((motion) => {
+    const binding = bindings.get(motion.motion);
+    const row = el("tr", { "data-motion": motion.motion + 1 }, el("th", { scope: "row" }, `M${motion.motion + 1}`));
+    const settings = motion.settings || {};
+    if (settings.kind === "bang_zero_bang" && settings.percent_of_limits) {
+      const own = binding && binding.settings ? binding.settings : {};
+      for (const [field, name] of [["acceleration_pct", "acceleration"], ["velocity_pct", "velocity"], ["deceleration_pct", "deceleration"]]) {
+        const value = settings.percent_of_limits[field];
+        const held = own[name] && own[name].kind !== "none" ? el("span", { class: "held" }, describeBinding(own[name])) : "";
+        row.append(el("td", { class: "num", "data-setting": name }, el("strong", {}, `${fmt(value, 1)} %`), held));
+      }
+    } else {
+      row.append(el("td", { colspan: 3 }, `spline motion, thermal budget ${fmt(settings.budget_k_s, 1)} K·s (streamed by the gateway)`));
+    }
+    row.append(el("td", { class: binding && binding.binding.kind !== "none" ? "binding" : "" }, describeBinding(binding && binding.binding)));
+    return row;
+  });
+  const table = el("table", { id: "deploy-table" }, el("thead", {}, head), el("tbody", {}, ...rows));
+  const notes = [];
+  if (status && status.best_predicted_temperature_c) {
+    const margins = marginsOf(result.constraints);
+    const list = el("span", { class: "margins inline" }, ...margins.map((m, j) => safetyBadge(j, m)));
+    notes.push(el("p", { class: "hint" }, "Temperature margin at this cycle: ", list));
+  }
+  host.replaceChildren(heading, el("div", { class: "scroll" }, table), ...notes);
+  labelCells(table);
+}
+
+// The evaluation table, newest first, and the same rows as a CSV file for a spreadsheet.
+let csvUrl = null;
+
+function csvCell(value) {
+  const text = value === null || value === undefined ? "" : String(value);
+  return /[",\n]/.test(text) ? `"${text.replace(/"/g, '""')}"` : text;
+}
+
+function historyCsv(history, phases, motions) {
+  const points = Math.max(0, ...history.map((row) => (row.predicted_temperature_c || []).length));
+  const parameters = Math.max(0, ...history.map((row) => (row.parameters || []).length));
+  const labels = parameterLabels(parameters, motions).map((l) => l.replace(/ /g, "_"));
+  const header = ["evaluation", "purpose", "phase", "role", "cycles", "cycle_time_s", "within_limits", "failed", "confirmed"];
+  for (let j = 0; j < points; j += 1) header.push(`P${j + 1}_predicted_c`, `P${j + 1}_margin_pct`);
+  header.push(...labels);
+  const lines = [header.join(",")];
+  history.forEach((row, i) => {
+    const cells = [row.evaluation, row.purpose, phases[i].phase, phases[i].role, (row.cycles || []).length,
+      row.cycle_time_s, row.feasible, row.failed, row.confirmed];
+    for (let j = 0; j < points; j += 1) {
+      const scaled = (row.constraints || [])[j];
+      cells.push((row.predicted_temperature_c || [])[j], isNumber(scaled) ? (-100 * scaled).toFixed(3) : null);
+    }
+    for (let k = 0; k < parameters; k += 1) cells.push((row.parameters || [])[k]);
+    lines.push(cells.map(csvCell).join(","));
+  });
+  return `${lines.join("\n")}\n`;
+}
+
+function drawHistory(id, history, phases, motions) {
+  const rows = history.map((row, i) => el("tr", { "data-evaluation": row.evaluation },
+    el("th", { scope: "row", class: "num" }, row.evaluation),
+    el("td", {}, `${PHASES[phases[i].phase]}${phases[i].role ? ` · ${phases[i].role}` : ""}`),
+    el("td", { class: "num" }, (row.cycles || []).length),
+    el("td", { class: "num" }, row.failed ? "failed" : fmt(row.cycle_time_s, 3)),
+    el("td", {}, el("span", { class: "margins inline" }, ...marginsOf(row.constraints).map((m, j) => safetyBadge(j, m)))),
+    el("td", {}, row.confirmed === true ? "confirmed" : row.confirmed === false ? "not confirmed" : "")));
+  document.getElementById("history-body").replaceChildren(...rows.reverse());
+  if (csvUrl) URL.revokeObjectURL(csvUrl);
+  csvUrl = URL.createObjectURL(new Blob([historyCsv(history, phases, motions)], { type: "text/csv" }));
+  const link = document.getElementById("history-csv");
+  link.href = csvUrl;
+  link.download = `cycletune-session-${id}-evaluations.csv`;
+  link.dataset.rows = String(history.length);
+  link.hidden = false;
+  document.getElementById("history-count").textContent = `${history.length} evaluation${history.length === 1 ? "" : "s"}, newest first`;
+}
+
 let shownProfiles = null;
 
 async function refreshSession(id) {
   // `next` may long-poll for a PLC gateway; a dashboard asks it not to wait.
-  const [body, historyBody, result, next] = await Promise.all([
+  const [body, historyBody, next] = await Promise.all([
     getJson(`/v1/sessions/${id}`),
     getJson(`/v1/sessions/${id}/history`),
-    getJson(`/v1/sessions/${id}/result`),
     getJson(`/v1/sessions/${id}/next?wait_s=0`),
   ]);
   const status = statusOf(body);
+  // Before a cycle within the limits there is no result: not asking keeps the console clean.
+  const result = status && isNumber(status.best_cycle_time_s) ? await getJson(`/v1/sessions/${id}/result`) : null;
   if (!status) {
     document.getElementById("title").textContent = `Session ${id} not found`;
     return;
@@ -427,65 +873,59 @@ async function refreshSession(id) {
   }
   document.getElementById("title").textContent = `Session ${id}${cellName ? ` · ${cellName}` : ""}`;
   document.title = `cycletune · session ${id}`;
-  const history = listOf(historyBody);
+  const history = historyBody && Array.isArray(historyBody.history) ? historyBody.history : listOf(historyBody);
+  const phases = phasesOf(history, status.strategy);
+  const budget = status.spec && status.spec.stop ? status.spec.stop.max_cycles : null;
+  const margins = marginsOf(status.constraints);
+  const worst = worstSafety(margins);
+  const ended = status.state !== "running" && status.state !== "paused";
   document.getElementById("summary").replaceChildren(
-    summaryItem("State", `${(status.state || "—").replace(/_/g, " ")}${status.stop_reason ? ` (${status.stop_reason.replace(/_/g, " ")})` : ""}`),
-    summaryItem("Phase", status.phase || "—"),
-    summaryItem("Cycles used", status.cycles_used ?? "—"),
-    summaryItem("Evaluations", status.evaluations ?? history.length),
-    summaryItem("Nominal tc [s]", fmt(status.nominal_cycle_time_s, 3)),
-    summaryItem("Current tc [s]", fmt(status.current_cycle_time_s, 3)),
-    summaryItem("Best tc [s]", fmt(status.best_cycle_time_s, 3)),
+    summaryItem("State", `${(status.state || "—").replace(/_/g, " ")}${status.stop_reason ? ` — ${stopWords(status.stop_reason)}` : ""}`, { "data-item": "state" }),
+    summaryItem("Cycles used", isNumber(budget)
+      ? `${status.cycles_used} of ${budget} (${Math.round((100 * status.cycles_used) / budget)} %)`
+      : String(status.cycles_used ?? "—"), { "data-item": "cycles" }),
+    summaryItem("Best cycle time", `${fmt(status.best_cycle_time_s, 3)} s`),
+    summaryItem("Nominal cycle time", `${fmt(status.nominal_cycle_time_s, 3)} s`),
     summaryItem("Gain", pct(status.gain)),
-    summaryItem("Candidate tc [s]", fmt(status.candidate_cycle_time_s, 3)),
-    summaryItem("Thermal noise", describeNoise(status.thermal_noise)),
-    summaryItem("Live guard", describeGuard(status.guard, status.guard_cycles)),
-    summaryItem("Limited by", describeBindings(status.best_limited_by)),
-    summaryItem("Outer iteration", status.outer_iteration ?? "—"),
-    summaryItem("Trust radius", fmt(status.trust_radius, 4)),
+    summaryItem(ended ? "Last cycle time" : "Current cycle time", `${fmt(status.current_cycle_time_s, 3)} s`),
+    summaryItem("Last evaluation", worst ? `${worst.symbol} ${worst.words}` : "—", { class: worst ? `safety-box ${worst.level}` : "" }),
+    summaryItem("Search cycles", `${status.improving_cycles ?? 0} improving, ${status.exploring_cycles ?? 0} exploring`),
   );
   const message = document.getElementById("message");
   message.hidden = !status.message;
   message.textContent = status.message || "";
 
-  const points = (status.max_temperature_c || []).map((limit, j) => {
-    const margin = status.constraints && status.constraints[j] !== undefined ? -status.constraints[j] : null;
-    const near = margin !== null && margin < NEAR_LIMIT;
-    return el("tr", {},
-      el("th", { scope: "row" }, `P${j + 1}`),
-      el("td", { class: "num" }, fmt((status.predicted_temperature_c || [])[j], 2)),
-      el("td", { class: "num" }, fmt((status.best_predicted_temperature_c || [])[j], 2)),
-      el("td", { class: "num" }, fmt(limit, 2)),
-      el("td", {}, el("span", { class: near ? "near" : "" }, `${near ? "▲ " : ""}${pct(margin)}${near ? " near limit" : ""}`)),
-      el("td", { class: "num" }, fmt((status.multipliers || [])[j], 3)),
-      el("td", { class: "num" }, fmt((status.penalties || [])[j], 3)));
-  });
+  const points = (status.max_temperature_c || []).map((limit, j) => el("tr", {},
+    el("th", { scope: "row" }, `P${j + 1}`),
+    el("td", { class: "num" }, fmt((status.predicted_temperature_c || [])[j], 2)),
+    el("td", { class: "num" }, fmt((status.best_predicted_temperature_c || [])[j], 2)),
+    el("td", { class: "num" }, fmt(limit, 2)),
+    el("td", {}, safetyBadge(j, margins[j]))));
   document.getElementById("points-body").replaceChildren(...points);
 
-  const measured = history.filter((row) => typeof row.cycle_time_s === "number");
-  drawPlot(document.getElementById("cycle-plot"), {
-    label: "Measured cycle time per evaluation",
-    xLabel: "evaluation",
-    yLabel: "cycle time [s]",
-    series: [{ label: "cycle time", points: measured.map((row) => [row.evaluation, row.cycle_time_s, row.feasible]) }],
-    limits: typeof status.nominal_cycle_time_s === "number" ? [{ y: status.nominal_cycle_time_s, label: "nominal" }] : [],
-    markers: true,
-    integerX: true,
-  });
-  const pointCount = (status.max_temperature_c || []).length;
-  drawPlot(document.getElementById("temperature-plot"), {
-    label: "Predicted stabilized temperature per evaluation, with the limit of each point",
-    xLabel: "evaluation",
-    yLabel: "temperature [°C]",
-    series: Array.from({ length: pointCount }, (_, j) => ({
-      label: `P${j + 1}`,
-      points: measured.filter((row) => row.predicted_temperature_c && row.predicted_temperature_c.length > j)
-        .map((row) => [row.evaluation, row.predicted_temperature_c[j], row.constraints[j] <= 0]),
-    })),
-    limits: (status.max_temperature_c || []).map((y, j) => ({ y, label: `limit P${j + 1}` })),
-    markers: true,
-    integerX: true,
-  });
+  const measured = history.filter((row) => isNumber(row.cycle_time_s));
+  drawCyclePlot(status, history, phases);
+  drawTemperaturePlot(status, measured);
+  drawDeploy(result, status);
+  const motionCount = ((next && next.motions) || (result && result.motions) || []).length;
+  drawHistory(id, history, phases, motionCount);
+
+  document.getElementById("details-list").replaceChildren(
+    summaryItem("Strategy", status.strategy ? status.strategy.replace(/_/g, " ") : "—"),
+    summaryItem("Phase", status.phase || "—"),
+    summaryItem("Evaluations", status.evaluations ?? history.length),
+    summaryItem("Retreats", status.retreats ?? "—"),
+    summaryItem("Outer iteration", status.outer_iteration ?? "—"),
+    summaryItem("Trust radius", fmt(status.trust_radius, 4)),
+    summaryItem("Candidate cycle time", `${fmt(status.candidate_cycle_time_s, 3)} s`),
+    summaryItem("Thermal noise", describeNoise(status.thermal_noise)),
+    summaryItem("Live guard", describeGuard(status.guard, status.guard_cycles)),
+  );
+  const internals = (status.max_temperature_c || []).map((_, j) => el("tr", {},
+    el("th", { scope: "row" }, `P${j + 1}`),
+    el("td", { class: "num" }, fmt((status.multipliers || [])[j], 3)),
+    el("td", { class: "num" }, fmt((status.penalties || [])[j], 3))));
+  document.getElementById("internals-body").replaceChildren(...internals);
 
   // The profiles change only with the pending cycle and the best evaluation.
   const profilesKey = `${status.state}:${next ? next.cycle : "-"}:${result ? result.evaluation : "-"}`;
@@ -494,7 +934,6 @@ async function refreshSession(id) {
     shownProfiles = profilesKey;
   }
   const lastRow = history.length ? history[history.length - 1] : null;
-  const motionCount = ((next && next.motions) || (result && result.motions) || []).length;
   drawParameters(next ? next.parameters : lastRow && lastRow.parameters, result && result.parameters, motionCount);
 }
 
@@ -616,7 +1055,10 @@ document.addEventListener("DOMContentLoaded", () => {
     return;
   }
   showCaller();
-  if (page === "cells") poll(refreshCells);
+  if (page === "cells") {
+    fillFilters();
+    poll(refreshCells);
+  }
   if (page === "session") {
     const id = encodeURIComponent(decodeURIComponent(location.pathname.split("/").filter(Boolean).pop() || ""));
     follow(id, () => refreshSession(id));

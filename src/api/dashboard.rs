@@ -1,11 +1,14 @@
 //! The fleet dashboard: HTML pages and their static assets, embedded in the binary.
 //!
-//! `/` lists every cell with the state of its latest session, the cycles used, the current and
-//! best cycle time, the gain over nominal and the temperature margin of each representative
-//! point; `/sessions/{session_id}` plots one session's convergence (cycle time and predicted
-//! stabilized temperature per evaluation, with the limit) and the joint velocities of the
-//! current and best cycle. The pages are static: their script polls the JSON routes of `/v1`
-//! (cells, sessions, history, result, next) from the same origin, so nothing is fetched from
+//! `/` lists every cell with the state of its latest session, the cycles used out of the
+//! budget, the current and best cycle time, the gain over nominal, the temperature margin of
+//! each representative point and the alerts (a point over its limit, a failed session, a
+//! stalled gateway); `/sessions/{session_id}` shows what to deploy (per motion, the settings in
+//! % of the joint limits and what binds them), the convergence (cycle time with the best so far
+//! and the phases, predicted stabilized temperature per point, with the limits), the
+//! evaluations as a table and a CSV file, and the joint velocities and torques of the current
+//! and best cycle. The pages are static: their script polls the JSON routes of `/v1` (fleet,
+//! sessions, history, result, next, profiles) from the same origin, so nothing is fetched from
 //! another host and the service needs no template engine.
 
 use axum::http::{HeaderValue, header};
