@@ -65,6 +65,11 @@ function fmt(value, digits) {
   return isNumber(value) ? signed(value.toFixed(digits)) : "—";
 }
 
+// Seconds with their unit, or a dash alone when there is no value yet.
+function seconds(value) {
+  return isNumber(value) ? `${fmt(value, 3)} s` : "—";
+}
+
 function pct(value) {
   return isNumber(value) ? `${signed((100 * value).toFixed(1))} %` : "—";
 }
@@ -756,7 +761,7 @@ function drawTemperaturePlot(status, measured) {
 
 // The deploy panel: per motion of the best cycle, the settings as typed into the controller
 // (% of the joint limits) and what holds each one.
-function drawDeploy(result, status) {
+function drawDeploy(result, status, history) {
   const host = document.getElementById("deploy");
   if (!result) {
     host.replaceChildren(el("p", { class: "hint" }, "Nothing to deploy yet: no cycle has been measured within the limits."));
@@ -765,7 +770,8 @@ function drawDeploy(result, status) {
   const bindings = new Map((result.limited_by || []).map((b) => [b.motion, b]));
   const confirmed = isNumber(result.measurements) ? `, confirmed on ${result.measurements} fresh cycle${result.measurements === 1 ? "" : "s"}` : "";
   const heading = el("p", { class: "deploy-head" },
-    `${result.is_final ? "Final result" : "Best so far (the session is still running)"}: evaluation ${result.evaluation}, `
+    `${result.is_final ? "Final result" : "Best so far (the session is still running)"}: evaluation ${result.evaluation}`
+    + `${history.some((row) => row.evaluation === result.evaluation && row.purpose === "nominal") ? " (the nominal settings: no faster cycle confirmed yet)" : ""}, `
     + `cycle time ${fmt(result.cycle_time_s, 3)} s against ${fmt(result.nominal_cycle_time_s, 3)} s nominal (gain ${pct(result.gain)})${confirmed}.`);
   const head = el("tr", {},
     el("th", { scope: "col" }, "Motion"),
@@ -884,10 +890,10 @@ async function refreshSession(id) {
     summaryItem("Cycles used", isNumber(budget)
       ? `${status.cycles_used} of ${budget} (${Math.round((100 * status.cycles_used) / budget)} %)`
       : String(status.cycles_used ?? "—"), { "data-item": "cycles" }),
-    summaryItem("Best cycle time", `${fmt(status.best_cycle_time_s, 3)} s`),
-    summaryItem("Nominal cycle time", `${fmt(status.nominal_cycle_time_s, 3)} s`),
+    summaryItem("Best cycle time", seconds(status.best_cycle_time_s)),
+    summaryItem("Nominal cycle time", seconds(status.nominal_cycle_time_s)),
     summaryItem("Gain", pct(status.gain)),
-    summaryItem(ended ? "Last cycle time" : "Current cycle time", `${fmt(status.current_cycle_time_s, 3)} s`),
+    summaryItem(ended ? "Last cycle time" : "Current cycle time", seconds(status.current_cycle_time_s)),
     summaryItem("Last evaluation", worst ? `${worst.symbol} ${worst.words}` : "—", { class: worst ? `safety-box ${worst.level}` : "" }),
     summaryItem("Search cycles", `${status.improving_cycles ?? 0} improving, ${status.exploring_cycles ?? 0} exploring`),
   );
@@ -906,7 +912,7 @@ async function refreshSession(id) {
   const measured = history.filter((row) => isNumber(row.cycle_time_s));
   drawCyclePlot(status, history, phases);
   drawTemperaturePlot(status, measured);
-  drawDeploy(result, status);
+  drawDeploy(result, status, history);
   const motionCount = ((next && next.motions) || (result && result.motions) || []).length;
   drawHistory(id, history, phases, motionCount);
 
@@ -917,7 +923,7 @@ async function refreshSession(id) {
     summaryItem("Retreats", status.retreats ?? "—"),
     summaryItem("Outer iteration", status.outer_iteration ?? "—"),
     summaryItem("Trust radius", fmt(status.trust_radius, 4)),
-    summaryItem("Candidate cycle time", `${fmt(status.candidate_cycle_time_s, 3)} s`),
+    summaryItem("Candidate cycle time", seconds(status.candidate_cycle_time_s)),
     summaryItem("Thermal noise", describeNoise(status.thermal_noise)),
     summaryItem("Live guard", describeGuard(status.guard, status.guard_cycles)),
   );
