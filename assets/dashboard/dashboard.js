@@ -177,7 +177,7 @@ function alertsOf(status, now) {
   if (status.state === "failed") alerts.push("failed");
   const updated = Date.parse(status.updated_at);
   if (status.state === "running" && Number.isFinite(updated) && now - updated > STALLED_AFTER_MS) {
-    alerts.push(`stalled gateway: no cycle for ${Math.round((now - updated) / 60000)} min`);
+    alerts.push(`stalled gateway (${Math.round((now - updated) / 60000)} min)`);
   }
   return alerts;
 }
