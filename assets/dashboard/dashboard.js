@@ -317,7 +317,7 @@ function drawCells(cells) {
   const banner = document.getElementById("alerts");
   banner.hidden = !alerting.length;
   banner.textContent = alerting.length
-    ? `⚠ ${alerting.length} cell${alerting.length > 1 ? "s" : ""} on this page need attention: ${alerting.slice(0, 5).map((c) => c.name).join(", ")}${alerting.length > 5 ? ", …" : ""} (listed first when sorted by alerts)`
+    ? `⚠ ${alerting.length} cell${alerting.length > 1 ? "s on this page need" : " on this page needs"} attention: ${alerting.slice(0, 5).map((c) => c.name).join(", ")}${alerting.length > 5 ? ", …" : ""} (listed first when sorted by alerts)`
     : "";
   document.getElementById("count").textContent = `${cells.length} cell${cells.length === 1 ? "" : "s"} on this page`;
 }
