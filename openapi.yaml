@@ -71,6 +71,81 @@ paths:
                     const: ok
         "503":
           $ref: "#/components/responses/Unavailable"
+  /readyz:
+    get:
+      tags: [service]
+      operationId: ready
+      security: []
+      summary: Readiness, apart from liveness
+      description: |
+        Ready means alive, and the database's schema is the one this binary was built for:
+        every migration it embeds is applied with the same contents, none failed half-way, and
+        the database holds none this binary does not know. Load balancers and orchestrators
+        send requests only to ready servers; `cycletune healthcheck` asks this route.
+      responses:
+        "200":
+          description: The database answers and its schema is this version's.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [status, migrations]
+                properties:
+                  status:
+                    type: string
+                    const: ready
+                  migrations:
+                    type: integer
+                    minimum: 0
+                    description: Migrations applied, all of this binary's.
+              example:
+                status: ready
+                migrations: 4
+        "503":
+          description: The database does not answer, or its schema is not this version's.
+          content:
+            application/problem+json:
+              schema:
+                $ref: "#/components/schemas/Problem"
+              example:
+                type: about:blank
+                title: Service Unavailable
+                status: 503
+                detail: >-
+                  the database schema is not the one this cycletune expects: migration 4
+                  (measurement values) is not applied
+  /metrics:
+    get:
+      tags: [service]
+      operationId: metrics
+      summary: Metrics in the Prometheus text format
+      description: |
+        Requests by route template and status with latency histograms, measurements accepted
+        and refused, sessions per state, engine time per cycle, database pool connections,
+        waits and errors; the README's Metrics section lists them. The Prometheus text format
+        (0.0.4), or OpenMetrics text when `Accept` asks for `application/openmetrics-text`.
+        Scrapers read with a viewer token; on loopback in the `auto` mode none is needed. A
+        gateway token is refused: the metrics cover every cell.
+      responses:
+        "200":
+          description: The metrics.
+          content:
+            text/plain:
+              schema:
+                type: string
+              example: |
+                # HELP cycletune_measurements_accepted_total Measurements posted to a session's cycles and answered 200 (a re-post of a recorded cycle counts again).
+                # TYPE cycletune_measurements_accepted_total counter
+                cycletune_measurements_accepted_total 42
+            application/openmetrics-text:
+              schema:
+                type: string
+        "401":
+          $ref: "#/components/responses/Unauthenticated"
+        "403":
+          $ref: "#/components/responses/Forbidden"
+        "503":
+          $ref: "#/components/responses/Timeout"
   /:
     get:
       tags: [dashboard]

@@ -22,13 +22,21 @@ services:
       CYCLETUNE_LOG_FORMAT: json
     volumes:
       - cycletune-data:/data
+    # Healthy once ready: the database answers and its schema is migrated (GET /readyz).
+    healthcheck:
+      test: ["CMD", "cycletune", "healthcheck", "--timeout", "4"]
+      interval: 15s
+      timeout: 5s
+      start_period: 60s
+      retries: 3
     restart: unless-stopped
     stop_grace_period: 30s
 
   proxy:
     image: caddy:2
     depends_on:
-      - cycletune
+      cycletune:
+        condition: service_healthy
     ports:
       - "443:443"
       - "80:80"

@@ -54,6 +54,24 @@ pub enum Command {
     /// Drive many sessions of a cycletune server on this machine from simulated gateways and
     /// report posts per second, latency percentiles, memory and database growth.
     Loadtest(LoadtestArgs),
+    /// Ask a running server whether it is ready (`/readyz`) or alive (`/healthz`), for container
+    /// health checks: prints one line, exits 0 if so and 1 otherwise.
+    Healthcheck(HealthcheckArgs),
+}
+
+/// Options of `cycletune healthcheck`.
+#[derive(Debug, Args)]
+pub struct HealthcheckArgs {
+    /// Where the server listens (`host:port`, an unspecified address such as `0.0.0.0:8080`
+    /// being asked on loopback), or its base URL.
+    #[arg(long, env = "CYCLETUNE_LISTEN", default_value = "127.0.0.1:8080")]
+    pub address: String,
+    /// Ask whether it is alive (`/healthz`) rather than ready (`/readyz`).
+    #[arg(long)]
+    pub live: bool,
+    /// Longest wait for the answer [s].
+    #[arg(long, default_value_t = 5)]
+    pub timeout: u64,
 }
 
 /// Options of `cycletune loadtest`.

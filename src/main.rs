@@ -37,9 +37,11 @@ async fn run() -> ExitCode {
     let cli = Cli::parse();
     let default_filter = match cli.command {
         Command::Serve(_) => DEFAULT_LOG_FILTER,
-        Command::Sim(_) | Command::Demo(_) | Command::Token(_) | Command::Loadtest(_) => {
-            QUIET_LOG_FILTER
-        }
+        Command::Sim(_)
+        | Command::Demo(_)
+        | Command::Token(_)
+        | Command::Loadtest(_)
+        | Command::Healthcheck(_) => QUIET_LOG_FILTER,
     };
     // The service logs to stdout, as containers expect; the other commands print their
     // results there (a token's secret, a report), so their log goes to stderr.
@@ -56,6 +58,16 @@ async fn run() -> ExitCode {
             Ok(options) => cycletune::loadtest::run_and_print(options).await,
             Err(message) => Err(message),
         },
+        Command::Healthcheck(args) => {
+            let timeout = std::time::Duration::from_secs(args.timeout.max(1));
+            let outcome = api::health::check(&args.address, args.live, timeout).await;
+            println!("{}", outcome.line);
+            return if outcome.healthy {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::FAILURE
+            };
+        }
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,

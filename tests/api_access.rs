@@ -86,6 +86,8 @@ fn table() -> Vec<Row> {
     let empty = || Some(json!({}));
     vec![
         row(Method::GET, "/healthz", "/healthz", None, PUBLIC),
+        row(Method::GET, "/readyz", "/readyz", None, PUBLIC),
+        row(Method::GET, "/metrics", "/metrics", None, READ_ALL),
         row(Method::GET, "/", "/", None, PUBLIC),
         row(
             Method::GET,

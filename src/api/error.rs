@@ -236,6 +236,13 @@ impl IntoResponse for ApiError {
         }
         let body = serde_json::to_vec(&self.problem()).unwrap_or_default();
         let mut response = (self.status_code(), body).into_response();
+        if let Self::Internal { context } = inner
+            && context.starts_with(STORAGE_CONTEXT)
+        {
+            response
+                .extensions_mut()
+                .insert(super::metrics::DatabaseFailed);
+        }
         let headers = response.headers_mut();
         headers.insert(header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON));
         match inner {
@@ -263,9 +270,13 @@ impl From<SpecError> for ApiError {
     }
 }
 
+/// How the context of an internal error from the database begins; such errors are counted in
+/// `cycletune_db_errors_total`.
+const STORAGE_CONTEXT: &str = "storage: ";
+
 impl From<StoreError> for ApiError {
     fn from(err: StoreError) -> Self {
-        Self::internal(format!("storage: {err}"))
+        Self::internal(format!("{STORAGE_CONTEXT}{err}"))
     }
 }
 

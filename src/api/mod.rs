@@ -1,20 +1,24 @@
 //! The HTTP API of cycletune (axum): robot cells and their cyclic tasks under `/v1`, the
-//! OpenAPI contract at `/v1/openapi.yaml`, and `/healthz`.
+//! OpenAPI contract at `/v1/openapi.yaml`, `/healthz` (alive), `/readyz` (ready) and `/metrics`
+//! (Prometheus).
 //!
 //! One table, [`endpoints`], lists every (method, path, handler); the router is built from it and
 //! a test checks it against `openapi.yaml`. Every error is an [`ApiError`] answered as RFC 9457
 //! problem+json; request bodies go through the [`Json`] extractor, whose rejections are
 //! `ApiError`s too. Each route carries an [`Access`] class, checked before its handler
 //! ([`auth`]). Around the routes: request ids, request tracing, gzip, a body size limit, a
-//! timeout and, when origins are configured, CORS (tower-http).
+//! timeout and, when origins are configured, CORS (tower-http); outermost, the request
+//! metrics ([`metrics`]).
 
 pub mod auth;
 mod cells;
 pub mod dashboard;
 mod error;
 mod fleet;
+pub mod health;
 mod json;
 mod listen;
+pub mod metrics;
 mod sessions;
 mod tasks;
 mod tokens;
@@ -104,6 +108,8 @@ pub struct AppState {
     pub sessions: Sessions,
     /// The access checks; [`serve`] sets them for the address it listens on.
     guard: Arc<auth::Guard>,
+    /// What `/metrics` answers.
+    metrics: Arc<metrics::Metrics>,
     /// Turns true when the server starts shutting down, so that event streams end and let the
     /// graceful shutdown finish.
     shutdown: Arc<tokio::sync::watch::Sender<bool>>,
@@ -115,11 +121,13 @@ impl AppState {
         let sessions = Sessions::new(store.clone());
         // Until `serve` knows the address, nobody is anonymous.
         let guard = Arc::new(auth::Guard::new(&settings.auth, false));
+        let metrics = Arc::new(metrics::Metrics::new(&store, &sessions));
         Self {
             store,
             settings,
             sessions,
             guard,
+            metrics,
             shutdown: Arc::new(tokio::sync::watch::Sender::new(false)),
         }
     }
@@ -181,6 +189,9 @@ pub fn endpoints() -> Vec<Endpoint> {
     use Access::{Admin, Anyone, Drive, Engineer, Public, Read};
     vec![
         endpoint(Method::GET, "/healthz", Public, health),
+        // Readiness and metrics (issue 17): a scraper reads with a viewer token.
+        endpoint(Method::GET, "/readyz", Public, health::ready),
+        endpoint(Method::GET, "/metrics", Read, metrics::metrics),
         // The dashboard (issue 8): pages and their embedded assets.
         endpoint(Method::GET, "/", Public, dashboard::index),
         endpoint(
@@ -363,6 +374,7 @@ pub fn router(state: AppState) -> Router {
     let timeout = state.settings.request_timeout;
     let body_timeout = state.settings.connections.body_timeout;
     let cors = auth::cors_layer(&state.settings.auth);
+    let metrics = state.metrics.clone();
     let routes = endpoints()
         .into_iter()
         .fold(Router::new(), |router, endpoint| {
@@ -406,6 +418,9 @@ pub fn router(state: AppState) -> Router {
             .on_response(DefaultOnResponse::new().level(Level::INFO)),
         )
         .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid))
+        // Outside every other layer, so that timeouts and refused bodies are counted too; a
+        // layer of the router, so that it sees the matched route's template.
+        .layer(axum::middleware::from_fn_with_state(metrics, metrics::track))
 }
 
 /// Serves the application on `listener` until `shutdown` completes, then lets the requests in

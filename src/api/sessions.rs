@@ -361,8 +361,20 @@ pub(super) async fn record(
     headers: HeaderMap,
     body: Bytes,
 ) -> Result<Json<RecordOutcome>, ApiError> {
-    let session_id = parse_id("session", &session_id)?;
-    super::json::check_content_type(&headers)?;
+    let outcome = take_measurement(&state, &session_id, &caller, &headers, body).await;
+    state.metrics.measurement(&outcome);
+    outcome
+}
+
+async fn take_measurement(
+    state: &AppState,
+    session_id: &str,
+    caller: &Caller,
+    headers: &HeaderMap,
+    body: Bytes,
+) -> Result<Json<RecordOutcome>, ApiError> {
+    let session_id = parse_id("session", session_id)?;
+    super::json::check_content_type(headers)?;
     // JSON text is UTF-8 (RFC 8259 §8.1); a bad byte anywhere is a 400, as for every body.
     if let Err(err) = std::str::from_utf8(&body) {
         return Err(ApiError::MalformedJson {

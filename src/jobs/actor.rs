@@ -3,12 +3,15 @@
 //! publishes the new view on a watch channel.
 
 use std::sync::{Arc, Weak};
+use std::time::Instant;
+
+use prometheus_client::metrics::histogram::Histogram;
 
 use tokio::sync::{mpsc, oneshot, watch};
 
 use super::error::JobError;
 use super::view::{Progress, SessionView, lifecycle};
-use super::{Control, Inner, load_parts, replay};
+use super::{Control, GeneratorLabel, Inner, load_parts, replay};
 use crate::session::{Engine, HistoryRow, Measurement, RecordOutcome};
 use crate::store::sessions::{self, EncodedMeasurement, SessionLifecycle, SessionProgress};
 use crate::store::{ProgressWrite, Store};
@@ -52,6 +55,8 @@ pub(crate) struct Actor {
     engine: Option<Engine>,
     view: watch::Sender<Arc<SessionView>>,
     registry: Weak<Inner>,
+    /// Where the engine's time on each measurement goes [s].
+    engine_time: Histogram,
 }
 
 impl Actor {
@@ -63,6 +68,9 @@ impl Actor {
         record: sessions::SessionRecord,
     ) -> Handle {
         let session_id = record.session_id;
+        let engine_time = registry
+            .engine_time
+            .get_or_create_owned(&GeneratorLabel::of(&record.spec.generator));
         let view = Arc::new(SessionView {
             progress: Arc::new(Progress::of(&engine, record.state)),
             pending: engine.pending().cloned().map(Arc::new),
@@ -77,6 +85,7 @@ impl Actor {
             engine: Some(engine),
             view: view_tx,
             registry: Arc::downgrade(registry),
+            engine_time,
         };
         tokio::spawn(actor_state.run(command_rx));
         Handle {
@@ -158,10 +167,12 @@ impl Actor {
         // Generating the next motions (splines: one SQP per motion) is numerical work: off the
         // async threads.
         // The stored form is computed there too, once the engine has accepted the measurement.
+        let engine_time = self.engine_time.clone();
         let joined = tokio::task::spawn_blocking(move || {
-            let outcome = engine
-                .record(&measurement)
-                .map(|outcome| (outcome, EncodedMeasurement::of(&measurement)));
+            let start = Instant::now();
+            let outcome = engine.record(&measurement);
+            engine_time.observe(start.elapsed().as_secs_f64());
+            let outcome = outcome.map(|outcome| (outcome, EncodedMeasurement::of(&measurement)));
             (engine, outcome)
         })
         .await;

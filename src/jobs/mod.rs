@@ -28,6 +28,9 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
+use prometheus_client::encoding::EncodeLabelSet;
+use prometheus_client::metrics::family::Family;
+use prometheus_client::metrics::histogram::{Histogram, exponential_buckets};
 use tokio::sync::OnceCell;
 
 use actor::{Actor, Command, Handle, control_target, record_without_moving};
@@ -78,6 +81,37 @@ pub enum NextCycle {
     Ended(SessionLifecycle),
 }
 
+/// Names the generator of a session in the metrics: `bang_zero_bang` or `spline`.
+#[derive(Debug, Clone, Hash, PartialEq, Eq, EncodeLabelSet)]
+pub struct GeneratorLabel {
+    /// `bang_zero_bang` or `spline`.
+    pub generator: &'static str,
+}
+
+impl GeneratorLabel {
+    /// Every generator's name.
+    pub const ALL: [&'static str; 2] = ["bang_zero_bang", "spline"];
+
+    /// The label of sessions whose motions come from `generator`.
+    pub fn of(generator: &crate::session::SessionKind) -> Self {
+        use crate::session::SessionKind;
+        Self {
+            generator: match generator {
+                SessionKind::BangZeroBang { .. } => Self::ALL[0],
+                SessionKind::Spline { .. } => Self::ALL[1],
+            },
+        }
+    }
+}
+
+/// Time the engines took on each measured cycle, per generator [s].
+pub type EngineTime = Family<GeneratorLabel, Histogram, fn() -> Histogram>;
+
+fn engine_time_histogram() -> Histogram {
+    // 0.5 ms (BANG-zero-BANG) to about 30 s (the largest spline sessions).
+    Histogram::new(exponential_buckets(5e-4, 2.5, 13))
+}
+
 /// The sessions of one service: their actors, loaded on demand. Cheap to clone.
 #[derive(Clone)]
 pub struct Sessions {
@@ -98,6 +132,8 @@ pub(crate) struct Inner {
     store: Store,
     slots: Mutex<HashMap<i64, Slot>>,
     next_actor: AtomicU64,
+    /// What each measured cycle cost the engines.
+    engine_time: EngineTime,
 }
 
 impl Inner {
@@ -229,8 +265,24 @@ impl Sessions {
                 store,
                 slots: Mutex::new(HashMap::new()),
                 next_actor: AtomicU64::new(1),
+                engine_time: {
+                    let engine_time = EngineTime::new_with_constructor(
+                        engine_time_histogram as fn() -> Histogram,
+                    );
+                    // Every generator from the start, empty, so that dashboards show them at once.
+                    for generator in GeneratorLabel::ALL {
+                        drop(engine_time.get_or_create(&GeneratorLabel { generator }));
+                    }
+                    engine_time
+                },
             }),
         }
+    }
+
+    /// Time the engines took on each measurement of a live session (replays not included),
+    /// per generator, as `/metrics` shows it.
+    pub fn engine_time(&self) -> &EngineTime {
+        &self.inner.engine_time
     }
 
     /// Starts a session of the task `task_id` on the cell `cell_id`, freezing both as they are

@@ -14,6 +14,20 @@ pub enum StoreError {
         /// The driver's error.
         source: sqlx::Error,
     },
+    /// The database file cannot be opened or created where it is: most often a directory the
+    /// service's user may not write to.
+    #[error(
+        "cannot open the database {}: {source}; the user running cycletune must be able to \
+         write to its directory (in the container image: uid 10001, see the README's Docker \
+         section)",
+        .path.display()
+    )]
+    NotWritable {
+        /// The database file.
+        path: PathBuf,
+        /// The driver's error.
+        source: sqlx::Error,
+    },
     /// A migration failed at start-up.
     #[error("cannot migrate the database: {0}")]
     Migrate(#[from] sqlx::migrate::MigrateError),

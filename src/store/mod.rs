@@ -27,8 +27,11 @@ pub mod tokens;
 mod writer;
 
 use std::path::{Path, PathBuf};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
+use prometheus_client::encoding::EncodeLabelSet;
+use prometheus_client::metrics::family::Family;
+use prometheus_client::metrics::histogram::{Histogram, exponential_buckets};
 use sqlx::pool::PoolConnection;
 use sqlx::sqlite::{SqliteConnectOptions, SqliteJournalMode, SqlitePoolOptions, SqliteSynchronous};
 use sqlx::{Sqlite, SqlitePool, Transaction};
@@ -45,6 +48,34 @@ pub const MAX_CONNECTIONS: u32 = 8;
 /// The migrations under `migrations/`, embedded in the binary.
 pub static MIGRATOR: sqlx::migrate::Migrator = sqlx::migrate!("./migrations");
 
+/// Names a connection pool of the store in the metrics: `read` or `write`.
+#[derive(Debug, Clone, Hash, PartialEq, Eq, EncodeLabelSet)]
+pub struct PoolLabel {
+    /// `read` (the readers' pool) or `write` (the one write connection).
+    pub pool: &'static str,
+}
+
+/// Time spent waiting for a connection, per pool [s].
+pub type PoolWaits = Family<PoolLabel, Histogram, fn() -> Histogram>;
+
+fn pool_wait_histogram() -> Histogram {
+    // 0.1 ms to about 6 s: beyond the busy timeout a wait has failed anyway.
+    Histogram::new(exponential_buckets(1e-4, 3.0, 11))
+}
+
+/// How many connections a pool holds now.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PoolUsage {
+    /// `read` or `write`.
+    pub pool: &'static str,
+    /// Open connections.
+    pub open: u32,
+    /// Open connections no request holds.
+    pub idle: u32,
+    /// Most connections the pool opens.
+    pub max: u32,
+}
+
 /// Handle to the database; cheap to clone.
 #[derive(Debug, Clone)]
 pub struct Store {
@@ -54,8 +85,13 @@ pub struct Store {
     writer: SqlitePool,
     /// The group-commit queue of session progress.
     progress: writer::Queue,
+    /// Waits for a connection, for `/metrics`.
+    waits: PoolWaits,
     path: PathBuf,
 }
+
+const READ: PoolLabel = PoolLabel { pool: "read" };
+const WRITE: PoolLabel = PoolLabel { pool: "write" };
 
 impl Store {
     /// Opens (creating it if missing) and migrates the database file at `path`.
@@ -69,9 +105,24 @@ impl Store {
             .synchronous(SqliteSynchronous::Normal)
             .foreign_keys(true)
             .busy_timeout(BUSY_TIMEOUT);
-        let open_error = |source| StoreError::Open {
-            path: path.to_owned(),
-            source,
+        let open_error = |source: sqlx::Error| {
+            // SQLITE_CANTOPEN: most often a directory this user may not write to (a host folder
+            // mounted into the container, owned by another user).
+            let cannot_open = source
+                .as_database_error()
+                .and_then(|err| err.code())
+                .is_some_and(|code| code == "14");
+            if cannot_open {
+                StoreError::NotWritable {
+                    path: path.to_owned(),
+                    source,
+                }
+            } else {
+                StoreError::Open {
+                    path: path.to_owned(),
+                    source,
+                }
+            }
         };
         // The writer first: it creates the file, and migrates it before any reader opens.
         let writer = SqlitePoolOptions::new()
@@ -88,10 +139,12 @@ impl Store {
             .connect_with(options)
             .await
             .map_err(open_error)?;
+        let waits = PoolWaits::new_with_constructor(pool_wait_histogram as fn() -> Histogram);
         Ok(Self {
-            progress: writer::Queue::spawn(writer.clone()),
+            progress: writer::Queue::spawn(writer.clone(), waits.get_or_create_owned(&WRITE)),
             pool,
             writer,
+            waits,
             path: path.to_owned(),
         })
     }
@@ -108,14 +161,100 @@ impl Store {
 
     /// A connection for reads.
     pub async fn read(&self) -> Result<PoolConnection<Sqlite>, StoreError> {
-        Ok(self.pool.acquire().await?)
+        let start = Instant::now();
+        let conn = self.pool.acquire().await;
+        self.waits
+            .get_or_create(&READ)
+            .observe(start.elapsed().as_secs_f64());
+        Ok(conn?)
     }
 
     /// A write transaction on the one write connection, once the writes before it are done;
     /// it takes the write lock at once, so that what it reads stays current until it commits.
     /// Dropped without `commit`, it rolls back.
     pub async fn write(&self) -> Result<Transaction<'static, Sqlite>, StoreError> {
-        Ok(self.writer.begin_with("begin immediate").await?)
+        let start = Instant::now();
+        let tx = self.writer.begin_with("begin immediate").await;
+        self.waits
+            .get_or_create(&WRITE)
+            .observe(start.elapsed().as_secs_f64());
+        Ok(tx?)
+    }
+
+    /// Waits for a connection so far, per pool, as `/metrics` shows them.
+    pub fn pool_waits(&self) -> &PoolWaits {
+        &self.waits
+    }
+
+    /// Open, idle and most connections of the read pool and of the write connection.
+    pub fn pool_usage(&self) -> [PoolUsage; 2] {
+        let usage = |pool: &'static str, of: &SqlitePool| PoolUsage {
+            pool,
+            open: of.size(),
+            idle: u32::try_from(of.num_idle()).unwrap_or(u32::MAX),
+            max: of.options().get_max_connections(),
+        };
+        [
+            usage(READ.pool, &self.pool),
+            usage(WRITE.pool, &self.writer),
+        ]
+    }
+
+    /// What keeps the database's schema from being the one this binary expects, one line per
+    /// migration: not applied, applied with other contents, failed half-way, or unknown to this
+    /// binary (a newer cycletune migrated the database). Empty when the schema is the expected one.
+    pub async fn schema_mismatches(&self) -> Result<Vec<String>, StoreError> {
+        let mut conn = self.read().await?;
+        // The migrator's table (`_sqlx_migrations`, the default this store never changes).
+        let has_table: Option<i64> = sqlx::query_scalar(
+            "select 1 from sqlite_master where type = 'table' and name = '_sqlx_migrations'",
+        )
+        .fetch_optional(&mut *conn)
+        .await?;
+        let applied: Vec<(i64, Vec<u8>, bool)> = match has_table {
+            Some(_) => {
+                sqlx::query_as(
+                    "select version, checksum, success from _sqlx_migrations order by version",
+                )
+                .fetch_all(&mut *conn)
+                .await?
+            }
+            None => Vec::new(),
+        };
+        let expected: Vec<&sqlx::migrate::Migration> = MIGRATOR
+            .iter()
+            .filter(|migration| !migration.migration_type.is_down_migration())
+            .collect();
+        let mut mismatches = Vec::new();
+        for migration in &expected {
+            let name = format!(
+                "migration {} ({})",
+                migration.version, migration.description
+            );
+            match applied
+                .iter()
+                .find(|(version, ..)| *version == migration.version)
+            {
+                None => mismatches.push(format!("{name} is not applied")),
+                Some((_, _, false)) => mismatches.push(format!("{name} failed half-way")),
+                Some((_, checksum, true)) if *checksum != *migration.checksum => {
+                    mismatches.push(format!("{name} was applied with other contents"))
+                }
+                Some(_) => {}
+            }
+        }
+        for (version, ..) in &applied {
+            if !expected
+                .iter()
+                .any(|migration| migration.version == *version)
+            {
+                mismatches.push(format!(
+                    "migration {version} is applied but unknown to this cycletune (a newer \
+                     version migrated the database)"
+                ));
+            }
+        }
+        Ok(mismatches)
     }
 
     /// Stores what a measurement or an operator's command made of a session (the measurement,

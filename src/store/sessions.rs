@@ -339,6 +339,26 @@ pub async fn latest_per_cell(
     rows::all(conn, query, record).await
 }
 
+/// How many sessions are in each state, every state listed (0 for none).
+pub async fn count_by_state(
+    conn: &mut SqliteConnection,
+) -> Result<Vec<(SessionLifecycle, i64)>, StoreError> {
+    let counted: Vec<(String, i64)> =
+        sqlx::query_as("select state, count(*) from session group by state")
+            .fetch_all(&mut *conn)
+            .await?;
+    Ok(SessionLifecycle::ALL
+        .into_iter()
+        .map(|state| {
+            let count = counted
+                .iter()
+                .find(|(name, _)| name == state.as_str())
+                .map_or(0, |(_, count)| *count);
+            (state, count)
+        })
+        .collect())
+}
+
 /// Keys of the running and paused sessions, oldest first: those to recover at start-up.
 pub async fn active_ids(conn: &mut SqliteConnection) -> Result<Vec<i64>, StoreError> {
     let query = sqlx::query(

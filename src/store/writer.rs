@@ -7,6 +7,9 @@
 //! commit. Each requester is answered after the commit, never before: an acknowledged
 //! measurement is in the database, whatever happens to the process afterwards.
 
+use std::time::Instant;
+
+use prometheus_client::metrics::histogram::Histogram;
 use sqlx::{Sqlite, SqlitePool, Transaction};
 use tokio::sync::{mpsc, oneshot};
 
@@ -40,10 +43,11 @@ pub(super) struct Queue {
 }
 
 impl Queue {
-    /// Starts the writer task on the write connection of `writer`.
-    pub(super) fn spawn(writer: SqlitePool) -> Self {
+    /// Starts the writer task on the write connection of `writer`; `waits` gets its waits for
+    /// that connection [s].
+    pub(super) fn spawn(writer: SqlitePool, waits: Histogram) -> Self {
         let (sender, receiver) = mpsc::channel(QUEUE);
-        tokio::spawn(run(writer, receiver));
+        tokio::spawn(run(writer, receiver, waits));
         Self { sender }
     }
 
@@ -59,10 +63,14 @@ impl Queue {
     }
 }
 
-async fn run(writer: SqlitePool, mut receiver: mpsc::Receiver<(ProgressWrite, Reply)>) {
+async fn run(
+    writer: SqlitePool,
+    mut receiver: mpsc::Receiver<(ProgressWrite, Reply)>,
+    waits: Histogram,
+) {
     let mut group = Vec::with_capacity(MAX_GROUP);
     while receiver.recv_many(&mut group, MAX_GROUP).await > 0 {
-        let outcomes = commit_group(&writer, &group).await;
+        let outcomes = commit_group(&writer, &group, &waits).await;
         for ((_, reply), outcome) in group.drain(..).zip(outcomes) {
             let _ = reply.send(outcome);
         }
@@ -74,8 +82,12 @@ async fn run(writer: SqlitePool, mut receiver: mpsc::Receiver<(ProgressWrite, Re
 async fn commit_group(
     writer: &SqlitePool,
     group: &[(ProgressWrite, Reply)],
+    waits: &Histogram,
 ) -> Vec<Result<Option<String>, StoreError>> {
-    let mut tx = match writer.begin_with("begin immediate").await {
+    let start = Instant::now();
+    let begun = writer.begin_with("begin immediate").await;
+    waits.observe(start.elapsed().as_secs_f64());
+    let mut tx = match begun {
         Ok(tx) => tx,
         Err(err) => return group.iter().map(|_| Err(shared(&err))).collect(),
     };
