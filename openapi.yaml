@@ -83,16 +83,7 @@ paths:
           content:
             application/json:
               schema:
-                type: object
-                required: [status, migrations]
-                properties:
-                  status:
-                    type: string
-                    const: ready
-                  migrations:
-                    type: integer
-                    minimum: 0
-                    description: Migrations applied, all of this binary's.
+                $ref: "#/components/schemas/Readiness"
               example:
                 status: ready
                 migrations: 4
@@ -2144,6 +2135,18 @@ components:
           description: Maximum authorized temperature per point [°C].
           items:
             type: number
+    Readiness:
+      type: object
+      description: A ready server.
+      required: [status, migrations]
+      properties:
+        status:
+          type: string
+          const: ready
+        migrations:
+          type: integer
+          minimum: 0
+          description: Migrations applied, all of this binary's.
     ThermalMatrix:
       type: array
       minItems: 1

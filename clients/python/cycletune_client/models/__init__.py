@@ -44,6 +44,7 @@ from .joint_bang_zero_bang_limits import JointBangZeroBangLimits
 from .joint_limit_binding import JointLimitBinding
 from .joint_limit_binding_quantity import JointLimitBindingQuantity
 from .joint_limits import JointLimits
+from .joint_samples import JointSamples
 from .limit_excess import LimitExcess
 from .limit_excess_quantity import LimitExcessQuantity
 from .login_input import LoginInput
@@ -82,6 +83,7 @@ from .profile_request_motion import ProfileRequestMotion
 from .profile_sample import ProfileSample
 from .profile_sample_path import ProfileSamplePath
 from .profile_solver import ProfileSolver
+from .readiness import Readiness
 from .rigid_body import RigidBody
 from .role import Role
 from .safety_settings import SafetySettings
@@ -169,6 +171,7 @@ __all__ = (
     "JointLimitBinding",
     "JointLimitBindingQuantity",
     "JointLimits",
+    "JointSamples",
     "LimitExcess",
     "LimitExcessQuantity",
     "LoginInput",
@@ -207,6 +210,7 @@ __all__ = (
     "ProfileSample",
     "ProfileSamplePath",
     "ProfileSolver",
+    "Readiness",
     "RigidBody",
     "Role",
     "SafetySettings",

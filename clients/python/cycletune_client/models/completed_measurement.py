@@ -23,7 +23,12 @@ class CompletedMeasurement:
         cycle (int): Cycle number of the request that was run.
         cycle_time_s (float): Measured cycle time, from the start of the first motion to the start of the next cycle,
             waits included [s].
-        duty (MeanSquaresDuty | TracesDuty): Torques and velocities over the cycle, tagged by `kind`.
+        duty (MeanSquaresDuty | TracesDuty): Torques and velocities over the whole cycle, tagged by `kind`: from the
+            start of the
+            first motion to the start of the next cycle, dwells and PLC waits included. During a
+            dwell the motors still hold the arm against gravity: the torque then is the holding
+            torque (large on a shoulder axis), the velocity 0, and both belong in the means, since
+            the stabilized temperature of eq. (1) is driven by the mean over the cycle period.
         motor_temperature_c (list[float] | None | Unset): Motor temperatures read with the cycle, per thermal point
             [°C]; above the session's guard the session hands out its safest known cycle.
     """

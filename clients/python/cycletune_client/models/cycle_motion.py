@@ -6,10 +6,13 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 if TYPE_CHECKING:
     from ..models.analytic_law import AnalyticLaw
     from ..models.bang_zero_bang_law import BangZeroBangLaw
     from ..models.bang_zero_bang_motion_settings import BangZeroBangMotionSettings
+    from ..models.joint_samples import JointSamples
     from ..models.piecewise_acceleration_law import PiecewiseAccelerationLaw
     from ..models.spline_law import SplineLaw
     from ..models.spline_motion_settings import SplineMotionSettings
@@ -32,6 +35,10 @@ class CycleMotion:
             analytic optimum's rate, the spline's knots and intervals, or the grid of the convex
             generator.
         settings (BangZeroBangMotionSettings | SplineMotionSettings): What the controller runs, tagged by `kind`.
+        samples (JointSamples | Unset): Joint positions and velocities of a motion every `period_s` from its start, the
+            last
+            sample at its end, whatever the law: present only when `next` is asked for them with
+            `sample_period_s`.
     """
 
     motion: int
@@ -41,6 +48,7 @@ class CycleMotion:
     duration_s: float
     law: AnalyticLaw | BangZeroBangLaw | PiecewiseAccelerationLaw | SplineLaw
     settings: BangZeroBangMotionSettings | SplineMotionSettings
+    samples: JointSamples | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -75,6 +83,10 @@ class CycleMotion:
         else:
             settings = self.settings.to_dict()
 
+        samples: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.samples, Unset):
+            samples = self.samples.to_dict()
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -88,6 +100,8 @@ class CycleMotion:
                 "settings": settings,
             }
         )
+        if samples is not UNSET:
+            field_dict["samples"] = samples
 
         return field_dict
 
@@ -96,6 +110,7 @@ class CycleMotion:
         from ..models.analytic_law import AnalyticLaw  # noqa: PLC0415
         from ..models.bang_zero_bang_law import BangZeroBangLaw  # noqa: PLC0415
         from ..models.bang_zero_bang_motion_settings import BangZeroBangMotionSettings  # noqa: PLC0415
+        from ..models.joint_samples import JointSamples  # noqa: PLC0415
         from ..models.piecewise_acceleration_law import PiecewiseAccelerationLaw  # noqa: PLC0415
         from ..models.spline_law import SplineLaw  # noqa: PLC0415
         from ..models.spline_motion_settings import SplineMotionSettings  # noqa: PLC0415
@@ -161,6 +176,13 @@ class CycleMotion:
 
         settings = _parse_settings(d.pop("settings"))
 
+        _samples = d.pop("samples", UNSET)
+        samples: JointSamples | Unset
+        if isinstance(_samples, Unset):
+            samples = UNSET
+        else:
+            samples = JointSamples.from_dict(_samples)
+
         cycle_motion = cls(
             motion=motion,
             start=start,
@@ -169,6 +191,7 @@ class CycleMotion:
             duration_s=duration_s,
             law=law,
             settings=settings,
+            samples=samples,
         )
 
         cycle_motion.additional_properties = d

@@ -13,8 +13,11 @@ class MeanSquaresDuty:
     """
     Attributes:
         kind (Literal['mean_squares']):
-        mean_sq_torque (list[float]): Mean over the cycle of the squared torque, per axis [N²·m²].
-        mean_sq_velocity (list[float]): Mean over the cycle of the squared velocity, per axis [rad²/s²].
+        mean_sq_torque (list[float]): Mean over the whole cycle (dwells and waits included, with the holding torque
+            while
+            at rest) of the squared torque, (1/t_c)·∫Γ_k² dt per axis [N²·m²].
+        mean_sq_velocity (list[float]): Mean over the whole cycle of the squared velocity, (1/t_c)·∫q̇_k² dt per axis
+            (0 while at rest) [rad²/s²].
     """
 
     kind: Literal["mean_squares"]

@@ -16,31 +16,46 @@ class Thermal:
     Each point needs a budget: T_max,j > T_amb + γ_j.
 
         Attributes:
-            a (list[list[float]]): A, one row per point, one column per axis [K/(N·m)²].
-            b (list[list[float]]): B, one row per point, one column per axis [K/(rad/s)²].
+            a (list[float] | list[list[float]]): A, one row per point, one column per axis [K/(N·m)²]; or the per-axis
+                shorthand, a
+                flat list with one entry per axis: one point per axis, heated by that axis alone
+                (the diagonal matrix).
+            b (list[float] | list[list[float]]): B, one row per point, one column per axis [K/(rad/s)²]; or the per-axis
+                shorthand,
+                as for `a`.
             gamma (list[float]): Constant rise γ per point (brake coils) [K].
             ambient_temperature_c (float): Ambient temperature [°C].
             max_temperature_c (list[float]): Maximum authorized temperature per point [°C].
     """
 
-    a: list[list[float]]
-    b: list[list[float]]
+    a: list[float] | list[list[float]]
+    b: list[float] | list[list[float]]
     gamma: list[float]
     ambient_temperature_c: float
     max_temperature_c: list[float]
 
     def to_dict(self) -> dict[str, Any]:
-        a = []
-        for a_item_data in self.a:
-            a_item = a_item_data
+        a: list[float] | list[list[float]]
+        if isinstance(self.a, list):
+            a = []
+            for componentsschemas_thermal_matrix_item_data in self.a:
+                componentsschemas_thermal_matrix_item = componentsschemas_thermal_matrix_item_data
 
-            a.append(a_item)
+                a.append(componentsschemas_thermal_matrix_item)
 
-        b = []
-        for b_item_data in self.b:
-            b_item = b_item_data
+        else:
+            a = self.a
 
-            b.append(b_item)
+        b: list[float] | list[list[float]]
+        if isinstance(self.b, list):
+            b = []
+            for componentsschemas_thermal_matrix_item_data in self.b:
+                componentsschemas_thermal_matrix_item = componentsschemas_thermal_matrix_item_data
+
+                b.append(componentsschemas_thermal_matrix_item)
+
+        else:
+            b = self.b
 
         gamma = self.gamma
 
@@ -65,19 +80,54 @@ class Thermal:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        a = []
-        _a = d.pop("a")
-        for a_item_data in _a:
-            a_item = cast(list[float], a_item_data)
 
-            a.append(a_item)
+        def _parse_a(data: object) -> list[float] | list[list[float]]:
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                a_type_0 = []
+                _a_type_0 = data
+                for componentsschemas_thermal_matrix_item_data in _a_type_0:
+                    componentsschemas_thermal_matrix_item = cast(
+                        list[float], componentsschemas_thermal_matrix_item_data
+                    )
 
-        b = []
-        _b = d.pop("b")
-        for b_item_data in _b:
-            b_item = cast(list[float], b_item_data)
+                    a_type_0.append(componentsschemas_thermal_matrix_item)
 
-            b.append(b_item)
+                return a_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, list):
+                raise TypeError()
+            a_type_1 = cast(list[float], data)
+
+            return a_type_1
+
+        a = _parse_a(d.pop("a"))
+
+        def _parse_b(data: object) -> list[float] | list[list[float]]:
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                b_type_0 = []
+                _b_type_0 = data
+                for componentsschemas_thermal_matrix_item_data in _b_type_0:
+                    componentsschemas_thermal_matrix_item = cast(
+                        list[float], componentsschemas_thermal_matrix_item_data
+                    )
+
+                    b_type_0.append(componentsschemas_thermal_matrix_item)
+
+                return b_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, list):
+                raise TypeError()
+            b_type_1 = cast(list[float], data)
+
+            return b_type_1
+
+        b = _parse_b(d.pop("b"))
 
         gamma = cast(list[float], d.pop("gamma"))
 

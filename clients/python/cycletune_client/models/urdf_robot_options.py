@@ -22,6 +22,10 @@ class UrdfRobotOptions:
         rotor_inertia (list[float] | Unset): Rotor inertia per moving joint, motor side [kg·m²].
         gear_ratio (list[float] | Unset): Gear ratio per moving joint [-].
         default_acceleration (float | None | Unset): Acceleration limit for joints whose URDF gives none [rad/s²].
+        acceleration (list[float] | Unset): Acceleration limit per moving joint, as the controller's data sheet gives
+            them
+            [rad/s²]: one per moving joint, in chain order; it wins over the URDF and
+            `default_acceleration`. The same limit caps the deceleration.
         payload (None | RigidBody | Unset):
     """
 
@@ -29,6 +33,7 @@ class UrdfRobotOptions:
     rotor_inertia: list[float] | Unset = UNSET
     gear_ratio: list[float] | Unset = UNSET
     default_acceleration: float | None | Unset = UNSET
+    acceleration: list[float] | Unset = UNSET
     payload: None | RigidBody | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
@@ -52,6 +57,10 @@ class UrdfRobotOptions:
         else:
             default_acceleration = self.default_acceleration
 
+        acceleration: list[float] | Unset = UNSET
+        if not isinstance(self.acceleration, Unset):
+            acceleration = self.acceleration
+
         payload: dict[str, Any] | None | Unset
         if isinstance(self.payload, Unset):
             payload = UNSET
@@ -71,6 +80,8 @@ class UrdfRobotOptions:
             field_dict["gear_ratio"] = gear_ratio
         if default_acceleration is not UNSET:
             field_dict["default_acceleration"] = default_acceleration
+        if acceleration is not UNSET:
+            field_dict["acceleration"] = acceleration
         if payload is not UNSET:
             field_dict["payload"] = payload
 
@@ -96,6 +107,8 @@ class UrdfRobotOptions:
 
         default_acceleration = _parse_default_acceleration(d.pop("default_acceleration", UNSET))
 
+        acceleration = cast(list[float], d.pop("acceleration", UNSET))
+
         def _parse_payload(data: object) -> None | RigidBody | Unset:
             if data is None:
                 return data
@@ -118,6 +131,7 @@ class UrdfRobotOptions:
             rotor_inertia=rotor_inertia,
             gear_ratio=gear_ratio,
             default_acceleration=default_acceleration,
+            acceleration=acceleration,
             payload=payload,
         )
 

@@ -15,11 +15,14 @@ def _get_kwargs(
     session_id: int,
     *,
     wait_s: float | Unset = UNSET,
+    sample_period_s: float | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
 
     params["wait_s"] = wait_s
+
+    params["sample_period_s"] = sample_period_s
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -98,6 +101,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
     wait_s: float | Unset = UNSET,
+    sample_period_s: float | Unset = UNSET,
 ) -> Response[Any | CycleRequest | Problem]:
     """The cycle the cell must run next
 
@@ -109,6 +113,7 @@ def sync_detailed(
     Args:
         session_id (int):
         wait_s (float | Unset):
+        sample_period_s (float | Unset):
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -121,6 +126,7 @@ def sync_detailed(
     kwargs = _get_kwargs(
         session_id=session_id,
         wait_s=wait_s,
+        sample_period_s=sample_period_s,
     )
 
     response = client.get_httpx_client().request(
@@ -135,6 +141,7 @@ def sync(
     *,
     client: AuthenticatedClient | Client,
     wait_s: float | Unset = UNSET,
+    sample_period_s: float | Unset = UNSET,
 ) -> Any | CycleRequest | Problem | None:
     """The cycle the cell must run next
 
@@ -146,6 +153,7 @@ def sync(
     Args:
         session_id (int):
         wait_s (float | Unset):
+        sample_period_s (float | Unset):
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -159,6 +167,7 @@ def sync(
         session_id=session_id,
         client=client,
         wait_s=wait_s,
+        sample_period_s=sample_period_s,
     ).parsed
 
 
@@ -167,6 +176,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
     wait_s: float | Unset = UNSET,
+    sample_period_s: float | Unset = UNSET,
 ) -> Response[Any | CycleRequest | Problem]:
     """The cycle the cell must run next
 
@@ -178,6 +188,7 @@ async def asyncio_detailed(
     Args:
         session_id (int):
         wait_s (float | Unset):
+        sample_period_s (float | Unset):
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -190,6 +201,7 @@ async def asyncio_detailed(
     kwargs = _get_kwargs(
         session_id=session_id,
         wait_s=wait_s,
+        sample_period_s=sample_period_s,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -202,6 +214,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient | Client,
     wait_s: float | Unset = UNSET,
+    sample_period_s: float | Unset = UNSET,
 ) -> Any | CycleRequest | Problem | None:
     """The cycle the cell must run next
 
@@ -213,6 +226,7 @@ async def asyncio(
     Args:
         session_id (int):
         wait_s (float | Unset):
+        sample_period_s (float | Unset):
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -227,5 +241,6 @@ async def asyncio(
             session_id=session_id,
             client=client,
             wait_s=wait_s,
+            sample_period_s=sample_period_s,
         )
     ).parsed
