@@ -317,8 +317,8 @@ struct Parameters {
 /// The measurement log is the source of truth: [`Engine::new`] followed by [`Engine::record`]
 /// of the stored measurements, in order, reproduces every request, the status and the result
 /// bit for bit. Idempotence is decided here: a re-post of an already recorded cycle with the
-/// same body (compared by a 64-bit FNV-1a fingerprint of its JSON) returns the recorded outcome
-/// and changes nothing; with another body it is refused.
+/// same values (compared by a 64-bit fingerprint of its values, however its JSON was spelled)
+/// returns the recorded outcome and changes nothing; with other values it is refused.
 pub struct Engine {
     cell: CellModel,
     motions: Vec<PreparedMotion>,
