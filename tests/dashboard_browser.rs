@@ -192,28 +192,7 @@ async fn a_point_near_its_limit_is_marked_in_words_not_only_in_colour() {
     // Limits at 34.6 °C: the nominal cycle's points (34.1 and 34.3 °C at the 38 °C limits) are
     // left with 5.7 % and 3.4 % of their 6.6 K headroom (34.6 − 3 − 25).
     let server = TestServer::start_anonymous().await;
-    let cell = with(
-        with(common::pick_and_place_cell(), "/name", json!(CELL_NAME)),
-        "/thermal/max_temperature_c",
-        json!([34.6, 34.6]),
-    );
-    let (_, _, session_id) = common::start_session(
-        &server,
-        &cell,
-        &common::pick_and_place_task(),
-        &common::augmented_lagrangian_start(),
-    )
-    .await;
-    let mut sim = common::exact_sim(&cell, 1);
-    // The nominal settings are measured three times (to learn the noise) before they count.
-    common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 3).await;
-    let status = server.get(&format!("/v1/sessions/{session_id}")).await;
-    let margins: Vec<f64> = status.json["progress"]["constraints"]
-        .as_array()
-        .unwrap_or_else(|| panic!("constraints in {}", status.text))
-        .iter()
-        .map(|c| -c.as_f64().unwrap())
-        .collect();
+    let (_, margins) = common::nominal_session_with_limit(&server, CELL_NAME, 34.6).await;
     let near = margins.iter().filter(|m| (0.0..0.05).contains(*m)).count();
     assert!(
         near > 0,

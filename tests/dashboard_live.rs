@@ -734,28 +734,7 @@ async fn a_point_over_its_limit_reads_the_same_on_both_pages() {
     // Limits at 34.3 °C: the nominal cycle's points (34.22 and 34.38 °C) keep +1.2 % and
     // −1.2 % of their 6.3 K headroom (34.3 − 3 − 25): one near its limit, one over.
     let server = TestServer::start().await;
-    let cell = with(
-        with(common::pick_and_place_cell(), "/name", json!(CELL_NAME)),
-        "/thermal/max_temperature_c",
-        json!([34.3, 34.3]),
-    );
-    let (_, _, session_id) = common::start_session(
-        &server,
-        &cell,
-        &common::pick_and_place_task(),
-        &common::augmented_lagrangian_start(),
-    )
-    .await;
-    let mut sim = common::exact_sim(&cell, 1);
-    // The nominal settings are measured three times (to learn the noise) before they count.
-    common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 3).await;
-    let status = server.get(&format!("/v1/sessions/{session_id}")).await;
-    let margins: Vec<f64> = status.json["progress"]["constraints"]
-        .as_array()
-        .unwrap_or_else(|| panic!("constraints in {}", status.text))
-        .iter()
-        .map(|c| -c.as_f64().unwrap())
-        .collect();
+    let (session_id, margins) = common::nominal_session_with_limit(&server, CELL_NAME, 34.3).await;
     let badge = |point: usize, margin: f64| {
         let (symbol, words) = if margin < 0.0 {
             ("✖", "over limit")

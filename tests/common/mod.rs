@@ -644,3 +644,36 @@ pub fn target_dir() -> PathBuf {
         .expect("target directory")
         .to_path_buf()
 }
+
+/// A session of [`pick_and_place_task`] on [`pick_and_place_cell`] named `name`, both points
+/// limited to `max_c` [°C], after its three nominal cycles (measured three times to learn the
+/// noise before they count): the session's key and each point's margin, the share of its
+/// headroom left by the last evaluation [-].
+pub async fn nominal_session_with_limit(
+    server: &TestServer,
+    name: &str,
+    max_c: f64,
+) -> (i64, Vec<f64>) {
+    let cell = with(
+        with(pick_and_place_cell(), "/name", serde_json::json!(name)),
+        "/thermal/max_temperature_c",
+        serde_json::json!([max_c, max_c]),
+    );
+    let (_, _, session_id) = start_session(
+        server,
+        &cell,
+        &pick_and_place_task(),
+        &augmented_lagrangian_start(),
+    )
+    .await;
+    let mut sim = exact_sim(&cell, 1);
+    drive_gateway(&server.client, &server.base, session_id, &mut sim, 3).await;
+    let status = server.get(&format!("/v1/sessions/{session_id}")).await;
+    let margins = status.json["progress"]["constraints"]
+        .as_array()
+        .unwrap_or_else(|| panic!("constraints in {}", status.text))
+        .iter()
+        .map(|c| -c.as_f64().unwrap())
+        .collect();
+    (session_id, margins)
+}
