@@ -7,8 +7,8 @@ use super::error::SessionError;
 use crate::cell::{CellSpec, Motion, NominalSettings, TaskSpec};
 use crate::model::{JointLimits, LinearPath, ReducedPath, RobotDynamics, ThermalModel};
 use crate::profile::{
-    BangZeroBangLimits, PathState, Profile, ProfileError, SplineSettings, TimeLaw, bang_zero_bang,
-    optimal_spline,
+    BangZeroBangLimits, LimitExcess, LimitKind, PathState, Profile, ProfileError, SplineSettings,
+    TimeLaw, bang_zero_bang, optimal_spline,
 };
 
 /// Most SQP iterations of one spline motion.
@@ -452,11 +452,6 @@ pub(crate) fn bang_zero_bang_within_limits(
     motion: &PreparedMotion,
     scales: [f64; 3],
 ) -> Result<(MotionRequest, [f64; 3]), ProfileError> {
-    let err = match bang_zero_bang_motion(cell, index, motion, scales) {
-        Ok(request) => return Ok((request, scales)),
-        Err(err @ ProfileError::LimitExceeded { .. }) => err,
-        Err(err) => return Err(err),
-    };
     let torque_within = |request: &MotionRequest| {
         let peaks = request.profile().joint_peaks(&motion.path);
         peaks
@@ -464,6 +459,34 @@ pub(crate) fn bang_zero_bang_within_limits(
             .iter()
             .zip(cell.limits())
             .all(|(peak, limit)| peak.value <= limit.torque)
+    };
+    let err = match bang_zero_bang_motion(cell, index, motion, scales) {
+        Ok(request) if torque_within(&request) => return Ok((request, scales)),
+        // Over a torque limit by less than the verification's slack: the PLC must not get it
+        // either, so it is stretched like a motion over the limit.
+        Ok(request) => {
+            let peaks = request.profile().joint_peaks(&motion.path);
+            let (joint, peak, limit) = peaks
+                .torque
+                .iter()
+                .zip(cell.limits())
+                .enumerate()
+                .map(|(k, (peak, limit))| (k, peak, limit.torque))
+                .max_by(|a, b| (a.1.value / a.2).total_cmp(&(b.1.value / b.2)))
+                .expect("a motion has joints");
+            ProfileError::LimitExceeded {
+                excess: LimitExcess {
+                    joint,
+                    quantity: LimitKind::Torque,
+                    peak: peak.value,
+                    limit,
+                    time: peak.time,
+                },
+                advice: "lower the BANG-zero-BANG limits of generator.limits".into(),
+            }
+        }
+        Err(err @ ProfileError::LimitExceeded { .. }) => err,
+        Err(err) => return Err(err),
     };
     let stretched = |s: f64| [scales[0] * s * s, scales[1] * s, scales[2] * s * s];
     let (mut fits, mut exceeds) = (0.0, 1.0);
