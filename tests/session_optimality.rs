@@ -227,7 +227,7 @@ fn the_model_strategy_lands_on_the_best_bang_zero_bang_cycle_in_a_few_cycles() {
 }
 
 #[test]
-fn the_derivative_free_strategy_never_beats_the_best_bang_zero_bang_cycle() {
+fn the_derivative_free_strategy_ends_within_0_15_percent_of_the_best_bang_zero_bang_cycle() {
     let x = axis();
     let best = 2.0 * best_trapezoid(&x, 2.0 * AMPLITUDE_RAD);
     let (engine, best_after) = run(SessionSpec::bang_zero_bang());
@@ -243,8 +243,15 @@ fn the_derivative_free_strategy_never_beats_the_best_bang_zero_bang_cycle() {
         cycles_within(&best_after, best, 1.5e-3),
     );
     assert_eq!(engine.status().strategy, Strategy::DerivativeFree);
+    // Never faster than the optimum (a violated limit), and, once the cell's model has refined
+    // the search's result near the limits, at most 0.15 % slower (issue: honest stops).
     assert!(result.cycle_time_s >= best * (1.0 - 1e-6));
-    assert!(result.cycle_time_s <= best * 1.01);
+    assert!(
+        result.cycle_time_s <= best * 1.0015,
+        "{:+.4} %",
+        100.0 * (result.cycle_time_s / best - 1.0)
+    );
+    assert_eq!(engine.status().stop_reason, Some(StopReason::Converged));
 }
 
 #[test]

@@ -236,14 +236,21 @@ fn bad_safety_settings_and_readings_name_the_field_and_change_nothing() {
 
 #[test]
 fn a_session_without_evidence_of_no_more_gain_stops_instead_of_converging() {
-    // A small first trust region and no patience: the session stops near the nominal
-    // settings, far from every limit.
+    // A small first trust region and no patience: the search stops near the nominal settings,
+    // far from every limit. A spline session has nothing after its search, so it says stopped.
     let cell = cell();
-    let mut spec = SessionSpec::bang_zero_bang();
-    spec.rho_begin = 0.02;
-    spec.stop.rho_end = 0.02;
-    spec.stop.patience = Some(1);
-    let mut engine = Engine::new(cell.clone(), &pick_and_place(), spec).unwrap();
+    let short = |mut spec: SessionSpec| {
+        spec.rho_begin = 0.02;
+        spec.stop.rho_end = 0.02;
+        spec.stop.patience = Some(1);
+        spec
+    };
+    let mut engine = Engine::new(
+        cell.clone(),
+        &pick_and_place(),
+        short(SessionSpec::spline()),
+    )
+    .unwrap();
     drive(&mut engine, &mut exact_sim(&cell), 1000);
     let status = engine.status();
     let free = status
@@ -265,6 +272,25 @@ fn a_session_without_evidence_of_no_more_gain_stops_instead_of_converging() {
             .message
             .unwrap()
             .contains("without evidence that no more gain is available")
+    );
+    // The same short search of a BANG-zero-BANG session is refined by the cell's model from
+    // the cycles it measured: it ends with every motion bound, and says converged.
+    let mut engine = Engine::new(
+        cell.clone(),
+        &pick_and_place(),
+        short(SessionSpec::bang_zero_bang()),
+    )
+    .unwrap();
+    drive(&mut engine, &mut exact_sim(&cell), 1000);
+    let status = engine.status();
+    assert_eq!(status.state, cycletune::session::SessionState::Converged);
+    assert!(
+        status
+            .best_limited_by
+            .iter()
+            .all(|m| m.binding != cycletune::session::Binding::None),
+        "{:?}",
+        status.best_limited_by
     );
     // The default session on the same cell ends with every motion bound, and says converged.
     let mut engine = Engine::new(cell.clone(), &pick_and_place(), spec_default()).unwrap();

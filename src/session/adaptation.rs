@@ -42,8 +42,8 @@ const EXPLAINED_BY_NOISE: f64 = 3.0;
 const INNER_RHO_END: f64 = 1e-4;
 /// Model evaluations allowed per proposal, per parameter.
 const INNER_EVALUATIONS_PER_PARAMETER: usize = 150;
-/// Largest violation of a corrected constraint accepted at the model's optimum [-]: well under
-/// the session's margin below the limit.
+/// Tolerance of the inner optimizer on the corrected constraints [-]: the model's optimum is
+/// sought this much inside them, so that an exact model's proposal meets the aim.
 const INNER_FEASIBILITY: f64 = 1e-6;
 /// Weight of the least-norm regularization of the fitted gradients, relative to the squared
 /// spread of the points [-].
@@ -154,17 +154,7 @@ impl Adaptation {
             return;
         };
         let objective = measured.objective;
-        // A centre must meet the constraints as aimed (the optimizer's view, noise allowance
-        // included), not only the screening: its corrected model is anchored there. The start
-        // is the centre until one does.
-        let aimed = measured.constraints.iter().all(|c| *c <= 0.0);
-        let better = feasible
-            && (self.center.is_none()
-                || (aimed
-                    && (!self.center_aimed()
-                        || self
-                            .center
-                            .is_some_and(|c| objective < self.observed[c].measured.objective))));
+        let better = self.improves_on_center(&measured, feasible);
         self.observed.push(Observed {
             tag,
             point: point.to_vec(),
@@ -205,6 +195,50 @@ impl Adaptation {
                 self.radius = self.radius.max(2.0 * step).min(1.0);
             }
         }
+    }
+
+    /// Whether a measurement would become the centre. A centre must meet the constraints as
+    /// aimed (the optimizer's view, noise allowance included), not only the screening: its
+    /// corrected model is anchored there. The start is the centre until one does.
+    fn improves_on_center(&self, measured: &Evaluation, feasible: bool) -> bool {
+        let aimed = measured.constraints.iter().all(|c| *c <= 0.0);
+        feasible
+            && (self.center.is_none()
+                || (aimed
+                    && (!self.center_aimed()
+                        || self.center.is_some_and(|c| {
+                            measured.objective < self.observed[c].measured.objective
+                        }))))
+    }
+
+    /// Records a point another search measured, without judging a proposal: the strategy then
+    /// starts from everything measured so far, its centre the fastest point within the aim.
+    pub(crate) fn observe(
+        &mut self,
+        tag: usize,
+        point: &[f64],
+        measured: Evaluation,
+        model: Evaluation,
+        feasible: bool,
+    ) {
+        let better = self.improves_on_center(&measured, feasible);
+        self.observed.push(Observed {
+            tag,
+            point: point.to_vec(),
+            measured,
+            model,
+            feasible,
+        });
+        if better {
+            self.center = Some(self.observed.len() - 1);
+        }
+    }
+
+    /// The same strategy with a trust region `radius` box widths wide at first, for a start
+    /// near an optimum already found.
+    pub(crate) fn with_radius(mut self, radius: f64) -> Self {
+        self.radius = radius.clamp(self.radius_end, 1.0);
+        self
     }
 
     fn reject(&mut self, step: Option<f64>) {
@@ -408,7 +442,14 @@ impl Adaptation {
         while let ConstrainedAsk::Evaluate(query) = inner.ask() {
             let told = match model(&query.point) {
                 Some(e) => {
-                    let e = corrected(&query.point, &e);
+                    // Shifted by the inner tolerance, so that the optimum it accepts is within
+                    // the corrected constraints, not up to the tolerance over them: a proposal
+                    // over the aim cannot become the centre, and the trust region would shrink
+                    // around the limit instead of reaching it.
+                    let mut e = corrected(&query.point, &e);
+                    e.constraints
+                        .iter_mut()
+                        .for_each(|c| *c += INNER_FEASIBILITY);
                     let feasible = e.constraints.iter().all(|c| *c <= INNER_FEASIBILITY);
                     if feasible && best.as_ref().is_none_or(|b| e.objective < b.1) {
                         best = Some((query.point.clone(), e.objective));
@@ -578,5 +619,54 @@ mod tests {
         assert!(plant(&x).constraints[0] <= 1e-6, "{x:?}");
         let distance = ((x[0] + 1.0).powi(2) + (x[1] + 1.0).powi(2)).sqrt();
         assert!(distance < 2e-2, "{x:?} after {measured} points");
+    }
+
+    #[test]
+    fn points_observed_from_another_search_are_refined_without_a_hand_over() {
+        // Another search stopped short of x* = (−1, −1): its points, observed in any order,
+        // make the fastest one within the aim the centre (not the infeasible x*-beyond point,
+        // not the first), and count as no rejection; a small trust region then walks to x*.
+        let mut model = shifted_model;
+        let seen = [
+            vec![0.0, 0.0],
+            vec![-1.2, -1.2],
+            vec![-0.9, -0.9],
+            vec![-0.95, -0.9],
+            vec![-0.5, -0.5],
+        ];
+        let mut a = Adaptation::new(vec![-2.0; 2], vec![2.0; 2], 1e-6, 1e-9).with_radius(0.05);
+        for (tag, x) in seen.iter().enumerate() {
+            let p = plant(x);
+            let feasible = p.constraints[0] <= 1e-6;
+            a.observe(tag, x, p, model(x).unwrap(), feasible);
+        }
+        assert_eq!(
+            a.center_tag(),
+            Some(3),
+            "x₀ + x₁ = −1.85 is the fastest within"
+        );
+        assert_eq!(a.rejections, 0);
+        assert!((a.radius() - 0.05).abs() < 1e-15);
+        let mut tag = seen.len();
+        let x = loop {
+            match a.next(&mut model, &[]) {
+                Next::Cycle(x) => {
+                    let p = plant(&x);
+                    let feasible = p.constraints[0] <= 1e-6;
+                    a.tell(tag, &x, Some(p), model(&x), feasible);
+                    tag += 1;
+                    assert!(tag < 40, "no convergence");
+                }
+                Next::Converged => break a.observed[a.center.unwrap()].point.clone(),
+                Next::HandOver(reason) => panic!("{reason}"),
+            }
+        };
+        assert!(plant(&x).constraints[0] <= 1e-6, "{x:?}");
+        let distance = ((x[0] + 1.0).powi(2) + (x[1] + 1.0).powi(2)).sqrt();
+        assert!(
+            distance < 1e-2,
+            "{x:?} after {} proposals",
+            tag - seen.len()
+        );
     }
 }

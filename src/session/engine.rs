@@ -55,6 +55,11 @@ pub const MAX_CONFIRMATION_ATTEMPTS: u32 = 4;
 /// read under, beyond the screening quantile [-]: the fastest of many noisy readings reads
 /// about one σ cool (the winner's curse), and fresh cycles must still confirm it.
 pub const SELECTION_ALLOWANCE: f64 = 1.0;
+/// Trust-region half-width, in box widths, of the model's refinement after a derivative-free
+/// BANG-zero-BANG search converged: the derivative-free search ends near the optimum.
+pub const POLISH_RADIUS: f64 = 0.05;
+/// Confirmation attempts left to the model's refinement, whatever the search before used.
+const POLISH_CONFIRMATIONS: u32 = 2;
 
 /// Where a session is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -367,6 +372,9 @@ pub struct Engine {
     adaptation: Option<Adaptation>,
     /// Whether the model strategy handed over to the derivative-free optimizer.
     handed_over: bool,
+    /// How a converged derivative-free BANG-zero-BANG search ended, once the cell's model
+    /// refines its result ([`POLISH_RADIUS`]).
+    polish_of: Option<(SessionState, StopReason)>,
     /// Cycles of start, retreat and optimizer points that became the fastest screened
     /// candidate, and those that did not.
     improving_cycles: u64,
@@ -538,6 +546,7 @@ impl Engine {
             guard_cycles: 0,
             adaptation: None,
             handed_over: false,
+            polish_of: None,
             improving_cycles: 0,
             exploring_cycles: 0,
         };
@@ -958,6 +967,7 @@ impl Engine {
             // fresh cycles): the derivative-free optimizer gets its turn, from the nominal.
             _ if self.adaptation.is_some()
                 && !self.handed_over
+                && self.polish_of.is_none()
                 && self.best.is_none_or(|b| b == 0)
                 && self.recorded.len() as u64 + 1 + 2 * confirmations
                     < self.spec.stop.max_cycles =>
@@ -974,6 +984,7 @@ impl Engine {
                 let x0 = self.history[0].parameters.clone();
                 self.start_derivative_free(0, x0);
             }
+            _ if self.may_polish(state) => self.start_polish(state, reason),
             _ => {
                 let (state, reason) = self.with_evidence(state, reason);
                 if self.best.is_none_or(|b| b == 0) && self.candidate.is_some() {
@@ -1514,18 +1525,7 @@ impl Engine {
     /// adaptation for [`Strategy::Model`] (until it hands over), else NEWUOA.
     fn start_optimizer(&mut self, row: usize, x0: Vec<f64>) {
         if self.spec.strategy() == Strategy::Model && !self.handed_over {
-            let k = f64::from(self.spec.cycles_per_evaluation).sqrt();
-            let nominal = self
-                .nominal_time
-                .expect("nominal measured before the optimizer");
-            let threshold = (2.0 * self.spec.stop.cycle_time_noise_s / (k * nominal))
-                .max(ADAPTATION_IMPROVEMENT_FLOOR);
-            self.adaptation = Some(Adaptation::new(
-                self.parameters.lower.clone(),
-                self.parameters.upper.clone(),
-                self.spec.stop.rho_end,
-                threshold,
-            ));
+            self.adaptation = Some(self.new_adaptation());
             self.phase = SessionPhase::Optimize;
             self.tell_adaptation(row);
             self.next_from_adaptation();
@@ -1534,8 +1534,85 @@ impl Engine {
         self.start_derivative_free(row, x0);
     }
 
+    /// Modifier adaptation over the session's box, its improvement threshold the cycle-time
+    /// noise.
+    fn new_adaptation(&self) -> Adaptation {
+        let k = f64::from(self.spec.cycles_per_evaluation).sqrt();
+        let nominal = self
+            .nominal_time
+            .expect("nominal measured before the optimizer");
+        let threshold = (2.0 * self.spec.stop.cycle_time_noise_s / (k * nominal))
+            .max(ADAPTATION_IMPROVEMENT_FLOOR);
+        Adaptation::new(
+            self.parameters.lower.clone(),
+            self.parameters.upper.clone(),
+            self.spec.stop.rho_end,
+            threshold,
+        )
+    }
+
+    /// Whether a derivative-free BANG-zero-BANG search that ended `state` has its result
+    /// refined by the cell's model: it converged with a confirmed gain and the budget allows.
+    /// The search aims 0.5 % below the limits, since its own iterates would cross them closer
+    /// in; the model, corrected by the cycles measured near the result, aims 0.1 % below.
+    fn may_polish(&self, state: SessionState) -> bool {
+        let confirmations = u64::from(self.spec.safety.confirmations);
+        state == SessionState::Converged
+            && matches!(self.spec.generator, SessionKind::BangZeroBang { .. })
+            && self.spec.strategy() == Strategy::DerivativeFree
+            && self.adaptation.is_none()
+            && self.polish_of.is_none()
+            && self.best.is_some_and(|b| b != 0)
+            && self.recorded.len() as u64 + 1 + 2 * confirmations < self.spec.stop.max_cycles
+    }
+
+    /// Starts the model's refinement of a converged derivative-free search, from every cycle
+    /// measured so far; the search's own ending stands if the model finds nothing faster.
+    fn start_polish(&mut self, state: SessionState, reason: StopReason) {
+        self.polish_of = Some((state, reason));
+        self.concluding = None;
+        self.confirm_attempts = self
+            .confirm_attempts
+            .min(MAX_CONFIRMATION_ATTEMPTS - POLISH_CONFIRMATIONS);
+        // Set first: the measurements are then seen with the model's tighter margin.
+        self.adaptation = Some(self.new_adaptation().with_radius(POLISH_RADIUS));
+        for row in 0..self.history.len() {
+            let (point, measured, model, feasible) = self.adaptation_observation(row);
+            let (Some(measured), Some(model)) = (measured, model) else {
+                continue;
+            };
+            let confirmed_hot = self.history[row].confirmed == Some(false);
+            self.adaptation.as_mut().expect("just set").observe(
+                row,
+                &point,
+                measured,
+                model,
+                feasible && !confirmed_hot,
+            );
+        }
+        self.message = Some(
+            "the derivative-free search converged; the cell's model, corrected by the cycles              measured near its result, refines it closer to the limits"
+                .into(),
+        );
+        self.phase = SessionPhase::Optimize;
+        self.next_from_adaptation();
+    }
+
     /// Tells modifier adaptation the completed (or failed) row `row`.
     fn tell_adaptation(&mut self, row: usize) {
+        let (point, measured, model, feasible) = self.adaptation_observation(row);
+        let mut adaptation = self.adaptation.take().expect("adaptation runs");
+        adaptation.tell(row, &point, measured, model, feasible);
+        self.adaptation = Some(adaptation);
+    }
+
+    /// What modifier adaptation is told of row `row`: its point, its mean evaluation as the
+    /// optimizer sees it (`None` without a measured cycle), the model's and whether it was
+    /// screened within the limits.
+    fn adaptation_observation(
+        &self,
+        row: usize,
+    ) -> (Vec<f64>, Option<Evaluation>, Option<Evaluation>, bool) {
         let entry = &self.history[row];
         let point = entry.parameters.clone();
         let measured = (!entry.failed && !self.samples[row].is_empty()).then(|| {
@@ -1551,9 +1628,7 @@ impl Engine {
         });
         let model = self.model_evaluation(&point);
         let feasible = entry.feasible && !entry.failed;
-        let mut adaptation = self.adaptation.take().expect("adaptation runs");
-        adaptation.tell(row, &point, measured, model, feasible);
-        self.adaptation = Some(adaptation);
+        (point, measured, model, feasible)
     }
 
     /// What the cell's model predicts of a point, as the optimizer sees a measurement: t_c over
@@ -1605,6 +1680,13 @@ impl Engine {
                     return;
                 }
                 Next::HandOver(reason) => {
+                    if let Some((state, reason_before)) = self.polish_of {
+                        self.message = Some(format!(
+                            "{reason}; the derivative-free search's result stands"
+                        ));
+                        self.conclude(state, reason_before);
+                        return;
+                    }
                     let center = self
                         .adaptation
                         .take()
