@@ -220,13 +220,17 @@ fn distance_to_circle_optimum(point: &[f64]) -> f64 {
 }
 
 #[test]
-fn exact_l1_and_exponential_never_claim_convergence_away_from_the_optimum() {
+fn no_penalty_method_claims_convergence_away_from_the_optimum() {
     for (method, sigma) in [
         (PenaltyMethod::ExactL1, 2.0),
         (PenaltyMethod::ExactL1, 5.0),
         (PenaltyMethod::ExactL1, 50.0),
         (PenaltyMethod::Exponential, 50.0),
         (PenaltyMethod::Exponential, 5.0),
+        (PenaltyMethod::Courant, 1.0),
+        (PenaltyMethod::Courant, 50.0),
+        (PenaltyMethod::AugmentedLagrangian, 1.0),
+        (PenaltyMethod::AugmentedLagrangian, 100.0),
     ] {
         for start in [[0.0, 0.0], [0.5, -0.3], [-2.0, 1.0]] {
             let settings = ConstrainedSettings {
@@ -245,8 +249,18 @@ fn exact_l1_and_exponential_never_claim_convergence_away_from_the_optimum() {
                 ConstrainedStatus::Converged => {
                     assert!(distance < 1e-3, "{method:?} claims {:?}", out.point);
                     assert!(out.max_violation <= 1e-6);
-                    let kkt = out.kkt.as_ref().unwrap();
-                    assert!((kkt.multipliers[0] - 0.5).abs() < 1e-2, "{kkt:?}");
+                    // Courant and the augmented Lagrangian certify by their outer sequence
+                    // (σ → ∞, or multipliers settled), the others by a KKT estimate.
+                    if let Some(kkt) = &out.kkt {
+                        assert!((kkt.multipliers[0] - 0.5).abs() < 1e-2, "{kkt:?}");
+                    }
+                    if method == PenaltyMethod::AugmentedLagrangian {
+                        assert!(
+                            (out.multipliers[0] - 0.5).abs() < 1e-2,
+                            "{:?}",
+                            out.multipliers
+                        );
+                    }
                 }
                 ConstrainedStatus::NotCertified(_)
                 | ConstrainedStatus::Infeasible
