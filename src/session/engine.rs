@@ -375,6 +375,8 @@ pub struct Engine {
     /// How a converged derivative-free BANG-zero-BANG search ended, once the cell's model
     /// refines its result ([`POLISH_RADIUS`]).
     polish_of: Option<(SessionState, StopReason)>,
+    /// The search's confirmed best when the refinement started.
+    polish_from: Option<usize>,
     /// Cycles of start, retreat and optimizer points that became the fastest screened
     /// candidate, and those that did not.
     improving_cycles: u64,
@@ -547,6 +549,7 @@ impl Engine {
             adaptation: None,
             handed_over: false,
             polish_of: None,
+            polish_from: None,
             improving_cycles: 0,
             exploring_cycles: 0,
         };
@@ -986,6 +989,7 @@ impl Engine {
             }
             _ if self.may_polish(state) => self.start_polish(state, reason),
             _ => {
+                self.note_polish();
                 let (state, reason) = self.with_evidence(state, reason);
                 if self.best.is_none_or(|b| b == 0) && self.candidate.is_some() {
                     self.message = Some(format!(
@@ -1570,6 +1574,7 @@ impl Engine {
     /// measured so far; the search's own ending stands if the model finds nothing faster.
     fn start_polish(&mut self, state: SessionState, reason: StopReason) {
         self.polish_of = Some((state, reason));
+        self.polish_from = self.best;
         self.concluding = None;
         self.confirm_attempts = self
             .confirm_attempts
@@ -1596,6 +1601,26 @@ impl Engine {
         );
         self.phase = SessionPhase::Optimize;
         self.next_from_adaptation();
+    }
+
+    /// Says at the end what the model's refinement of the search changed.
+    fn note_polish(&mut self) {
+        let Some(from) = self.polish_from else {
+            return;
+        };
+        let time = |row: Option<usize>| row.and_then(|r| self.history[r].cycle_time_s);
+        let (Some(before), Some(after)) = (time(Some(from)), time(self.best)) else {
+            return;
+        };
+        self.message = Some(if self.best == Some(from) {
+            format!(
+                "the derivative-free search converged at {before:.4} s; the cell's model,                  corrected by the cycles measured near it, confirmed nothing faster"
+            )
+        } else {
+            format!(
+                "the derivative-free search converged at {before:.4} s; the cell's model,                  corrected by the cycles measured near it, refined it to {after:.4} s"
+            )
+        });
     }
 
     /// Tells modifier adaptation the completed (or failed) row `row`.
@@ -1681,9 +1706,6 @@ impl Engine {
                 }
                 Next::HandOver(reason) => {
                     if let Some((state, reason_before)) = self.polish_of {
-                        self.message = Some(format!(
-                            "{reason}; the derivative-free search's result stands"
-                        ));
                         self.conclude(state, reason_before);
                         return;
                     }
