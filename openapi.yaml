@@ -208,6 +208,39 @@ paths:
             text/javascript:
               schema:
                 type: string
+  /dashboard/assets/uplot-1.6.32.min.js:
+    get:
+      tags: [dashboard]
+      operationId: dashboardChartScript
+      security: []
+      summary: Script of the charting library the dashboard's plots use (uPlot 1.6.32, MIT)
+      description: |
+        uPlot's published `dist/uPlot.iife.min.js`, unchanged, embedded in the binary. The path
+        names the version, so the answer may be kept: `Cache-Control: public, max-age=31536000,
+        immutable`.
+      responses:
+        "200":
+          description: JavaScript, embedded in the binary.
+          content:
+            text/javascript:
+              schema:
+                type: string
+  /dashboard/assets/uplot-1.6.32.min.css:
+    get:
+      tags: [dashboard]
+      operationId: dashboardChartStylesheet
+      security: []
+      summary: Stylesheet of the charting library the dashboard's plots use (uPlot 1.6.32, MIT)
+      description: |
+        uPlot's published `dist/uPlot.min.css`, unchanged, embedded in the binary, kept as the
+        script is.
+      responses:
+        "200":
+          description: CSS, embedded in the binary.
+          content:
+            text/css:
+              schema:
+                type: string
   /v1/openapi.yaml:
     get:
       tags: [service]

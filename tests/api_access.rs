@@ -113,6 +113,20 @@ fn table() -> Vec<Row> {
         ),
         row(
             Method::GET,
+            "/dashboard/assets/uplot-1.6.32.min.js",
+            "/dashboard/assets/uplot-1.6.32.min.js",
+            None,
+            PUBLIC,
+        ),
+        row(
+            Method::GET,
+            "/dashboard/assets/uplot-1.6.32.min.css",
+            "/dashboard/assets/uplot-1.6.32.min.css",
+            None,
+            PUBLIC,
+        ),
+        row(
+            Method::GET,
             "/v1/openapi.yaml",
             "/v1/openapi.yaml",
             None,

@@ -207,6 +207,16 @@ impl Browser<'_> {
         eprintln!("screenshot: {}", path.display());
     }
 
+    /// Runs one sequence of mouse actions (moves, presses, releases), then releases the mouse.
+    async fn pointer(&self, steps: Vec<Value>) {
+        let actions = json!({"actions": [{
+            "type": "pointer", "id": "mouse", "parameters": {"pointerType": "mouse"},
+            "actions": steps,
+        }]});
+        self.command("POST", "/actions", Some(actions)).await;
+        self.command("DELETE", "/actions", None).await;
+    }
+
     async fn resize(&self, width: u32, height: u32) {
         self.command(
             "POST",
@@ -305,7 +315,8 @@ async fn check_engineer_panels(server: &TestServer, browser: &Browser<'_>, sessi
         .await;
     let rows = history.json["history"].as_array().expect("history rows");
     // Best so far: per measured evaluation, the fastest cycle time up to it that the session
-    // holds as its best: the nominal within the limits, then each one confirmed on fresh cycles.
+    // holds as its best: the nominal within the limits, then each one confirmed on fresh cycles;
+    // nothing before the first.
     let mut expected = Vec::new();
     let mut best = f64::INFINITY;
     for row in rows.iter().filter(|row| row["cycle_time_s"].is_number()) {
@@ -314,24 +325,22 @@ async fn check_engineer_panels(server: &TestServer, browser: &Browser<'_>, sessi
         if counts {
             best = best.min(row["cycle_time_s"].as_f64().unwrap());
         }
-        if best.is_finite() {
-            expected.push(best);
-        }
+        expected.push(best.is_finite().then_some(best));
     }
-    assert!(expected.len() > 3, "several evaluations within the limits");
-    let line = browser
+    assert!(
+        expected.iter().flatten().count() > 3,
+        "several evaluations within the limits"
+    );
+    let chart = browser
         .wait_for(
             "the best-so-far line over every evaluation",
-            "const line = document.querySelector('#cycle-plot path.best-so-far'); \
-             return line ? JSON.parse(line.dataset.values) : null;",
-            |v| v.as_array().is_some_and(|a| a.len() == expected.len()),
+            &chart_of("cycle-plot"),
+            |v| v["x"].as_array().is_some_and(|a| a.len() == expected.len()),
         )
         .await;
-    let drawn: Vec<f64> = line
-        .as_array()
-        .unwrap()
+    let drawn: Vec<Option<f64>> = series(&chart, "best-so-far")
         .iter()
-        .map(|v| v.as_f64().unwrap())
+        .map(Value::as_f64)
         .collect();
     assert_eq!(
         drawn, expected,
@@ -339,37 +348,83 @@ async fn check_engineer_panels(server: &TestServer, browser: &Browser<'_>, sessi
     );
     let status = server.get(&format!("/v1/sessions/{session_id}")).await;
     assert_eq!(
-        drawn.last().copied(),
+        drawn.last().copied().flatten(),
         status.json["progress"]["best_cycle_time_s"].as_f64(),
         "the line ends at the session's best cycle time"
     );
-    let legend = browser
+    // The chart's own legend names every series, the one under it every phase shown.
+    for label in [
+        "within the limits",
+        "over a limit",
+        "best so far (confirmed)",
+        "fastest screened, awaiting confirmation",
+        "nominal cycle time",
+    ] {
+        assert!(
+            chart["legend"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|entry| entry["label"] == label),
+            "the cycle-time legend names {label}: {}",
+            chart["legend"]
+        );
+    }
+    let phases = browser
         .eval(
             "return [...document.querySelectorAll('#cycle-legend [data-legend]')]\
              .map((li) => li.dataset.legend);",
         )
         .await;
-    for entry in [
-        "feasible",
-        "infeasible",
-        "best-so-far",
-        "nominal",
-        "phase-nominal",
-    ] {
+    for entry in ["phase-nominal", "phase-model"] {
         assert!(
-            legend.as_array().unwrap().iter().any(|v| v == entry),
-            "the cycle-time legend names {entry}: {legend}"
+            phases.as_array().unwrap().iter().any(|v| v == entry),
+            "the phases' legend names {entry}: {phases}"
         );
     }
     // The first 2n+1 = 25 evaluations of the derivative-free search build its model: their
-    // band is named, the slower cycles in it are expected.
+    // band covers exactly those, at their place on the x axis; the slower cycles in it are
+    // expected.
     assert_eq!(status.json["progress"]["strategy"], "derivative_free");
-    let model_band = browser
-        .eval("return document.querySelectorAll('#cycle-plot rect[data-phase=\"model\"]').length;")
+    let optimize: Vec<&Value> = rows.iter().filter(|r| r["purpose"] == "optimize").collect();
+    let initial = 2 * optimize[0]["parameters"].as_array().unwrap().len() + 1;
+    assert_eq!(initial, 25, "four motions, three settings each");
+    let model: Vec<i64> = optimize
+        .iter()
+        .take(initial)
+        .map(|r| r["evaluation"].as_i64().unwrap())
+        .collect();
+    let bands = browser
+        .eval(
+            "const u = document.getElementById('cycle-plot').uplot; \
+             return [...u.under.querySelectorAll('.band[data-phase=\"model\"]')].map((b) => ({\
+               from: Number(b.dataset.from), to: Number(b.dataset.to), \
+               left: parseFloat(b.style.left), width: parseFloat(b.style.width), \
+               expected_left: u.valToPos(Number(b.dataset.from) - 0.5, 'x'), \
+               expected_right: u.valToPos(Number(b.dataset.to) + 0.5, 'x')}));",
+        )
         .await;
-    assert!(
-        model_band.as_u64().unwrap() >= 1,
-        "the model building is marked"
+    let bands = bands.as_array().unwrap();
+    assert!(!bands.is_empty(), "the model building is marked");
+    let mut covered = Vec::new();
+    for band in bands {
+        let (from, to) = (band["from"].as_i64().unwrap(), band["to"].as_i64().unwrap());
+        covered.extend(
+            rows.iter()
+                .map(|r| r["evaluation"].as_i64().unwrap())
+                .filter(|e| (from..=to).contains(e)),
+        );
+        let left = band["left"].as_f64().unwrap();
+        let right = left + band["width"].as_f64().unwrap();
+        assert!(
+            (left - band["expected_left"].as_f64().unwrap()).abs() < 1.0
+                && (right - band["expected_right"].as_f64().unwrap()).abs() < 1.0,
+            "the band is drawn over its evaluations: {band}"
+        );
+    }
+    assert_eq!(
+        covered, model,
+        "the model band covers the first 2n+1 searches"
     );
 
     // The deploy panel: per motion, the settings of the best cycle in % of the joint limits,
@@ -498,6 +553,300 @@ fn points_of(id: &str) -> String {
     )
 }
 
+/// The uPlot chart of the plot with HTML id `id` as the page holds it (`element.uplot`): its x
+/// values, each series' key, label and values, its legend as shown (label and value per row,
+/// the x row first) and its x range; `null` while it is not drawn.
+fn chart_of(id: &str) -> String {
+    format!(
+        "const u = (document.getElementById({id:?}) || {{}}).uplot; \
+         if (!u) return null; \
+         const rows = [...u.root.querySelectorAll('.u-legend .u-series')]; \
+         return {{x: u.data[0], \
+           series: u.series.slice(1).map((s, i) => ({{key: s.key, label: s.label, values: u.data[i + 1]}})), \
+           legend: rows.map((row) => ({{label: row.querySelector('.u-label').textContent, \
+                                        value: row.querySelector('.u-value').textContent}})), \
+           cursor: u.cursor.idx, min: u.scales.x.min, max: u.scales.x.max, \
+           zoomed: u.root.parentNode.dataset.zoomed}};"
+    )
+}
+
+/// The value the legend of a chart read by [`chart_of`] shows for the series `label`.
+fn legend_value(chart: &Value, label: &str) -> String {
+    let legend = chart["legend"].as_array().expect("legend");
+    legend
+        .iter()
+        .find(|e| e["label"] == label)
+        .unwrap_or_else(|| panic!("{label} in the legend: {legend:?}"))["value"]
+        .as_str()
+        .unwrap()
+        .to_owned()
+}
+
+/// The values of the series `key` of a chart read by [`chart_of`].
+fn series<'a>(chart: &'a Value, key: &str) -> &'a Vec<Value> {
+    chart["series"]
+        .as_array()
+        .expect("series")
+        .iter()
+        .find(|s| s["key"] == key)
+        .unwrap_or_else(|| panic!("no series {key} in {}", chart["series"]))["values"]
+        .as_array()
+        .expect("values")
+}
+
+/// JSON numbers as numbers (a browser writes 38.0 as 38), nulls as `None`.
+fn numbers(values: &[Value]) -> Vec<Option<f64>> {
+    values.iter().map(Value::as_f64).collect()
+}
+
+/// The series of a chart whose key starts with `prefix`: (key, label, values).
+fn series_like<'a>(chart: &'a Value, prefix: &str) -> Vec<(&'a str, &'a str, &'a Vec<Value>)> {
+    chart["series"]
+        .as_array()
+        .expect("series")
+        .iter()
+        .filter(|s| s["key"].as_str().is_some_and(|k| k.starts_with(prefix)))
+        .map(|s| {
+            (
+                s["key"].as_str().unwrap(),
+                s["label"].as_str().unwrap(),
+                s["values"].as_array().unwrap(),
+            )
+        })
+        .collect()
+}
+
+/// The cycle-time and temperature charts against the session's history, once they show
+/// `measured` evaluations: one x per measured evaluation, each cycle time under "within the
+/// limits" or "over a limit" as the history says, the nominal line at the nominal cycle time,
+/// each point's predicted temperature, each limit with its value in the legend, and each
+/// evaluation over a point's limit marked for that point.
+async fn check_convergence_charts(
+    server: &TestServer,
+    browser: &Browser<'_>,
+    session_id: i64,
+    measured: usize,
+) {
+    let chart = browser
+        .wait_for(
+            "one point per measured evaluation",
+            &chart_of("cycle-plot"),
+            |v| v["x"].as_array().is_some_and(|a| a.len() == measured),
+        )
+        .await;
+    let history = server
+        .get(&format!("/v1/sessions/{session_id}/history"))
+        .await;
+    let status = server.get(&format!("/v1/sessions/{session_id}")).await;
+    let rows: Vec<&Value> = history.json["history"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|row| row["cycle_time_s"].is_number())
+        .collect();
+    assert_eq!(rows.len(), measured);
+    let evaluations: Vec<Option<f64>> = rows.iter().map(|row| row["evaluation"].as_f64()).collect();
+    assert_eq!(numbers(chart["x"].as_array().unwrap()), evaluations);
+    let within = numbers(series(&chart, "feasible"));
+    let over = numbers(series(&chart, "infeasible"));
+    let nominal = status.json["progress"]["nominal_cycle_time_s"].as_f64();
+    assert!(nominal.is_some(), "{}", status.text);
+    for (i, row) in rows.iter().enumerate() {
+        let (shown, empty) = if row["feasible"] == true {
+            (within[i], over[i])
+        } else {
+            (over[i], within[i])
+        };
+        assert_eq!(
+            shown,
+            row["cycle_time_s"].as_f64(),
+            "evaluation {}",
+            row["evaluation"]
+        );
+        assert_eq!(empty, None, "evaluation {}", row["evaluation"]);
+    }
+    assert!(
+        numbers(series(&chart, "nominal"))
+            .iter()
+            .all(|v| *v == nominal),
+        "the nominal line at {nominal:?}"
+    );
+
+    let chart = browser.eval(&chart_of("temperature-plot")).await;
+    assert_eq!(numbers(chart["x"].as_array().unwrap()), evaluations);
+    let limits = status.json["progress"]["max_temperature_c"]
+        .as_array()
+        .unwrap();
+    for (point, limit) in limits.iter().enumerate() {
+        let name = format!("P{}", point + 1);
+        let values = numbers(series(&chart, &name));
+        for (i, row) in rows.iter().enumerate() {
+            assert_eq!(
+                values[i],
+                row["predicted_temperature_c"][point].as_f64(),
+                "{name}"
+            );
+        }
+        // Its limit, with the value in the legend (points sharing a limit share the line).
+        let line = series_like(&chart, "limit-")
+            .into_iter()
+            .find(|(key, _, _)| key.split('-').any(|p| p == name))
+            .unwrap_or_else(|| panic!("a limit line for {name}: {}", chart["series"]));
+        assert!(
+            numbers(line.2).iter().all(|v| *v == limit.as_f64()),
+            "{name}: {line:?}"
+        );
+        let words = format!("{} °C", signed(limit.as_f64().unwrap(), 1));
+        assert!(
+            line.1.contains(&words)
+                && chart["legend"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .any(|e| e["label"] == line.1),
+            "the legend names {name}'s limit {words}: {}",
+            chart["legend"]
+        );
+        // Evaluations over this point's limit, and only those, are marked for it.
+        let over: Vec<Option<f64>> = rows
+            .iter()
+            .map(|row| {
+                (row["constraints"][point].as_f64().unwrap() > 0.0)
+                    .then(|| row["predicted_temperature_c"][point].as_f64().unwrap())
+            })
+            .collect();
+        let key = format!("over-{name}");
+        if over.iter().all(Option::is_none) {
+            assert!(series_like(&chart, &key).is_empty(), "{key}");
+        } else {
+            assert_eq!(numbers(series(&chart, &key)), over, "{key}");
+        }
+    }
+}
+
+/// The velocity and torque charts of each motion against `GET /v1/sessions/{id}/profiles`:
+/// every sample of the current and the best cycle, per joint, at its time, and per sign at
+/// most one limit line at the limit of the joint it names. The samples drawn, in total.
+async fn check_profile_charts(server: &TestServer, browser: &Browser<'_>, session_id: i64) {
+    let profiles = server
+        .get(&format!("/v1/sessions/{session_id}/profiles"))
+        .await;
+    assert_eq!(profiles.status, 200, "{}", profiles.text);
+    assert!(
+        !profiles.json["best"].is_null(),
+        "a feasible cycle is measured"
+    );
+    let motions = profiles.json["current"]["motions"]
+        .as_array()
+        .unwrap()
+        .len();
+    assert_eq!(motions, 4);
+    for motion in 0..motions {
+        for (kind, limit) in [("torque", "torque_limit"), ("velocity", "velocity_limit")] {
+            let id = format!("{kind}-plot-{}", motion + 1);
+            let samples: usize = ["current", "best"]
+                .iter()
+                .map(|cycle| {
+                    let trace = &profiles.json[cycle]["motions"][motion];
+                    trace["time_s"].as_array().unwrap().len()
+                        * trace[kind].as_array().unwrap().len()
+                })
+                .sum();
+            browser
+                .wait_for(&format!("every sample in {id}"), &points_of(&id), |v| {
+                    *v == json!(samples)
+                })
+                .await;
+            let chart = browser.eval(&chart_of(&id)).await;
+            let times = chart["x"].as_array().unwrap();
+            for cycle in ["current", "best"] {
+                let trace = &profiles.json[cycle]["motions"][motion];
+                for (axis, expected) in trace[kind].as_array().unwrap().iter().enumerate() {
+                    let values = series(&chart, &format!("{cycle}-J{}", axis + 1));
+                    let drawn: Vec<(Option<f64>, Option<f64>)> = times
+                        .iter()
+                        .zip(values)
+                        .filter(|(_, v)| !v.is_null())
+                        .map(|(t, v)| (t.as_f64(), v.as_f64()))
+                        .collect();
+                    let wanted: Vec<(Option<f64>, Option<f64>)> = trace["time_s"]
+                        .as_array()
+                        .unwrap()
+                        .iter()
+                        .zip(expected.as_array().unwrap())
+                        .map(|(t, v)| (t.as_f64(), v.as_f64()))
+                        .collect();
+                    assert_eq!(drawn, wanted, "{id}: {cycle} J{}", axis + 1);
+                }
+            }
+            for sign in ["up", "down"] {
+                let lines = series_like(&chart, &format!("limit-{sign}"));
+                assert!(lines.len() <= 1, "{id}: one limit line per sign: {lines:?}");
+                for (_, label, values) in lines {
+                    let joint: usize = label
+                        .split("(J")
+                        .nth(1)
+                        .and_then(|rest| rest.split(',').next())
+                        .and_then(|n| n.parse().ok())
+                        .unwrap_or_else(|| panic!("{id}: the limit names its joint: {label}"));
+                    let bound = profiles.json[limit][joint - 1].as_f64().unwrap();
+                    let y = if sign == "up" { bound } else { -bound };
+                    assert!(
+                        values.iter().all(|v| v.as_f64() == Some(y)),
+                        "{id}: {label}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// Where, in the window (CSS pixels of the viewport), the chart `id` draws the value `x` (at
+/// `y`, or half-way up the plot area); the chart is scrolled into view first.
+async fn chart_point(browser: &Browser<'_>, id: &str, x: f64, y: Option<f64>) -> (i64, i64) {
+    let at = browser
+        .command(
+            "POST",
+            "/execute/sync",
+            Some(json!({
+                "script": "const u = document.getElementById(arguments[0]).uplot; \
+                           u.root.scrollIntoView({block: 'center'}); \
+                           const r = u.over.getBoundingClientRect(); \
+                           const top = arguments[2] === null ? r.height / 2 : u.valToPos(arguments[2], 'y'); \
+                           return [Math.round(r.left + u.valToPos(arguments[1], 'x')), Math.round(r.top + top)];",
+                "args": [id, x, y],
+            })),
+        )
+        .await;
+    (at[0].as_i64().unwrap(), at[1].as_i64().unwrap())
+}
+
+/// A pointer move to `(x, y)` of the viewport, taking `duration_ms`.
+fn move_to((x, y): (i64, i64), duration_ms: u64) -> Value {
+    json!({"type": "pointerMove", "origin": "viewport", "x": x, "y": y, "duration": duration_ms})
+}
+
+/// The first colours of the dashboard's palette (light scheme), of P1 and P2, as RGBA.
+const PALETTE: [[u8; 4]; 2] = [[0x00, 0x72, 0xb2, 255], [0xd5, 0x5e, 0x00, 255]];
+
+/// The pixels of a point of series `key`, index `index`, of the chart `id`: its centre and a
+/// pixel 3 CSS pixels left of it, on the ring of a hollow point, as RGBA. They are read from a
+/// copy of the chart's canvas, made for reading (the browser warns of repeated reads).
+fn marker_pixels(id: &str, key: &str, index: usize) -> String {
+    format!(
+        "const u = document.getElementById({id:?}).uplot; \
+         const s = u.series.findIndex((s) => s.key === {key:?}); \
+         const x = Math.round(u.valToPos(u.data[0][{index}], 'x', true)); \
+         const y = Math.round(u.valToPos(u.data[s][{index}], 'y', true)); \
+         const copy = document.createElement('canvas'); \
+         copy.width = u.ctx.canvas.width; copy.height = u.ctx.canvas.height; \
+         const pen = copy.getContext('2d', {{willReadFrequently: true}}); \
+         pen.drawImage(u.ctx.canvas, 0, 0); \
+         const at = (dx) => [...pen.getImageData(x + dx, y, 1, 1).data]; \
+         return {{centre: at(0), ring: at(-Math.round(3 * devicePixelRatio))}};"
+    )
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_session_page_follows_the_session_live() {
     let Some(path) = driver_or_skip() else {
@@ -532,77 +881,155 @@ async fn the_session_page_follows_the_session_live() {
         who.as_str().unwrap().contains("test-viewer · viewer"),
         "{who}"
     );
-    browser
-        .wait_for(
-            "one point per measured evaluation",
-            &points_of("cycle-plot"),
-            |v| *v == json!(first),
-        )
-        .await;
+    check_convergence_charts(&server, &browser, session_id, first as usize).await;
     let title = browser
         .eval("return document.getElementById('title').textContent;")
         .await;
     assert!(title.as_str().unwrap().contains(CELL_NAME), "{title}");
-    let temperatures = browser.eval(&points_of("temperature-plot")).await;
-    assert!(temperatures.as_u64().unwrap() >= first, "{temperatures}");
-    let limits = browser
-        .eval("return document.querySelectorAll('#temperature-plot .limit').length;")
-        .await;
-    assert!(
-        limits.as_u64().unwrap() > 0,
-        "the temperature limit is drawn"
-    );
 
     // The torque and velocity plots of each motion draw every sample the service computed
     // through the cell's dynamics, for the current and for the best cycle.
-    let profiles = server
-        .get(&format!("/v1/sessions/{session_id}/profiles"))
+    check_profile_charts(&server, &browser, session_id).await;
+
+    // A drag across the cycle-time plot, from the first evaluation to the second, zooms in on
+    // them; the zoom stays while the page follows the session.
+    let chart = browser.eval(&chart_of("cycle-plot")).await;
+    let xs = numbers(chart["x"].as_array().unwrap());
+    let (from, to) = (xs[0].unwrap(), xs[1].unwrap());
+    let start = chart_point(&browser, "cycle-plot", from, None).await;
+    let end = chart_point(&browser, "cycle-plot", to, None).await;
+    browser
+        .pointer(vec![
+            move_to(start, 0),
+            json!({"type": "pointerDown", "button": 0}),
+            move_to(end, 150),
+            json!({"type": "pointerUp", "button": 0}),
+        ])
         .await;
-    assert_eq!(profiles.status, 200, "{}", profiles.text);
-    assert!(
-        !profiles.json["best"].is_null(),
-        "a feasible cycle is measured"
+    let zoomed = browser
+        .wait_for("the zoom", &chart_of("cycle-plot"), |v| {
+            v["zoomed"] == "true"
+        })
+        .await;
+    let (min, max) = (
+        zoomed["min"].as_f64().unwrap(),
+        zoomed["max"].as_f64().unwrap(),
     );
-    let motions = profiles.json["current"]["motions"]
-        .as_array()
-        .unwrap()
-        .len();
-    assert_eq!(motions, 4);
-    for motion in 0..motions {
-        let samples: usize = ["current", "best"]
-            .iter()
-            .map(|cycle| {
-                let trace = &profiles.json[cycle]["motions"][motion];
-                trace["time_s"].as_array().unwrap().len()
-                    * trace["torque"].as_array().unwrap().len()
-            })
-            .sum();
-        for kind in ["torque", "velocity"] {
-            let id = format!("{kind}-plot-{}", motion + 1);
-            browser
-                .wait_for(&format!("every sample in {id}"), &points_of(&id), |v| {
-                    *v == json!(samples)
-                })
-                .await;
-        }
-    }
+    assert!(
+        (min - from).abs() < 0.5 && (max - to).abs() < 0.5,
+        "zoomed on evaluations {from} to {to}: {min} to {max}"
+    );
 
     // More cycles, past the search's model building, and the same page, never reloaded,
     // shows more evaluations.
     common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 34).await;
     let later = measured_evaluations(&server, session_id).await;
     assert!(later > first);
-    browser
+    let chart = browser
         .wait_for(
             "the evaluations measured since",
-            &points_of("cycle-plot"),
-            |v| *v == json!(later),
+            &chart_of("cycle-plot"),
+            |v| v["x"].as_array().is_some_and(|a| a.len() as u64 == later),
         )
         .await;
+    assert_eq!(
+        (chart["min"].as_f64(), chart["max"].as_f64()),
+        (Some(min), Some(max)),
+        "the zoom stays while new evaluations come"
+    );
     let status = browser
         .eval("return document.getElementById('updated').textContent;")
         .await;
     assert!(status.as_str().unwrap().contains("live"), "{status}");
+    check_convergence_charts(&server, &browser, session_id, later as usize).await;
+
+    // A double click shows every evaluation again, half an evaluation of room at each end.
+    let xs = numbers(chart["x"].as_array().unwrap());
+    let middle = chart_point(&browser, "cycle-plot", (min + max) / 2.0, None).await;
+    browser
+        .pointer(vec![
+            move_to(middle, 0),
+            json!({"type": "pointerDown", "button": 0}),
+            json!({"type": "pointerUp", "button": 0}),
+            json!({"type": "pointerDown", "button": 0}),
+            json!({"type": "pointerUp", "button": 0}),
+        ])
+        .await;
+    let whole = browser
+        .wait_for("the zoom reset", &chart_of("cycle-plot"), |v| {
+            v["zoomed"] == "false"
+        })
+        .await;
+    assert_eq!(
+        (whole["min"].as_f64(), whole["max"].as_f64()),
+        (
+            Some(xs[0].unwrap() - 0.5),
+            Some(xs[xs.len() - 1].unwrap() + 0.5)
+        ),
+        "every evaluation again"
+    );
+
+    // Pointing at an evaluation shows its number and cycle time in the plot's legend, under
+    // "within the limits" or "over a limit" as the history has it; away from the plot, the
+    // legend shows the latest evaluation.
+    let history = server
+        .get(&format!("/v1/sessions/{session_id}/history"))
+        .await;
+    let measured: Vec<&Value> = history.json["history"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|row| row["cycle_time_s"].is_number())
+        .collect();
+    browser.pointer(vec![move_to((2, 2), 0)]).await;
+    let latest = measured[measured.len() - 1];
+    let idle = browser
+        .wait_for(
+            "the latest evaluation in the legend",
+            &chart_of("cycle-plot"),
+            |v| v["cursor"].is_null(),
+        )
+        .await;
+    assert_eq!(
+        legend_value(&idle, "evaluation"),
+        latest["evaluation"].to_string()
+    );
+    let shown = if latest["feasible"] == true {
+        "within the limits"
+    } else {
+        "over a limit"
+    };
+    assert_eq!(
+        legend_value(&idle, shown),
+        format!("{} s", signed(latest["cycle_time_s"].as_f64().unwrap(), 3))
+    );
+    for index in [measured.len() / 3, measured.len() - 1] {
+        let row = measured[index];
+        let evaluation = row["evaluation"].as_f64().unwrap();
+        let cycle_time = row["cycle_time_s"].as_f64().unwrap();
+        let at = chart_point(&browser, "cycle-plot", evaluation, Some(cycle_time)).await;
+        browser.pointer(vec![move_to(at, 0)]).await;
+        let chart = browser
+            .wait_for(
+                &format!("the legend of evaluation {evaluation}"),
+                &chart_of("cycle-plot"),
+                |v| v["cursor"] == json!(index),
+            )
+            .await;
+        let value = |label: &str| legend_value(&chart, label);
+        assert_eq!(value("evaluation"), row["evaluation"].to_string());
+        let (shown, empty) = if row["feasible"] == true {
+            ("within the limits", "over a limit")
+        } else {
+            ("over a limit", "within the limits")
+        };
+        assert_eq!(
+            value(shown),
+            format!("{} s", signed(cycle_time, 3)),
+            "{row}"
+        );
+        assert_eq!(value(empty), "—", "{row}");
+    }
 
     check_engineer_panels(&server, &browser, session_id).await;
 
@@ -782,7 +1209,70 @@ async fn a_point_over_its_limit_reads_the_same_on_both_pages() {
         json!("✖ over limit"),
         "the summary names the worst state"
     );
+    // On the plots too: the nominal cycle over a limit is a hollow red point, the point over
+    // its limit hollow and red in the temperatures, the one within it filled in its colour.
+    let chart = browser
+        .wait_for("the cycle-time plot", &chart_of("cycle-plot"), |v| {
+            v["x"].as_array().is_some_and(|a| !a.is_empty())
+        })
+        .await;
+    let over = numbers(series(&chart, "infeasible"));
+    assert!(
+        over.iter().all(Option::is_some),
+        "every nominal evaluation is over a limit: {over:?}"
+    );
+    let temperatures = browser.eval(&chart_of("temperature-plot")).await;
+    let hollow = |pixels: &Value, what: &str| {
+        assert_eq!(
+            pixels["centre"],
+            json!([255, 255, 255, 255]),
+            "{what}: {pixels}"
+        );
+        let ring = numbers(pixels["ring"].as_array().unwrap());
+        let [r, g, b, a] = [0, 1, 2, 3].map(|i| ring[i].unwrap());
+        assert!(
+            r > g + 60.0 && r > b + 60.0 && a > 200.0,
+            "{what}: a red ring, {pixels}"
+        );
+    };
+    let mut hollow_points = 0;
+    assert_eq!(margins.len(), PALETTE.len(), "two points");
+    for index in 0..over.len() {
+        let pixels = browser
+            .eval(&marker_pixels("cycle-plot", "infeasible", index))
+            .await;
+        hollow(&pixels, &format!("cycle time {index}"));
+        for (point, colour) in PALETTE.iter().enumerate() {
+            let key = format!("P{}", point + 1);
+            let marked = series_like(&temperatures, &format!("over-{key}"));
+            if marked.first().is_some_and(|(_, _, v)| !v[index].is_null()) {
+                let pixels = browser
+                    .eval(&marker_pixels(
+                        "temperature-plot",
+                        &format!("over-{key}"),
+                        index,
+                    ))
+                    .await;
+                hollow(&pixels, &key);
+                hollow_points += 1;
+            } else {
+                let pixels = browser
+                    .eval(&marker_pixels("temperature-plot", &key, index))
+                    .await;
+                assert_eq!(
+                    pixels["centre"],
+                    json!(colour),
+                    "{key} within its limit, filled in its colour: {pixels}"
+                );
+            }
+        }
+    }
+    assert!(hollow_points > 0, "the point over its limit is marked");
     browser.screenshot("dashboard-over-limit-session.png").await;
+    browser
+        .eval("document.getElementById('convergence-title').scrollIntoView();")
+        .await;
+    browser.screenshot("dashboard-over-limit-plots.png").await;
 
     browser.open(&format!("{}/", server.base)).await;
     let on_cells = browser

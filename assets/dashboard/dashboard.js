@@ -1,6 +1,6 @@
 // cycletune dashboard: reads the JSON routes of this service (same origin only) and draws
-// tables and inline SVG plots; the cells page polls, a session page follows the session's
-// server-sent events. No library, no external request.
+// tables and, on a session page, plots through uPlot (served by this service too); the cells
+// page polls, a session page follows the session's server-sent events. No external request.
 "use strict";
 
 const POLL_MS = 1500;
@@ -8,7 +8,6 @@ const FALLBACK_POLL_MS = 15000; // session page: events say when to refresh, thi
 const NEAR_LIMIT = 0.05; // share of a point's temperature headroom under which it is "near"
 // A running session whose gateway posted nothing for this long is flagged as stalled.
 const STALLED_AFTER_MS = 5 * 60 * 1000;
-const SVG_NS = "http://www.w3.org/2000/svg";
 const MINUS = "\u2212";
 
 // The login page, with this page to come back to.
@@ -80,13 +79,6 @@ function el(tag, attrs, ...children) {
     if (value !== undefined && value !== null) node.setAttribute(key, value);
   }
   for (const child of children) node.append(child instanceof Node ? child : String(child));
-  return node;
-}
-
-function svg(tag, attrs, text) {
-  const node = document.createElementNS(SVG_NS, tag);
-  for (const [key, value] of Object.entries(attrs || {})) node.setAttribute(key, value);
-  if (text !== undefined) node.textContent = text;
   return node;
 }
 
@@ -357,117 +349,254 @@ function labelCells(table) {
 
 // ---- plots ------------------------------------------------------------------------------
 
-const PLOT = { width: 560, height: 260, left: 56, right: 16, top: 22, bottom: 40 };
-const COLOURS = 6; // .c-0 … .c-5 in dashboard.css, one per joint or thermal point
+// The plots are uPlot charts (assets/dashboard/vendor/uplot-1.6.32, served by this service):
+// the cursor's legend shows the values under it, a drag along x zooms and a double click
+// resets. Each chart is kept on its element (`element.uplot`) and given new data on each
+// refresh, so that a zoom survives the live updates.
+const COLOURS = 6; // --joint-0 … --joint-5 in dashboard.css, one per joint or thermal point
+const PLOT_HEIGHT = { min: 180, max: 300, ratio: 0.46 };
+const DASH = { nominal: [5, 4], limit: [5, 4], best: [6, 3], screened: [2, 3] };
 
-// Ticks at 1, 2 or 5 × 10^k covering [low, high], and the range they span; the labels carry
-// as many decimals as the step needs, so an axis reads 27 / 30 / 33 °C, never 27.35.
-function niceTicks(low, high, wanted) {
-  if (!Number.isFinite(low) || !Number.isFinite(high)) return niceTicks(0, 1, wanted);
-  if (high - low < 1e-9 * Math.max(1, Math.abs(high))) {
-    const half = Math.max(0.5, Math.abs(high) * 0.01);
-    return niceTicks(low - half, high + half, wanted);
-  }
-  const raw = (high - low) / Math.max(1, wanted);
-  const magnitude = 10 ** Math.floor(Math.log10(raw));
-  const step = [1, 2, 2.5, 5, 10].map((m) => m * magnitude).find((s) => s >= raw) || 10 * magnitude;
-  const first = Math.floor(low / step + 1e-9) * step;
-  const last = Math.ceil(high / step - 1e-9) * step;
-  const decimals = Math.max(0, -Math.floor(Math.log10(step) + 1e-9) + (step / magnitude === 2.5 ? 1 : 0));
-  const ticks = [];
-  for (let t = first; t <= last + step / 2; t += step) ticks.push(t);
-  return { low: first, high: last, ticks, label: (t) => signed(t.toFixed(decimals)) };
+// A colour of the stylesheet (light or dark scheme), for the canvas.
+function cssColour(name) {
+  return getComputedStyle(document.documentElement).getPropertyValue(`--${name}`).trim() || "#000";
 }
 
-// series: [{ label, points: [[x, y, flag]], colour, dashed, step, cls, markers }]
-// limits: [{ y, colour }] drawn as dashed lines, named in the legend beside the plot;
-// bands: [{ x0, x1, label, cls }] shaded spans of the x axis, named at the top.
-// integerX: evaluations; exactX: the x-axis spans the data exactly (time of a motion).
-function drawPlot(container, { label, xLabel, yLabel, series, limits, bands, integerX, exactX }) {
-  const xs = series.flatMap((s) => s.points.map((p) => p[0]));
-  const ys = series.flatMap((s) => s.points.map((p) => p[1])).concat((limits || []).map((l) => l.y));
-  let x;
-  if (exactX && xs.length && Math.max(...xs) > Math.min(...xs)) {
-    const ticks = niceTicks(Math.min(...xs), Math.max(...xs), 5);
-    x = { ...ticks, low: Math.min(...xs), high: Math.max(...xs) };
-    x.ticks = x.ticks.filter((t) => t >= x.low - 1e-9 && t <= x.high + 1e-9);
-  } else if (integerX) {
-    const high = Math.max(1, ...xs);
-    const ticks = niceTicks(0, high, 6);
-    const step = Math.max(1, Math.round(ticks.ticks[1] - ticks.ticks[0]));
-    const list = [];
-    for (let t = 0; t <= high + 0.5; t += step) list.push(t);
-    x = { low: -0.5, high: high + 0.5, ticks: list, label: (t) => String(t) };
+function jointColour(index) {
+  return cssColour(`joint-${index % COLOURS}`);
+}
+
+// Decimals that a tick step needs: 0.25 → 2, 5 → 0.
+function stepDecimals(step) {
+  for (let digits = 0; digits < 12; digits += 1) {
+    const scaled = step * 10 ** digits;
+    if (Math.abs(scaled - Math.round(scaled)) < 1e-6 * Math.max(1, scaled)) return digits;
+  }
+  return 12;
+}
+
+// Tick labels with as many decimals as the step (27 / 30 / 33 °C), and a true minus sign.
+function tickValues(u, splits, axisIdx, space, step) {
+  const digits = stepDecimals(step);
+  return splits.map((v) => signed(v.toFixed(digits)));
+}
+
+// Evaluations are integers: ticks at whole steps, half an evaluation of room at each end.
+const EVALUATION_STEPS = [1, 2, 5, 10, 20, 25, 50, 100, 200, 250, 500, 1000, 2000, 5000];
+
+// uPlot asks this range of a zoom too: only the whole data get the room, a zoom is kept as it is.
+function evaluationRange(u, min, max) {
+  if (!isNumber(min) || !isNumber(max)) return [-0.5, 0.5];
+  const xs = u.data[0];
+  const whole = xs.length && min === xs[0] && max === xs[xs.length - 1];
+  return whole || min === max ? [min - 0.5, max + 0.5] : [min, max];
+}
+
+function exactRange(u, min, max) {
+  if (!isNumber(min) || !isNumber(max)) return [0, 1];
+  return max > min ? [min, max] : [min - 0.5, max + 0.5];
+}
+
+// The x range a chart shows when not zoomed.
+function fullRange(u) {
+  const xs = u.data[0];
+  return u.fullRange(u, xs.length ? xs[0] : null, xs.length ? xs[xs.length - 1] : null);
+}
+
+function isZoomed(u) {
+  const [min, max] = fullRange(u);
+  const tolerance = 1e-9 * Math.max(1, Math.abs(max - min));
+  return u.scales.x.min > min + tolerance || u.scales.x.max < max - tolerance;
+}
+
+// The points of a series: filled in the series' colour, hollow in red for over a limit, or none.
+function pointStyle(kind, colour) {
+  if (kind === "filled") return { show: true, size: 6, width: 1, stroke: colour, fill: colour };
+  if (kind === "hollow") return { show: true, size: 8, width: 1.75, stroke: cssColour("bad-fg"), fill: cssColour("bg") };
+  return { show: false };
+}
+
+// The legend's swatch of a series: its line (solid or dashed), or its point.
+function markerOf(s, colour) {
+  if (s.points === "hollow") return { width: 2, stroke: cssColour("bad-fg"), fill: cssColour("bg"), dash: "solid" };
+  if (s.points === "filled" && s.line === false) return { width: 0, stroke: colour, fill: colour, dash: "solid" };
+  return { width: 2, stroke: colour, fill: "transparent", dash: s.dash ? (s.dash[0] < 3 ? "dotted" : "dashed") : "solid" };
+}
+
+// spec.series: [{ key, label, values, colour, width, dash, step, line, points, only, unit,
+// digits, spanGaps }] over spec.x; values null where a series has none; `only`: the indices
+// at which its points are drawn (all by default).
+function seriesOptions(s) {
+  const colour = s.colour || cssColour("accent");
+  const options = {
+    key: s.key,
+    label: s.label,
+    // One class token (uPlot adds it to the legend's row): the swatch's kind and the key.
+    class: `${s.line === false ? "dot" : "line"}--${s.key}`,
+    stroke: colour,
+    width: s.line === false ? 0 : s.width || 1.5,
+    points: pointStyle(s.points, colour),
+    spanGaps: Boolean(s.spanGaps),
+    marker: markerOf(s, colour),
+    value: (u, v) => (isNumber(v) ? `${fmt(v, s.digits)}${s.unit ? ` ${s.unit}` : ""}` : "—"),
+  };
+  if (s.dash) options.dash = s.dash;
+  if (s.line === false) options.paths = () => null;
+  else if (s.step) options.paths = uPlot.paths.stepped({ align: 1, extend: true });
+  // Read from the chart, so that new data bring their own indices.
+  if (s.only) options.points.filter = (self, index) => self.pointsOnly[index - 1];
+  return options;
+}
+
+// The shaded phases of the cycle-time plot: one element per band under the canvas, named
+// above the plot area, placed again after every draw (zoom, resize, new data).
+function placeBands(u) {
+  const bands = u.phaseBands || [];
+  if (!u.bandLayer) {
+    u.bandLayer = el("div", { class: "bands" });
+    u.under.append(u.bandLayer);
+    u.bandLabels = el("div", { class: "band-labels", "aria-hidden": "true" });
+    u.over.parentNode.append(u.bandLabels);
+  }
+  const width = u.over.clientWidth;
+  const rects = [];
+  const labels = [];
+  for (const band of bands) {
+    const left = Math.max(0, u.valToPos(band.x0 - 0.5, "x"));
+    const right = Math.min(width, u.valToPos(band.x1 + 0.5, "x"));
+    if (!(right > left)) continue;
+    const rect = el("div", { class: `band ${band.cls}`, "data-phase": band.cls, "data-from": band.x0, "data-to": band.x1 });
+    rect.style.left = `${left}px`;
+    rect.style.width = `${right - left}px`;
+    rects.push(rect);
+    // A narrow band keeps its name for the legend only.
+    if (right - left > 7 * band.label.length) {
+      const label = el("span", { class: "band-label" }, band.label);
+      label.style.left = `${u.over.offsetLeft + (left + right) / 2}px`;
+      labels.push(label);
+    }
+  }
+  u.bandLayer.replaceChildren(...rects);
+  u.bandLabels.replaceChildren(...labels);
+}
+
+function showLatest(u) {
+  const last = u.data[0].length - 1;
+  if (u.cursor.idx == null && last >= 0 && u.legend.idx !== last) u.setLegend({ idx: last }, false);
+}
+
+function plotHeight(width) {
+  return Math.round(Math.min(PLOT_HEIGHT.max, Math.max(PLOT_HEIGHT.min, width * PLOT_HEIGHT.ratio)));
+}
+
+// Draws spec on host, or gives the chart already there its new data when its series are the
+// same; a zoomed chart keeps its x range.
+// spec: { label, xLabel, xUnit, xDigits, yLabel, x, series, bands, evaluations }
+function drawChart(host, spec) {
+  const count = spec.series.filter((s) => !s.derived)
+    .reduce((n, s) => n + s.values.filter(isNumber).length, 0);
+  host.setAttribute("data-points", count);
+  if (typeof uPlot === "undefined") {
+    host.replaceChildren(el("p", { class: "hint" }, "The plotting script did not load: reload the page."));
+    return;
+  }
+  const data = [spec.x, ...spec.series.map((s) => s.values)];
+  const shape = JSON.stringify([spec.xLabel, spec.yLabel, cssColour("bg"),
+    spec.series.map((s) => [s.key, s.label, s.colour, s.dash, s.points, s.line, s.step, Boolean(s.only)])]);
+  const only = spec.series.map((s) => s.only || null);
+  let u = host.uplot;
+  if (u && host.dataset.shape === shape) {
+    u.phaseBands = spec.bands || null;
+    u.pointsOnly = only;
+    if (isZoomed(u)) {
+      const { min, max } = u.scales.x;
+      u.setData(data, false);
+      // Ranges y again over the zoomed window with the new data.
+      u.setScale("x", { min, max });
+    } else {
+      u.setData(data);
+    }
   } else {
-    x = niceTicks(Math.min(...(xs.length ? xs : [0])), Math.max(...(xs.length ? xs : [1])), 5);
-  }
-  const y = niceTicks(Math.min(...(ys.length ? ys : [0])), Math.max(...(ys.length ? ys : [1])), 5);
-  const innerW = PLOT.width - PLOT.left - PLOT.right;
-  const innerH = PLOT.height - PLOT.top - PLOT.bottom;
-  const sx = (v) => PLOT.left + ((v - x.low) / (x.high - x.low)) * innerW;
-  const sy = (v) => PLOT.top + (1 - (v - y.low) / (y.high - y.low)) * innerH;
-  const count = series.filter((s) => !s.derived).reduce((n, s) => n + s.points.length, 0);
-  const root = svg("svg", {
-    viewBox: `0 0 ${PLOT.width} ${PLOT.height}`,
-    role: "img",
-    "aria-label": `${label}: ${count} data points`,
-    "data-points": count,
-  });
-  root.append(svg("title", {}, label));
-  for (const band of bands || []) {
-    const left = sx(band.x0 - 0.5);
-    const width = Math.max(1, sx(band.x1 + 0.5) - left);
-    root.append(svg("rect", { class: `band ${band.cls}`, x: left.toFixed(1), y: PLOT.top, width: width.toFixed(1), height: innerH, "data-phase": band.cls }));
-    // The band's name goes above the plot area, never over the data; a narrow band keeps it
-    // for the legend only.
-    if (width > 7 * band.label.length) {
-      root.append(svg("text", { class: "band-label", x: (left + width / 2).toFixed(1), y: PLOT.top - 6, "text-anchor": "middle" }, band.label));
+    if (u) u.destroy();
+    host.replaceChildren();
+    const width = Math.max(200, host.clientWidth);
+    const axis = (label) => ({
+      label,
+      stroke: cssColour("fg"),
+      font: "11px system-ui, sans-serif",
+      labelFont: "12px system-ui, sans-serif",
+      grid: { stroke: cssColour("line"), width: 0.5 },
+      ticks: { stroke: cssColour("muted"), width: 1, size: 4 },
+      values: tickValues,
+    });
+    const xAxis = { ...axis(spec.xLabel), size: 32, labelSize: 18, labelGap: 0 };
+    if (spec.evaluations) {
+      xAxis.incrs = EVALUATION_STEPS;
+      xAxis.space = 40;
+    }
+    const yAxis = { ...axis(spec.yLabel), size: 56 };
+    const range = spec.evaluations ? evaluationRange : exactRange;
+    u = new uPlot({
+      width,
+      height: plotHeight(width),
+      // Room above the plot area for the names of the phases.
+      padding: [spec.bands ? 18 : 10, 12, 0, 0],
+      scales: { x: { time: false, range }, y: { auto: true } },
+      axes: [xAxis, yAxis],
+      series: [
+        {
+          label: spec.xLabel,
+          value: (self, v) => (isNumber(v) ? `${fmt(v, spec.xDigits)}${spec.xUnit ? ` ${spec.xUnit}` : ""}` : "—"),
+        },
+        ...spec.series.map(seriesOptions),
+      ],
+      cursor: { drag: { x: true, y: false, setScale: true }, points: { size: 9 } },
+      legend: {
+        live: true,
+        markers: {
+          width: (self, i) => self.series[i].marker.width,
+          stroke: (self, i) => self.series[i].marker.stroke,
+          fill: (self, i) => self.series[i].marker.fill,
+          dash: (self, i) => self.series[i].marker.dash,
+        },
+      },
+      hooks: {
+        init: [(self) => {
+          self.fullRange = range;
+          self.phaseBands = spec.bands || null;
+          self.pointsOnly = only;
+        }],
+        draw: [(self) => {
+          if (self.phaseBands) placeBands(self);
+        }],
+        // Away from the pointer, an evaluation plot's legend shows the latest evaluation.
+        setLegend: [(self) => {
+          if (spec.evaluations) showLatest(self);
+        }],
+        setScale: [(self, key) => {
+          if (key === "x") host.dataset.zoomed = String(isZoomed(self));
+        }],
+      },
+    }, data, host);
+    host.uplot = u;
+    host.dataset.shape = shape;
+    // The canvas is the image; its legend stays readable text beside it.
+    u.ctx.canvas.setAttribute("role", "img");
+    if (!host.resizing) {
+      // Resized in the next frame, out of the observer's own pass, so that the chart's new
+      // height never re-enters it.
+      host.resizing = new ResizeObserver(() => requestAnimationFrame(() => {
+        const chart = host.uplot;
+        const size = Math.max(200, host.clientWidth);
+        if (chart && Math.abs(chart.width - size) > 1) chart.setSize({ width: size, height: plotHeight(size) });
+      }));
+      host.resizing.observe(host);
     }
   }
-  for (const t of y.ticks) {
-    root.append(svg("line", { class: "grid", x1: PLOT.left, x2: PLOT.width - PLOT.right, y1: sy(t), y2: sy(t) }));
-    root.append(svg("text", { x: PLOT.left - 4, y: sy(t) + 4, "text-anchor": "end" }, y.label(t)));
-  }
-  for (const t of x.ticks) {
-    root.append(svg("line", { class: "axis", x1: sx(t), x2: sx(t), y1: PLOT.height - PLOT.bottom, y2: PLOT.height - PLOT.bottom + 4 }));
-    root.append(svg("text", { x: sx(t), y: PLOT.height - PLOT.bottom + 15, "text-anchor": "middle" }, x.label(t)));
-  }
-  root.append(svg("line", { class: "axis", x1: PLOT.left, x2: PLOT.left, y1: PLOT.top, y2: PLOT.height - PLOT.bottom }));
-  root.append(svg("line", { class: "axis", x1: PLOT.left, x2: PLOT.width - PLOT.right, y1: PLOT.height - PLOT.bottom, y2: PLOT.height - PLOT.bottom }));
-  root.append(svg("text", { x: PLOT.left + innerW / 2, y: PLOT.height - 6, "text-anchor": "middle" }, xLabel));
-  root.append(svg("text", { x: 12, y: PLOT.top + innerH / 2, transform: `rotate(-90 12 ${PLOT.top + innerH / 2})`, "text-anchor": "middle" }, yLabel));
-  for (const limit of limits || []) {
-    root.append(svg("line", { class: `limit ${limit.colour || ""}`, x1: PLOT.left, x2: PLOT.width - PLOT.right, y1: sy(limit.y), y2: sy(limit.y), "data-y": limit.y }));
-  }
-  for (const s of series) {
-    if (!s.points.length) continue;
-    const cls = `series ${s.cls || ""} ${s.colour || ""}${s.dashed ? " dashed" : ""}`;
-    if (s.line !== false) {
-      let d = "";
-      s.points.forEach((p, i) => {
-        const px = sx(p[0]).toFixed(1);
-        const py = sy(p[1]).toFixed(1);
-        if (!i) d += `M${px},${py}`;
-        else if (s.step) d += `H${px}V${py}`;
-        else d += `L${px},${py}`;
-      });
-      if (s.step) d += `H${sx(s.points[s.points.length - 1][0] + 0.5).toFixed(1)}`;
-      const line = svg("path", { class: cls, d });
-      if (s.values) line.setAttribute("data-values", JSON.stringify(s.values));
-      line.append(svg("title", {}, s.label));
-      root.append(line);
-    }
-    if (s.markers) {
-      for (const p of s.points) {
-        const infeasible = p[2] === false;
-        const dot = svg("circle", { class: `point ${s.colour || ""}${infeasible ? " infeasible" : ""}`, cx: sx(p[0]).toFixed(1), cy: sy(p[1]).toFixed(1), r: 3.2 });
-        dot.append(svg("title", {}, `${s.label}: evaluation ${p[0]}, ${signed(p[1].toPrecision(5))}${infeasible ? " (over the limit)" : ""}`));
-        root.append(dot);
-      }
-    }
-  }
-  container.replaceChildren(root);
-  container.setAttribute("data-points", count);
+  if (spec.evaluations) showLatest(u);
+  u.ctx.canvas.setAttribute("aria-label", `${spec.label}: ${count} data points`);
+  // The page above the plot grows with its tables: the cursor needs the plot's new place.
+  u.syncRect();
 }
 
 // A legend under a plot: [{ label, swatch: "line" | "dashed" | "dot" | "hollow" | "band", cls }].
@@ -490,16 +619,6 @@ const PROFILE_KINDS = [
 // the curves.
 const LIMIT_SHOWN_FROM = 0.5;
 
-function traceSeries(trace, field, isBest) {
-  if (!trace) return [];
-  return trace[field].map((values, axis) => ({
-    label: `${isBest ? "best " : ""}J${axis + 1}`,
-    points: trace.time_s.map((t, i) => [t, values[i]]),
-    dashed: isBest,
-    colour: `c-${axis % COLOURS}`,
-  }));
-}
-
 function peakSummary(trace) {
   if (!trace) return "";
   const joints = trace.peak_torque.map((peak, axis) => `J${axis + 1} ${fmt(peak, 1)} / ${fmt(trace.rms_torque[axis], 1)}`);
@@ -515,15 +634,16 @@ function jointLegend(axes) {
 
 // Per sign, the one joint limit the motion comes closest to (as a share of that joint's
 // limit): one line above and one below, named once under the plot.
-function closestLimits(series, limits, unit) {
+function closestLimits(traces, field, limits, unit) {
   const peaks = { up: [], down: [] };
-  series.forEach((s) => {
-    const axis = Number(s.colour.slice(2));
-    for (const p of s.points) {
-      peaks.up[axis] = Math.max(peaks.up[axis] || 0, p[1]);
-      peaks.down[axis] = Math.max(peaks.down[axis] || 0, -p[1]);
-    }
-  });
+  for (const trace of traces) {
+    trace[field].forEach((values, axis) => {
+      for (const v of values) {
+        peaks.up[axis] = Math.max(peaks.up[axis] || 0, v);
+        peaks.down[axis] = Math.max(peaks.down[axis] || 0, -v);
+      }
+    });
+  }
   const lines = [];
   const words = [];
   for (const [sign, factor] of [["up", 1], ["down", -1]]) {
@@ -533,11 +653,59 @@ function closestLimits(series, limits, unit) {
       if (share >= LIMIT_SHOWN_FROM && (!best || share > best.share)) best = { axis, limit, share };
     });
     if (best) {
-      lines.push({ y: factor * best.limit });
-      words.push(`${factor > 0 ? "+" : MINUS}${fmt(best.limit, 1)} ${unit} (J${best.axis + 1}, reached to ${(100 * best.share).toFixed(0)} %)`);
+      const text = `${factor > 0 ? "+" : MINUS}${fmt(best.limit, 1)} ${unit} (J${best.axis + 1}, reached to ${(100 * best.share).toFixed(0)} %)`;
+      lines.push({ key: `limit-${sign}`, y: factor * best.limit, label: `limit ${text}` });
+      words.push(text);
     }
   }
   return { lines, text: words.length ? `Dashed red: the closest joint limit, ${words.join("; ")}` : "No joint limit within reach (under half of every limit)." };
+}
+
+// One motion's joint `field` for the current and the best cycle, on the union of their sample
+// times (each curve has values at its own times only and is drawn across the others').
+function profileSpec(index, kind, current, best, limits) {
+  const traces = [["current", current], ["best", best]].filter(([, trace]) => trace);
+  const times = [...new Set(traces.flatMap(([, trace]) => trace.time_s))].sort((a, b) => a - b);
+  const at = new Map(times.map((t, i) => [t, i]));
+  const series = [];
+  for (const [which, trace] of traces) {
+    trace[kind.field].forEach((values, axis) => {
+      const aligned = new Array(times.length).fill(null);
+      trace.time_s.forEach((t, i) => { aligned[at.get(t)] = values[i]; });
+      series.push({
+        key: `${which}-J${axis + 1}`,
+        label: `${which === "best" ? "best " : ""}J${axis + 1}`,
+        values: aligned,
+        colour: jointColour(axis),
+        width: 1.5,
+        dash: which === "best" ? DASH.best : undefined,
+        spanGaps: true,
+        unit: kind.unit,
+        digits: 3,
+      });
+    });
+  }
+  for (const line of limits.lines) {
+    series.push({
+      key: line.key,
+      label: line.label,
+      values: times.map(() => line.y),
+      colour: cssColour("bad-fg"),
+      dash: DASH.limit,
+      derived: true,
+      unit: kind.unit,
+      digits: 1,
+    });
+  }
+  return {
+    label: `Motion M${index + 1}: joint ${kind.name} [${kind.unit}] against time [s]`,
+    xLabel: "time [s]",
+    xUnit: "s",
+    xDigits: 3,
+    yLabel: `${kind.name} [${kind.unit}]`,
+    x: times,
+    series,
+  };
 }
 
 function drawProfiles(profiles) {
@@ -545,17 +713,21 @@ function drawProfiles(profiles) {
   const current = profiles && profiles.current ? profiles.current.motions : [];
   const best = profiles && profiles.best ? profiles.best.motions : [];
   const count = Math.max(current.length, best.length);
+  for (const plot of host.querySelectorAll(".plot")) {
+    if (plot.uplot) plot.uplot.destroy();
+    if (plot.resizing) plot.resizing.disconnect();
+  }
   const figures = [];
+  const pending = [];
   for (let index = 0; index < count; index += 1) {
     const figure = el("figure", { "data-motion": index + 1 }, el("figcaption", {}, `Motion M${index + 1}`));
     figure.append(jointLegend((profiles.torque_limit || []).length));
     for (const kind of PROFILE_KINDS) {
-      const series = traceSeries(current[index], kind.field, false).concat(traceSeries(best[index], kind.field, true));
-      const limits = closestLimits(series, profiles[kind.limit], kind.unit);
-      const label = `Motion M${index + 1}: joint ${kind.name} [${kind.unit}] against time [s]`;
+      const traces = [current[index], best[index]].filter(Boolean);
+      const limits = closestLimits(traces, kind.field, profiles[kind.limit], kind.unit);
       const plot = el("div", { class: "plot", id: `${kind.field}-plot-${index + 1}`, "data-kind": kind.field });
       figure.append(el("p", { class: "hint" }, `Joint ${kind.name} [${kind.unit}]`), plot, el("p", { class: "hint limit-note" }, limits.text));
-      drawPlot(plot, { label, xLabel: "time [s]", yLabel: `${kind.name} [${kind.unit}]`, series, limits: limits.lines, exactX: true });
+      pending.push([plot, profileSpec(index, kind, current[index], best[index], limits)]);
     }
     const summary = peakSummary(current[index] || best[index]);
     if (summary) figure.append(el("p", { class: "hint" }, `${current[index] ? "Current" : "Best"} cycle, ${summary}`));
@@ -563,6 +735,8 @@ function drawProfiles(profiles) {
   }
   if (!figures.length) figures.push(el("p", { class: "hint" }, "No cycle requested yet."));
   host.replaceChildren(...figures);
+  // Drawn once in the page, where each plot has its width.
+  for (const [plot, spec] of pending) drawChart(plot, spec);
 }
 
 // ---- session page -----------------------------------------------------------------------
@@ -671,15 +845,13 @@ function phaseBands(history, phases) {
 }
 
 // Step lines over the measured evaluations: per evaluation, the fastest cycle time so far of
-// the rows that `counts` takes, from the first one.
+// the rows that `counts` takes, null before the first one.
 function runningBest(measured, counts) {
-  const points = [];
   let best = Infinity;
-  for (const row of measured) {
+  return measured.map((row) => {
     if (counts(row) && row.cycle_time_s < best) best = row.cycle_time_s;
-    if (Number.isFinite(best)) points.push([row.evaluation, best]);
-  }
-  return points;
+    return Number.isFinite(best) ? best : null;
+  });
 }
 
 // The best so far as the session keeps it (its best cycle time and result): the nominal within
@@ -695,32 +867,29 @@ function screenedBest(measured) {
 
 function drawCyclePlot(status, history, phases) {
   const measured = history.filter((row) => isNumber(row.cycle_time_s));
-  const best = bestSoFar(measured);
-  const nominal = isNumber(status.nominal_cycle_time_s) ? [{ y: status.nominal_cycle_time_s, colour: "nominal" }] : [];
+  const nominal = status.nominal_cycle_time_s;
   const bands = phaseBands(history, phases);
-  drawPlot(document.getElementById("cycle-plot"), {
+  const seconds = { unit: "s", digits: 3 };
+  drawChart(document.getElementById("cycle-plot"), {
     label: "Measured cycle time per evaluation",
     xLabel: "evaluation",
+    xDigits: 0,
     yLabel: "cycle time [s]",
+    evaluations: true,
+    x: measured.map((row) => row.evaluation),
+    // Lines first, points over them.
     series: [
-      { label: "cycle time", points: measured.map((row) => [row.evaluation, row.cycle_time_s, row.feasible]), markers: true, line: false },
-      { label: "fastest screened within the limits, confirmed or not", points: screenedBest(measured), step: true, cls: "screened", derived: true },
-      { label: "best so far, confirmed within the limits", points: best, step: true, cls: "best-so-far", derived: true, values: best.map((p) => p[1]) },
+      { key: "best-so-far", label: "best so far (confirmed)", values: bestSoFar(measured), colour: cssColour("best"), width: 2.5, step: true, derived: true, ...seconds },
+      { key: "screened", label: "fastest screened, awaiting confirmation", values: screenedBest(measured), colour: cssColour("best"), width: 1.25, dash: DASH.screened, step: true, derived: true, ...seconds },
+      { key: "nominal", label: "nominal cycle time", values: measured.map(() => (isNumber(nominal) ? nominal : null)), colour: cssColour("muted"), dash: DASH.nominal, derived: true, ...seconds },
+      { key: "feasible", label: "within the limits", values: measured.map((row) => (row.feasible ? row.cycle_time_s : null)), line: false, points: "filled", ...seconds },
+      { key: "infeasible", label: "over a limit", values: measured.map((row) => (row.feasible ? null : row.cycle_time_s)), line: false, points: "hollow", ...seconds },
     ],
-    limits: nominal,
     bands,
-    integerX: true,
   });
   const present = [...new Set(bands.map((b) => b.cls))];
-  const entries = [
-    { label: "within the limits", swatch: "dot", key: "feasible" },
-    { label: "over a limit", swatch: "hollow", key: "infeasible" },
-    { label: "best so far (confirmed)", swatch: "line", cls: "best-so-far", key: "best-so-far" },
-    { label: "fastest screened, awaiting confirmation", swatch: "dashed", cls: "screened", key: "screened" },
-    { label: "nominal cycle time", swatch: "dashed", cls: "nominal", key: "nominal" },
-    ...present.map((cls) => ({ label: PHASES[cls], swatch: "band", cls, key: `phase-${cls}` })),
-  ];
-  document.getElementById("cycle-legend").replaceChildren(legend(entries));
+  document.getElementById("cycle-legend").replaceChildren(legend(
+    present.map((cls) => ({ label: PHASES[cls], swatch: "band", cls, key: `phase-${cls}` }))));
   const note = phases.some((p) => p.phase === "model")
     ? "Model building: the search first measures 2n+1 spread settings to fit its model; slower cycles there are expected, not a fault."
     : "";
@@ -729,13 +898,14 @@ function drawCyclePlot(status, history, phases) {
 
 function drawTemperaturePlot(status, measured) {
   const limits = status.max_temperature_c || [];
-  const series = limits.map((_, j) => ({
-    label: `P${j + 1}`,
-    colour: `c-${j % COLOURS}`,
-    markers: true,
-    points: measured.filter((row) => row.predicted_temperature_c && row.predicted_temperature_c.length > j)
-      .map((row) => [row.evaluation, row.predicted_temperature_c[j], row.constraints[j] <= 0]),
-  }));
+  const rows = measured.filter((row) => row.predicted_temperature_c && row.predicted_temperature_c.length);
+  const value = (row, j) => (isNumber(row.predicted_temperature_c[j]) ? row.predicted_temperature_c[j] : null);
+  const over = (row, j) => isNumber((row.constraints || [])[j]) && row.constraints[j] > 0;
+  const celsius = { unit: "°C", digits: 2 };
+  const series = limits.map((_, j) => {
+    const within = rows.map((row, i) => (over(row, j) ? null : i)).filter((i) => i !== null);
+    return { key: `P${j + 1}`, label: `P${j + 1}`, values: rows.map((row) => value(row, j)), colour: jointColour(j), width: 1, points: "filled", only: within, ...celsius };
+  });
   // Points sharing a limit share its line.
   const groups = [];
   limits.forEach((y, j) => {
@@ -743,20 +913,31 @@ function drawTemperaturePlot(status, measured) {
     if (same) same.points.push(j);
     else groups.push({ y, points: [j] });
   });
-  drawPlot(document.getElementById("temperature-plot"), {
+  for (const g of groups) {
+    series.push({
+      key: `limit-${g.points.map((j) => `P${j + 1}`).join("-")}`,
+      label: `limit ${g.points.map((j) => `P${j + 1}`).join(", ")} (${fmt(g.y, 1)} °C)`,
+      values: rows.map(() => g.y),
+      colour: groups.length > 1 ? jointColour(g.points[0]) : cssColour("bad-fg"),
+      dash: DASH.limit,
+      derived: true,
+      ...celsius,
+    });
+  }
+  // Evaluations over a point's limit, hollow and red, for the points that had any.
+  limits.forEach((_, j) => {
+    if (!rows.some((row) => over(row, j))) return;
+    series.push({ key: `over-P${j + 1}`, label: `P${j + 1} over its limit`, values: rows.map((row) => (over(row, j) ? value(row, j) : null)), line: false, points: "hollow", derived: true, ...celsius });
+  });
+  drawChart(document.getElementById("temperature-plot"), {
     label: "Predicted stabilized temperature per evaluation, with the limit of each point",
     xLabel: "evaluation",
+    xDigits: 0,
     yLabel: "temperature [°C]",
+    evaluations: true,
+    x: rows.map((row) => row.evaluation),
     series,
-    limits: groups.map((g) => ({ y: g.y, colour: groups.length > 1 ? `c-${g.points[0] % COLOURS}` : "" })),
-    integerX: true,
   });
-  const entries = series.map((s) => ({ label: s.label, swatch: "line", cls: s.colour }));
-  for (const g of groups) {
-    entries.push({ label: `limit ${g.points.map((j) => `P${j + 1}`).join(", ")}: ${fmt(g.y, 1)} °C`, swatch: "dashed", cls: groups.length > 1 ? `c-${g.points[0] % COLOURS}` : "limit" });
-  }
-  entries.push({ label: "over the limit", swatch: "hollow" });
-  document.getElementById("temperature-legend").replaceChildren(legend(entries));
 }
 
 // The deploy panel: per motion of the best cycle, the settings as typed into the controller

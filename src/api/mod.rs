@@ -216,6 +216,18 @@ pub fn endpoints() -> Vec<Endpoint> {
             Public,
             dashboard::js,
         ),
+        endpoint(
+            Method::GET,
+            dashboard::UPLOT_JS_PATH,
+            Public,
+            dashboard::uplot_js,
+        ),
+        endpoint(
+            Method::GET,
+            dashboard::UPLOT_CSS_PATH,
+            Public,
+            dashboard::uplot_css,
+        ),
         endpoint(Method::GET, "/v1/openapi.yaml", Public, openapi),
         // Access control (issue 14): the dashboard's login, who am I, tokens, audit trail.
         endpoint(Method::GET, "/v1/tokens", Admin, tokens::list),
