@@ -7,6 +7,9 @@
 //! data point per measured evaluation, its velocity and torque plots draw every sample of
 //! `GET /v1/sessions/{id}/profiles`, and after more cycles are posted the same page shows more
 //! evaluations, told by the session's server-sent events; the cells page links the session.
+//! The plots are uPlot charts: the tests read each chart's data (`element.uplot`) against the
+//! JSON routes, move the mouse over it (its legend shows the values under the pointer), zoom it
+//! by a drag and reset it by a double click, and read its canvas where a point is drawn.
 //! The browser's console stays empty. The browser logs in on the login page with a viewer
 //! token first; the server, as every test server, takes no request without a token.
 //!
@@ -314,16 +317,16 @@ async fn check_engineer_panels(server: &TestServer, browser: &Browser<'_>, sessi
         .get(&format!("/v1/sessions/{session_id}/history"))
         .await;
     let rows = history.json["history"].as_array().expect("history rows");
-    // Best so far: per measured evaluation, the fastest cycle time up to it that the session
+    // Best so far: per evaluation, the fastest measured cycle time up to it that the session
     // holds as its best: the nominal within the limits, then each one confirmed on fresh cycles;
     // nothing before the first.
     let mut expected = Vec::new();
     let mut best = f64::INFINITY;
-    for row in rows.iter().filter(|row| row["cycle_time_s"].is_number()) {
+    for row in rows {
         let counts = (row["purpose"] == "nominal" && row["feasible"] == true)
             || (row["purpose"] == "confirm" && row["confirmed"] == true);
-        if counts {
-            best = best.min(row["cycle_time_s"].as_f64().unwrap());
+        if counts && let Some(time) = row["cycle_time_s"].as_f64() {
+            best = best.min(time);
         }
         expected.push(best.is_finite().then_some(best));
     }
@@ -566,6 +569,7 @@ fn chart_of(id: &str) -> String {
            legend: rows.map((row) => ({{label: row.querySelector('.u-label').textContent, \
                                         value: row.querySelector('.u-value').textContent}})), \
            cursor: u.cursor.idx, min: u.scales.x.min, max: u.scales.x.max, \
+           ymin: u.scales.y.min, ymax: u.scales.y.max, \
            zoomed: u.root.parentNode.dataset.zoomed}};"
     )
 }
@@ -617,8 +621,9 @@ fn series_like<'a>(chart: &'a Value, prefix: &str) -> Vec<(&'a str, &'a str, &'a
 }
 
 /// The cycle-time and temperature charts against the session's history, once they show
-/// `measured` evaluations: one x per measured evaluation, each cycle time under "within the
-/// limits" or "over a limit" as the history says, the nominal line at the nominal cycle time,
+/// `measured` evaluations: one x per evaluation of the history (measured or not yet), each
+/// cycle time under "within the limits" or "over a limit" as the history says, the nominal
+/// line at the nominal cycle time,
 /// each point's predicted temperature, each limit with its value in the legend, and each
 /// evaluation over a point's limit marked for that point.
 async fn check_convergence_charts(
@@ -627,24 +632,21 @@ async fn check_convergence_charts(
     session_id: i64,
     measured: usize,
 ) {
-    let chart = browser
+    browser
         .wait_for(
             "one point per measured evaluation",
-            &chart_of("cycle-plot"),
-            |v| v["x"].as_array().is_some_and(|a| a.len() == measured),
+            &points_of("cycle-plot"),
+            |v| *v == json!(measured),
         )
         .await;
+    let chart = browser.eval(&chart_of("cycle-plot")).await;
     let history = server
         .get(&format!("/v1/sessions/{session_id}/history"))
         .await;
     let status = server.get(&format!("/v1/sessions/{session_id}")).await;
-    let rows: Vec<&Value> = history.json["history"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|row| row["cycle_time_s"].is_number())
-        .collect();
-    assert_eq!(rows.len(), measured);
+    let rows = history.json["history"].as_array().unwrap();
+    let is_measured = |row: &Value| row["cycle_time_s"].is_number();
+    assert_eq!(rows.iter().filter(|row| is_measured(row)).count(), measured);
     let evaluations: Vec<Option<f64>> = rows.iter().map(|row| row["evaluation"].as_f64()).collect();
     assert_eq!(numbers(chart["x"].as_array().unwrap()), evaluations);
     let within = numbers(series(&chart, "feasible"));
@@ -711,7 +713,7 @@ async fn check_convergence_charts(
         let over: Vec<Option<f64>> = rows
             .iter()
             .map(|row| {
-                (row["constraints"][point].as_f64().unwrap() > 0.0)
+                (row["constraints"][point].as_f64().is_some_and(|c| c > 0.0))
                     .then(|| row["predicted_temperature_c"][point].as_f64().unwrap())
             })
             .collect();
@@ -925,13 +927,14 @@ async fn the_session_page_follows_the_session_live() {
     common::drive_gateway(&server.client, &server.base, session_id, &mut sim, 34).await;
     let later = measured_evaluations(&server, session_id).await;
     assert!(later > first);
-    let chart = browser
+    browser
         .wait_for(
             "the evaluations measured since",
-            &chart_of("cycle-plot"),
-            |v| v["x"].as_array().is_some_and(|a| a.len() as u64 == later),
+            &points_of("cycle-plot"),
+            |v| *v == json!(later),
         )
         .await;
+    let chart = browser.eval(&chart_of("cycle-plot")).await;
     assert_eq!(
         (chart["min"].as_f64(), chart["max"].as_f64()),
         (Some(min), Some(max)),
@@ -975,14 +978,12 @@ async fn the_session_page_follows_the_session_live() {
     let history = server
         .get(&format!("/v1/sessions/{session_id}/history"))
         .await;
-    let measured: Vec<&Value> = history.json["history"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|row| row["cycle_time_s"].is_number())
+    let rows = history.json["history"].as_array().unwrap();
+    let measured: Vec<usize> = (0..rows.len())
+        .filter(|i| rows[*i]["cycle_time_s"].is_number())
         .collect();
     browser.pointer(vec![move_to((2, 2), 0)]).await;
-    let latest = measured[measured.len() - 1];
+    let latest = &rows[measured[measured.len() - 1]];
     let idle = browser
         .wait_for(
             "the latest evaluation in the legend",
@@ -1003,8 +1004,8 @@ async fn the_session_page_follows_the_session_live() {
         legend_value(&idle, shown),
         format!("{} s", signed(latest["cycle_time_s"].as_f64().unwrap(), 3))
     );
-    for index in [measured.len() / 3, measured.len() - 1] {
-        let row = measured[index];
+    for index in [measured[measured.len() / 3], measured[measured.len() - 1]] {
+        let row = &rows[index];
         let evaluation = row["evaluation"].as_f64().unwrap();
         let cycle_time = row["cycle_time_s"].as_f64().unwrap();
         let at = chart_point(&browser, "cycle-plot", evaluation, Some(cycle_time)).await;
@@ -1217,9 +1218,30 @@ async fn a_point_over_its_limit_reads_the_same_on_both_pages() {
         })
         .await;
     let over = numbers(series(&chart, "infeasible"));
+    let within = numbers(series(&chart, "feasible"));
+    let over_at: Vec<usize> = (0..over.len()).filter(|i| over[*i].is_some()).collect();
     assert!(
-        over.iter().all(Option::is_some),
-        "every nominal evaluation is over a limit: {over:?}"
+        !over_at.is_empty() && within.iter().all(Option::is_none),
+        "the nominal evaluation is over a limit: {over:?}"
+    );
+    // Half an evaluation of room at each end, and about a second around the cycle time, not
+    // a span from zero.
+    let xs = numbers(chart["x"].as_array().unwrap());
+    assert_eq!(
+        (chart["min"].as_f64(), chart["max"].as_f64()),
+        (
+            Some(xs[0].unwrap() - 0.5),
+            Some(xs[xs.len() - 1].unwrap() + 0.5)
+        ),
+        "{chart}"
+    );
+    let (low, high) = (
+        chart["ymin"].as_f64().unwrap(),
+        chart["ymax"].as_f64().unwrap(),
+    );
+    assert!(
+        over.iter().flatten().all(|t| (low..=high).contains(t)) && high - low <= 1.5,
+        "the cycle time's scale {low} to {high} fits {over:?}"
     );
     let temperatures = browser.eval(&chart_of("temperature-plot")).await;
     let hollow = |pixels: &Value, what: &str| {
@@ -1237,7 +1259,7 @@ async fn a_point_over_its_limit_reads_the_same_on_both_pages() {
     };
     let mut hollow_points = 0;
     assert_eq!(margins.len(), PALETTE.len(), "two points");
-    for index in 0..over.len() {
+    for index in over_at {
         let pixels = browser
             .eval(&marker_pixels("cycle-plot", "infeasible", index))
             .await;

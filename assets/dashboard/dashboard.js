@@ -385,11 +385,24 @@ function tickValues(u, splits, axisIdx, space, step) {
 const EVALUATION_STEPS = [1, 2, 5, 10, 20, 25, 50, 100, 200, 250, 500, 1000, 2000, 5000];
 
 // uPlot asks this range of a zoom too: only the whole data get the room, a zoom is kept as it is.
+// A single evaluation spans one evaluation (uPlot would widen it to a hundred first).
 function evaluationRange(u, min, max) {
-  if (!isNumber(min) || !isNumber(max)) return [-0.5, 0.5];
   const xs = u.data[0];
+  if (xs.length && xs[0] === xs[xs.length - 1]) return [xs[0] - 0.5, xs[0] + 0.5];
+  if (!isNumber(min) || !isNumber(max)) return [-0.5, 0.5];
   const whole = xs.length && min === xs[0] && max === xs[xs.length - 1];
-  return whole || min === max ? [min - 0.5, max + 0.5] : [min, max];
+  return whole ? [min - 0.5, max + 0.5] : [min, max];
+}
+
+// Round steps around the data, 10 % of room; a flat series gets ±1 % (at least ±0.5) rather
+// than a span from zero.
+function valueRange(u, min, max) {
+  if (!isNumber(min) || !isNumber(max)) return [0, 1];
+  if (max - min < 1e-9 * Math.max(1, Math.abs(max))) {
+    const half = Math.max(0.5, Math.abs(max) * 0.01);
+    return uPlot.rangeNum(min - half, max + half, 0.1, true);
+  }
+  return uPlot.rangeNum(min, max, 0.1, true);
 }
 
 function exactRange(u, min, max) {
@@ -481,8 +494,8 @@ function placeBands(u) {
 }
 
 function showLatest(u) {
-  const last = u.data[0].length - 1;
-  if (u.cursor.idx == null && last >= 0 && u.legend.idx !== last) u.setLegend({ idx: last }, false);
+  const latest = u.latestIdx ?? u.data[0].length - 1;
+  if (u.cursor.idx == null && latest >= 0 && u.legend.idx !== latest) u.setLegend({ idx: latest }, false);
 }
 
 function plotHeight(width) {
@@ -491,7 +504,9 @@ function plotHeight(width) {
 
 // Draws spec on host, or gives the chart already there its new data when its series are the
 // same; a zoomed chart keeps its x range.
-// spec: { label, xLabel, xUnit, xDigits, yLabel, x, series, bands, evaluations }
+// spec: { label, xLabel, xUnit, xDigits, yLabel, x, series, bands, evaluations, latest }:
+// `latest`, the index the legend shows away from the pointer (an evaluation plot's last
+// measured one).
 function drawChart(host, spec) {
   const count = spec.series.filter((s) => !s.derived)
     .reduce((n, s) => n + s.values.filter(isNumber).length, 0);
@@ -508,6 +523,7 @@ function drawChart(host, spec) {
   if (u && host.dataset.shape === shape) {
     u.phaseBands = spec.bands || null;
     u.pointsOnly = only;
+    u.latestIdx = spec.latest;
     if (isZoomed(u)) {
       const { min, max } = u.scales.x;
       u.setData(data, false);
@@ -541,7 +557,7 @@ function drawChart(host, spec) {
       height: plotHeight(width),
       // Room above the plot area for the names of the phases.
       padding: [spec.bands ? 18 : 10, 12, 0, 0],
-      scales: { x: { time: false, range }, y: { auto: true } },
+      scales: { x: { time: false, range }, y: { auto: true, range: valueRange } },
       axes: [xAxis, yAxis],
       series: [
         {
@@ -565,6 +581,7 @@ function drawChart(host, spec) {
           self.fullRange = range;
           self.phaseBands = spec.bands || null;
           self.pointsOnly = only;
+          self.latestIdx = spec.latest;
         }],
         draw: [(self) => {
           if (self.phaseBands) placeBands(self);
@@ -844,30 +861,37 @@ function phaseBands(history, phases) {
   return bands;
 }
 
-// Step lines over the measured evaluations: per evaluation, the fastest cycle time so far of
+// Step lines over the evaluations: per evaluation, the fastest measured cycle time so far of
 // the rows that `counts` takes, null before the first one.
-function runningBest(measured, counts) {
+function runningBest(history, counts) {
   let best = Infinity;
-  return measured.map((row) => {
-    if (counts(row) && row.cycle_time_s < best) best = row.cycle_time_s;
+  return history.map((row) => {
+    if (isNumber(row.cycle_time_s) && counts(row) && row.cycle_time_s < best) best = row.cycle_time_s;
     return Number.isFinite(best) ? best : null;
   });
 }
 
 // The best so far as the session keeps it (its best cycle time and result): the nominal within
 // the limits, then each cycle confirmed within the limits on fresh cycles.
-function bestSoFar(measured) {
-  return runningBest(measured, (row) => (row.purpose === "nominal" && row.feasible) || (row.purpose === "confirm" && row.confirmed === true));
+function bestSoFar(history) {
+  return runningBest(history, (row) => (row.purpose === "nominal" && row.feasible) || (row.purpose === "confirm" && row.confirmed === true));
 }
 
 // The fastest cycle screened within the limits, confirmed or not yet.
-function screenedBest(measured) {
-  return runningBest(measured, (row) => row.feasible && row.purpose !== "guard");
+function screenedBest(history) {
+  return runningBest(history, (row) => row.feasible && row.purpose !== "guard");
 }
 
+function lastIndex(list, test) {
+  for (let i = list.length - 1; i >= 0; i -= 1) if (test(list[i])) return i;
+  return -1;
+}
+
+// One x per evaluation of the history, measured or not yet (a failed cycle, the pending one),
+// as the phases and the table have them; both convergence plots share it.
 function drawCyclePlot(status, history, phases) {
-  const measured = history.filter((row) => isNumber(row.cycle_time_s));
   const nominal = status.nominal_cycle_time_s;
+  const measured = (row) => isNumber(row.cycle_time_s);
   const bands = phaseBands(history, phases);
   const seconds = { unit: "s", digits: 3 };
   drawChart(document.getElementById("cycle-plot"), {
@@ -876,14 +900,15 @@ function drawCyclePlot(status, history, phases) {
     xDigits: 0,
     yLabel: "cycle time [s]",
     evaluations: true,
-    x: measured.map((row) => row.evaluation),
-    // Lines first, points over them.
+    x: history.map((row) => row.evaluation),
+    latest: lastIndex(history, measured),
+    // Lines first, points over them; a level line reaches both edges of the plot.
     series: [
-      { key: "best-so-far", label: "best so far (confirmed)", values: bestSoFar(measured), colour: cssColour("best"), width: 2.5, step: true, derived: true, ...seconds },
-      { key: "screened", label: "fastest screened, awaiting confirmation", values: screenedBest(measured), colour: cssColour("best"), width: 1.25, dash: DASH.screened, step: true, derived: true, ...seconds },
-      { key: "nominal", label: "nominal cycle time", values: measured.map(() => (isNumber(nominal) ? nominal : null)), colour: cssColour("muted"), dash: DASH.nominal, derived: true, ...seconds },
-      { key: "feasible", label: "within the limits", values: measured.map((row) => (row.feasible ? row.cycle_time_s : null)), line: false, points: "filled", ...seconds },
-      { key: "infeasible", label: "over a limit", values: measured.map((row) => (row.feasible ? null : row.cycle_time_s)), line: false, points: "hollow", ...seconds },
+      { key: "best-so-far", label: "best so far (confirmed)", values: bestSoFar(history), colour: cssColour("best"), width: 2.5, step: true, derived: true, ...seconds },
+      { key: "screened", label: "fastest screened, awaiting confirmation", values: screenedBest(history), colour: cssColour("best"), width: 1.25, dash: DASH.screened, step: true, derived: true, ...seconds },
+      { key: "nominal", label: "nominal cycle time", values: history.map(() => (isNumber(nominal) ? nominal : null)), colour: cssColour("muted"), dash: DASH.nominal, step: true, derived: true, ...seconds },
+      { key: "feasible", label: "within the limits", values: history.map((row) => (measured(row) && row.feasible ? row.cycle_time_s : null)), line: false, points: "filled", ...seconds },
+      { key: "infeasible", label: "over a limit", values: history.map((row) => (measured(row) && !row.feasible ? row.cycle_time_s : null)), line: false, points: "hollow", ...seconds },
     ],
     bands,
   });
@@ -896,14 +921,13 @@ function drawCyclePlot(status, history, phases) {
   document.getElementById("cycle-note").textContent = note;
 }
 
-function drawTemperaturePlot(status, measured) {
+function drawTemperaturePlot(status, rows) {
   const limits = status.max_temperature_c || [];
-  const rows = measured.filter((row) => row.predicted_temperature_c && row.predicted_temperature_c.length);
-  const value = (row, j) => (isNumber(row.predicted_temperature_c[j]) ? row.predicted_temperature_c[j] : null);
+  const value = (row, j) => (row.predicted_temperature_c && isNumber(row.predicted_temperature_c[j]) ? row.predicted_temperature_c[j] : null);
   const over = (row, j) => isNumber((row.constraints || [])[j]) && row.constraints[j] > 0;
   const celsius = { unit: "°C", digits: 2 };
   const series = limits.map((_, j) => {
-    const within = rows.map((row, i) => (over(row, j) ? null : i)).filter((i) => i !== null);
+    const within = rows.map((row, i) => (over(row, j) || value(row, j) === null ? null : i)).filter((i) => i !== null);
     return { key: `P${j + 1}`, label: `P${j + 1}`, values: rows.map((row) => value(row, j)), colour: jointColour(j), width: 1, points: "filled", only: within, ...celsius };
   });
   // Points sharing a limit share its line.
@@ -920,6 +944,7 @@ function drawTemperaturePlot(status, measured) {
       values: rows.map(() => g.y),
       colour: groups.length > 1 ? jointColour(g.points[0]) : cssColour("bad-fg"),
       dash: DASH.limit,
+      step: true,
       derived: true,
       ...celsius,
     });
@@ -930,6 +955,7 @@ function drawTemperaturePlot(status, measured) {
     series.push({ key: `over-P${j + 1}`, label: `P${j + 1} over its limit`, values: rows.map((row) => (over(row, j) ? value(row, j) : null)), line: false, points: "hollow", derived: true, ...celsius });
   });
   drawChart(document.getElementById("temperature-plot"), {
+    latest: lastIndex(rows, (row) => value(row, 0) !== null),
     label: "Predicted stabilized temperature per evaluation, with the limit of each point",
     xLabel: "evaluation",
     xDigits: 0,
@@ -1090,9 +1116,8 @@ async function refreshSession(id) {
     el("td", {}, safetyBadge(j, margins[j]))));
   document.getElementById("points-body").replaceChildren(...points);
 
-  const measured = history.filter((row) => isNumber(row.cycle_time_s));
   drawCyclePlot(status, history, phases);
-  drawTemperaturePlot(status, measured);
+  drawTemperaturePlot(status, history);
   drawDeploy(result, status, history);
   const motionCount = ((next && next.motions) || (result && result.motions) || []).length;
   drawHistory(id, history, phases, motionCount);
