@@ -16,6 +16,7 @@ use crate::api::{
     DEFAULT_SHUTDOWN_GRACE, Settings,
 };
 use crate::sim::Perturbation;
+use crate::store::Location;
 use crate::store::tokens::Role;
 
 /// Log filter used when `RUST_LOG` is not set.
@@ -149,14 +150,15 @@ impl LoadtestArgs {
 /// Options of `cycletune token`.
 #[derive(Debug, Args)]
 pub struct TokenArgs {
-    /// SQLite database file, created if missing.
+    /// The database: a SQLite file (a path or a `sqlite:` URL), created if missing, or a
+    /// PostgreSQL database (`postgres://user@host/db`).
     #[arg(
         long,
         env = "CYCLETUNE_DATABASE",
         default_value = "cycletune.db",
         global = true
     )]
-    pub database: PathBuf,
+    pub database: Location,
     /// What to do with tokens.
     #[command(subcommand)]
     pub command: TokenCommand,
@@ -310,9 +312,10 @@ pub struct ServeArgs {
     /// Address and port to listen on.
     #[arg(long, env = "CYCLETUNE_LISTEN", default_value = "127.0.0.1:8080")]
     pub listen: String,
-    /// SQLite database file, created if missing.
+    /// The database: a SQLite file (a path or a `sqlite:` URL), created if missing, or a
+    /// PostgreSQL database (`postgres://user@host/db`).
     #[arg(long, env = "CYCLETUNE_DATABASE", default_value = "cycletune.db")]
-    pub database: PathBuf,
+    pub database: Location,
     /// Largest accepted request body [bytes].
     #[arg(long, env = "CYCLETUNE_BODY_LIMIT", default_value_t = DEFAULT_BODY_LIMIT_BYTES)]
     pub body_limit: usize,
@@ -463,7 +466,10 @@ mod tests {
             assert_eq!(args.listen, "127.0.0.1:8080");
         }
         if std::env::var_os("CYCLETUNE_DATABASE").is_none() {
-            assert_eq!(args.database, PathBuf::from("cycletune.db"));
+            assert_eq!(
+                args.database,
+                Location::Sqlite(PathBuf::from("cycletune.db"))
+            );
         }
         if std::env::var_os("CYCLETUNE_AUTH").is_none() {
             assert_eq!(args.auth, AuthMode::Auto);

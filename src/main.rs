@@ -85,7 +85,7 @@ async fn serve(args: ServeArgs) -> Result<(), String> {
         .await
         .map_err(|err| format!("cannot listen on {}: {err}", args.listen))?;
     let address = listener.local_addr().map_err(|err| err.to_string())?;
-    let store = Store::open(&args.database)
+    let store = Store::connect(&args.database)
         .await
         .map_err(|err| err.to_string())?;
     let loopback = address.ip().is_loopback();
@@ -99,7 +99,7 @@ async fn serve(args: ServeArgs) -> Result<(), String> {
     } else {
         "every request needs a token"
     };
-    tracing::info!(%address, database = %args.database.display(), access, "cycletune listening");
+    tracing::info!(%address, database = %args.database, access, "cycletune listening");
     api::serve(listener, state, api::shutdown_signal())
         .await
         .map_err(|err| format!("cannot serve on {address}: {err}"))?;
@@ -116,7 +116,7 @@ async fn serve(args: ServeArgs) -> Result<(), String> {
 
 async fn token(args: TokenArgs) -> Result<(), String> {
     use cycletune::store::tokens::{self, NewToken};
-    let store = Store::open(&args.database)
+    let store = Store::connect(&args.database)
         .await
         .map_err(|err| err.to_string())?;
     let mut tx = store.write().await.map_err(|err| err.to_string())?;
@@ -140,10 +140,7 @@ async fn token(args: TokenArgs) -> Result<(), String> {
                     .map_err(|err| err.to_string())?
                     .is_none()
             {
-                return Err(format!(
-                    "there is no cell {cell_id} in {}",
-                    args.database.display()
-                ));
+                return Err(format!("there is no cell {cell_id} in {}", args.database));
             }
             let (token, secret) = tokens::create(&mut tx, &new, "cli")
                 .await

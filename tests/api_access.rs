@@ -322,20 +322,18 @@ async fn fixture(server: &TestServer) -> Vec<(Who, Option<String>)> {
     let other = server.mint("plc-cell-2", Role::Gateway, Some(2)).await;
     let revoked = server.mint("revoked-engineer", Role::Engineer, None).await;
     let expired = server.mint("expired-engineer", Role::Engineer, None).await;
-    sqlx::query(
-        "update api_token set revoked_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') \
-         where name = 'revoked-engineer'",
-    )
-    .execute(server.store.pool())
-    .await
-    .unwrap();
-    sqlx::query(
-        "update api_token set expires_at = '2000-01-01T00:00:00.000Z' \
-         where name = 'expired-engineer'",
-    )
-    .execute(server.store.pool())
-    .await
-    .unwrap();
+    server
+        .tamper(
+            "update api_token set revoked_at = '2026-12-01T08:00:00.000Z' \
+             where name = 'revoked-engineer'",
+        )
+        .await;
+    server
+        .tamper(
+            "update api_token set expires_at = '2000-01-01T00:00:00.000Z' \
+             where name = 'expired-engineer'",
+        )
+        .await;
     let tokens = server.tokens.clone();
     vec![
         (Who::Nobody, None),

@@ -199,11 +199,12 @@ async fn an_integer_may_be_written_with_a_zero_fraction() {
     assert_eq!(reply.status, 200, "{}", reply.text);
     assert_eq!(reply.json["cycle"], request.cycle);
     assert_ne!(server.snapshot().await, before, "the measurement is stored");
-    let stored: Vec<u8> = sqlx::query_scalar("select data from measurement where cycle = ?")
-        .bind(request.cycle as i64)
-        .fetch_one(server.store.pool())
-        .await
-        .unwrap();
+    let stored: Vec<u8> = server
+        .query_one(&format!(
+            "select data from measurement where cycle = {}",
+            request.cycle
+        ))
+        .await;
     let replayed =
         cycletune::store::encoding::decode(&stored).expect("the stored measurement replays");
     assert_eq!(

@@ -307,12 +307,9 @@ async fn a_request_that_fails_on_the_database_is_counted() {
     server.create("/v1/cells", &cell_example()).await;
     let before = scrape(&server).await;
     // The cells' table vanishes under the running server.
-    let mut tx = server.store.write().await.unwrap();
-    sqlx::query("alter table cell rename to cell_elsewhere")
-        .execute(&mut *tx)
-        .await
-        .unwrap();
-    tx.commit().await.unwrap();
+    server
+        .tamper("alter table cell rename to cell_elsewhere")
+        .await;
     let failed = server.get("/v1/cells").await;
     assert_problem(&failed, 500, None);
     let after = scrape(&server).await;
@@ -410,9 +407,7 @@ fn migration_files() -> usize {
 
 /// Runs `sql` on the server's database in one write transaction.
 async fn tamper(server: &TestServer, sql: &'static str) {
-    let mut tx = server.store.write().await.unwrap();
-    sqlx::query(sql).execute(&mut *tx).await.unwrap();
-    tx.commit().await.unwrap();
+    server.tamper(sql).await;
 }
 
 #[tokio::test]
@@ -459,7 +454,8 @@ async fn readiness_needs_every_migration_of_this_binary() {
     // Applied with other contents.
     tamper(
         &server,
-        "update _sqlx_migrations set checksum = x'00' where version = 1",
+        // The first byte of the checksum alone: other contents.
+        "update _sqlx_migrations set checksum = substr(checksum, 1, 1) where version = 1",
     )
     .await;
     let changed = server.get("/readyz").await;
@@ -492,7 +488,8 @@ async fn readiness_needs_every_migration_of_this_binary() {
     tamper(
         &server,
         "insert into _sqlx_migrations (version, description, success, checksum, execution_time) \
-         values (9999, 'from the future', true, x'00', 0)",
+         values (9999, 'from the future', true, \
+         (select checksum from _sqlx_migrations where version = 1), 0)",
     )
     .await;
     let newer = server.get("/readyz").await;

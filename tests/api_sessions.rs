@@ -304,10 +304,9 @@ async fn duplicate_stale_out_of_order_and_malformed_posts() {
     assert_eq!(first.status, 200, "{}", first.text);
     assert_eq!(first.json["cycle"], 1);
     assert_eq!(first.json["next_cycle"], 2);
-    let stored: Vec<u8> = sqlx::query_scalar("select data from measurement where cycle = 1")
-        .fetch_one(server.store.pool())
-        .await
-        .unwrap();
+    let stored: Vec<u8> = server
+        .query_one("select data from measurement where cycle = 1")
+        .await;
     let stored = cycletune::store::encoding::decode(&stored).expect("the stored values");
     let posted: cycletune::session::Measurement = serde_json::from_slice(&body).unwrap();
     assert_eq!(

@@ -7,7 +7,6 @@
 mod common;
 
 use std::io::{BufRead, BufReader};
-use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -30,7 +29,7 @@ struct ServerProcess {
 }
 
 impl ServerProcess {
-    fn start(database: &Path) -> Self {
+    fn start(database: &str) -> Self {
         let mut child = Command::new(env!("CARGO_BIN_EXE_cycletune"))
             .args(["serve", "--listen", "127.0.0.1:0", "--log-format", "json"])
             .args(["--write-rate", "0"])
@@ -148,8 +147,8 @@ async fn gateway(
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_kill_during_grouped_commits_loses_no_acknowledged_measurement() {
-    let dir = tempfile::tempdir().unwrap();
-    let database = dir.path().join("cycletune.db");
+    let dir = TestDir::new();
+    let database = dir.database_arg();
     let client = reqwest::Client::new();
     let server = ServerProcess::start(&database);
     let base = server.base.clone();

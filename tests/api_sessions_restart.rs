@@ -6,7 +6,6 @@
 mod common;
 
 use std::io::{BufRead, BufReader};
-use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::Duration;
 
@@ -24,7 +23,7 @@ struct ServerProcess {
 }
 
 impl ServerProcess {
-    fn start(database: &Path) -> Self {
+    fn start(database: &str) -> Self {
         let mut child = Command::new(env!("CARGO_BIN_EXE_cycletune"))
             .args(["serve", "--listen", "127.0.0.1:0", "--log-format", "json"])
             .arg("--database")
@@ -133,8 +132,8 @@ async fn kill_and_restart(start: Value, kill_after: [usize; 2]) {
     assert_eq!(Some(expected_result.clone()), engine_result);
 
     // The same session, killed twice.
-    let dir = tempfile::tempdir().unwrap();
-    let database = dir.path().join("cycletune.db");
+    let dir = TestDir::new();
+    let database = dir.database_arg();
     let client = reqwest::Client::new();
     let mut sim = noisy_sim(&cell);
     let mut seen: Vec<String> = Vec::new();

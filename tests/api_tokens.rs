@@ -6,7 +6,9 @@ mod common;
 
 use std::sync::Arc;
 
-use common::{TestServer, assert_detail_contains, assert_problem, cell_example, task_example};
+use common::{
+    TestDir, TestServer, assert_detail_contains, assert_problem, cell_example, task_example,
+};
 use cycletune::api::{AuthMode, AuthSettings, Settings};
 use cycletune::store::tokens::{Role, secret_hash};
 use reqwest::Method;
@@ -503,17 +505,16 @@ async fn anonymous_loopback_callers_act_as_engineers_only_under_a_loopback_host(
     assert_eq!(response.status().as_u16(), 403);
     assert_eq!(server.snapshot().await, before_cancel);
     assert_eq!(state_of(&server, 1).await, "running");
-    let audit_actor = sqlx::query_scalar::<_, String>("select actor from audit_event limit 1")
-        .fetch_one(server.store.pool())
-        .await
-        .unwrap();
+    let audit_actor: String = server
+        .query_one("select actor from audit_event limit 1")
+        .await;
     assert_eq!(audit_actor, "anonymous");
     server.stop().await;
 }
 
 #[tokio::test]
 async fn writes_beyond_a_tokens_rate_are_429_with_retry_after_and_spare_other_tokens() {
-    let dir = Arc::new(tempfile::tempdir().unwrap());
+    let dir = Arc::new(TestDir::new());
     let settings = Settings {
         auth: AuthSettings {
             mode: AuthMode::Required,
@@ -582,7 +583,7 @@ async fn cors_stays_closed_unless_origins_are_configured() {
     assert!(reply.headers().get("access-control-allow-origin").is_none());
     closed.stop().await;
 
-    let dir = Arc::new(tempfile::tempdir().unwrap());
+    let dir = Arc::new(TestDir::new());
     let settings = Settings {
         auth: AuthSettings {
             cors_origins: vec!["https://scada.plant.example".to_owned()],
@@ -640,11 +641,9 @@ async fn an_open_event_stream_ends_when_its_token_is_revoked() {
         .await
         .unwrap();
     assert_eq!(stream.status().as_u16(), 200);
-    let token_id: i64 =
-        sqlx::query_scalar("select token_id from api_token where name = 'wall-screen'")
-            .fetch_one(server.store.pool())
-            .await
-            .unwrap();
+    let token_id: i64 = server
+        .query_one("select token_id from api_token where name = 'wall-screen'")
+        .await;
     let revoked = server
         .send_as(
             Some(&server.tokens.admin),

@@ -46,12 +46,9 @@ async fn a_ready_server_is_healthy_and_an_unready_one_is_alive_only() {
     );
 
     // A migration this binary embeds is no longer recorded as applied.
-    let mut tx = server.store.write().await.unwrap();
-    sqlx::query("delete from _sqlx_migrations where version = 1")
-        .execute(&mut *tx)
-        .await
-        .unwrap();
-    tx.commit().await.unwrap();
+    server
+        .tamper("delete from _sqlx_migrations where version = 1")
+        .await;
     let unready = healthcheck(vec!["--address".into(), address(&server)]).await;
     assert_eq!(unready.status.code(), Some(1), "{}", line(&unready));
     assert!(

@@ -14,7 +14,6 @@ use axum::http::{StatusCode, header};
 use axum::response::IntoResponse;
 use serde::de::IgnoredAny;
 use serde::{Deserialize, Deserializer, Serialize};
-use sqlx::SqliteConnection;
 
 use super::{ApiError, AppState, Json, Page, parse_id};
 use crate::cell::{CellSpec, RobotSpec, ThermalSpec};
@@ -100,7 +99,7 @@ pub(super) fn page_of(query: &HashMap<String, String>) -> Result<Page, ApiError>
 
 /// The cell `cell_id`, or 404 if there is none.
 pub(super) async fn existing(
-    conn: &mut SqliteConnection,
+    conn: &mut impl crate::store::Conn,
     cell_id: i64,
 ) -> Result<CellRecord, ApiError> {
     cells::get(conn, cell_id)

@@ -14,7 +14,6 @@ use axum::response::{IntoResponse, Response};
 
 use super::metrics::DatabaseFailed;
 use super::{ApiError, AppState, Json};
-use crate::store::MIGRATOR;
 
 /// `GET /readyz`: 200 when the database answers and its schema is this binary's, 503 otherwise.
 pub(super) async fn ready(State(state): State<AppState>) -> Response {
@@ -45,7 +44,9 @@ pub(super) async fn ready(State(state): State<AppState>) -> Response {
         }
         .into_response();
     }
-    let migrations = MIGRATOR
+    let migrations = state
+        .store
+        .migrator()
         .iter()
         .filter(|migration| !migration.migration_type.is_down_migration())
         .count();

@@ -508,11 +508,7 @@ async fn health(State(state): State<AppState>) -> Result<Json<serde_json::Value>
             detail: "the database does not answer".to_owned(),
         }
     };
-    let mut conn = state.store.read().await.map_err(|err| unavailable(&err))?;
-    sqlx::query("select 1")
-        .execute(&mut *conn)
-        .await
-        .map_err(|err| unavailable(&err))?;
+    state.store.ping().await.map_err(|err| unavailable(&err))?;
     Ok(Json(serde_json::json!({"status": "ok"})))
 }
 

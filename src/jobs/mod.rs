@@ -303,7 +303,7 @@ impl Sessions {
             let mut conn = self.inner.store.read().await?;
             self.cell_and_task(&mut conn, cell_id, task_id).await?
         };
-        self.no_active_session(&mut *self.inner.store.read().await?, cell_id)
+        self.no_active_session(&mut self.inner.store.read().await?, cell_id)
             .await?;
         let (cell_spec, task_spec) = (Arc::new(cell.spec), Arc::new(task.spec));
         let engine = {
@@ -349,7 +349,7 @@ impl Sessions {
     /// The cell `cell_id` and its task `task_id`: 404 for the cell, invalid for the task.
     async fn cell_and_task(
         &self,
-        conn: &mut sqlx::SqliteConnection,
+        conn: &mut impl crate::store::Conn,
         cell_id: i64,
         task_id: i64,
     ) -> Result<(cells::CellRecord, tasks::TaskRecord), JobError> {
@@ -368,7 +368,7 @@ impl Sessions {
     /// A conflict if the cell `cell_id` already has an active session.
     async fn no_active_session(
         &self,
-        conn: &mut sqlx::SqliteConnection,
+        conn: &mut impl crate::store::Conn,
         cell_id: i64,
     ) -> Result<(), JobError> {
         match sessions::active_on_cell(conn, cell_id).await? {

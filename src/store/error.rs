@@ -28,6 +28,14 @@ pub enum StoreError {
         /// The driver's error.
         source: sqlx::Error,
     },
+    /// The PostgreSQL server could not be reached, or refused the connection.
+    #[error("cannot connect to the database {location}: {source}")]
+    Connect {
+        /// The database's URL, without its password.
+        location: String,
+        /// The driver's error.
+        source: sqlx::Error,
+    },
     /// A migration failed at start-up.
     #[error("cannot migrate the database: {0}")]
     Migrate(#[from] sqlx::migrate::MigrateError),
@@ -50,4 +58,17 @@ pub enum StoreError {
     /// A value could not be serialized for storage.
     #[error("cannot encode a value for storage: {0}")]
     Encode(String),
+}
+
+impl StoreError {
+    /// Whether the database refused a write for a unique key or index; the same on both engines
+    /// (SQLite's extended code 2067 or 1555, PostgreSQL's SQLSTATE 23505).
+    pub fn is_unique_violation(&self) -> bool {
+        match self {
+            Self::Database(err) => err
+                .as_database_error()
+                .is_some_and(|err| err.is_unique_violation()),
+            _ => false,
+        }
+    }
 }

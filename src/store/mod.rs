@@ -1,9 +1,12 @@
-//! Storage of cycletune in one SQLite file, through sqlx.
+//! Storage of cycletune, through sqlx: one SQLite file (the default), or a PostgreSQL database.
 //!
-//! The database is created if missing, runs in WAL mode with foreign keys on and a busy timeout,
-//! and is migrated at start-up from `migrations/`. Each resource has its repository module
-//! ([`cells`], [`tasks`]): free functions over a `&mut SqliteConnection`, so that one HTTP
-//! request reads and writes through one transaction and nothing is written when it fails.
+//! A SQLite database is created if missing, runs in WAL mode with foreign keys on and a busy
+//! timeout; a PostgreSQL database must exist. Either is migrated at start-up, from
+//! `migrations/` (SQLite) or `migrations/postgres/` (the same steps, numbered alike, in
+//! PostgreSQL's dialect). Each resource has its repository module ([`cells`], [`tasks`]): free
+//! functions over a [`Conn`] (a connection or a transaction, of either engine: [`db`]), so that
+//! one HTTP request reads and writes through one transaction and nothing is written when it
+//! fails.
 //!
 //! **One writer, many readers.** SQLite lets one transaction write at a time; writers on a pool
 //! of connections sleep on that lock in its busy handler. So every write of the service goes
@@ -13,11 +16,17 @@
 //! commits whatever has queued up while the previous commit ran in one transaction (group
 //! commit), and answers each request only once its transaction has committed.
 //!
-//! Adding a resource (sessions, measurements): a new migration file `migrations/NNNN_<name>.sql`,
-//! a module here with its record type and functions, and a `pub mod` line below.
+//! PostgreSQL keeps the same design: one write connection, so that the writes of a process are
+//! as serial as on SQLite and what a write transaction reads stays current until it commits,
+//! and a pool for reads, which see committed data only.
+//!
+//! Adding a resource (sessions, measurements): a new migration file `migrations/NNNN_<name>.sql`
+//! and its PostgreSQL twin `migrations/postgres/NNNN_<name>.sql`, a module here with its record
+//! type and functions, and a `pub mod` line below.
 
 pub mod audit;
 pub mod cells;
+pub mod db;
 pub mod encoding;
 mod error;
 mod rows;
@@ -26,7 +35,8 @@ pub mod tasks;
 pub mod tokens;
 mod writer;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
+use std::str::FromStr;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
@@ -34,21 +44,25 @@ use std::time::{Duration, Instant};
 use prometheus_client::encoding::EncodeLabelSet;
 use prometheus_client::metrics::family::Family;
 use prometheus_client::metrics::histogram::{Histogram, exponential_buckets};
-use sqlx::pool::PoolConnection;
+use sqlx::postgres::{PgConnectOptions, PgPool, PgPoolOptions};
 use sqlx::sqlite::{SqliteConnectOptions, SqliteJournalMode, SqlitePoolOptions, SqliteSynchronous};
-use sqlx::{Sqlite, SqlitePool, Transaction};
+use sqlx::{Database, Pool, SqlitePool};
 
+pub use db::{Backend, Conn, Connection, Location, Transaction};
 pub use error::StoreError;
 pub use writer::{MAX_GROUP, ProgressWrite};
 
 /// How long a connection waits for another writer before giving up.
 pub const BUSY_TIMEOUT: Duration = Duration::from_secs(5);
 
-/// Largest number of open SQLite connections for reads; WAL lets them run beside the writer.
+/// Largest number of open connections for reads; WAL lets SQLite's run beside the writer.
 pub const MAX_CONNECTIONS: u32 = 8;
 
-/// The migrations under `migrations/`, embedded in the binary.
+/// The SQLite migrations under `migrations/`, embedded in the binary.
 pub static MIGRATOR: sqlx::migrate::Migrator = sqlx::migrate!("./migrations");
+
+/// The PostgreSQL migrations under `migrations/postgres/`, embedded in the binary.
+pub static POSTGRES_MIGRATOR: sqlx::migrate::Migrator = sqlx::migrate!("./migrations/postgres");
 
 /// Names a connection pool of the store in the metrics: `read` or `write`.
 #[derive(Debug, Clone, Hash, PartialEq, Eq, EncodeLabelSet)]
@@ -78,18 +92,36 @@ pub struct PoolUsage {
     pub max: u32,
 }
 
+/// The connections of a store, on either engine: a pool for reads and the one that writes.
+#[derive(Debug, Clone)]
+enum Pools {
+    Sqlite { read: SqlitePool, write: SqlitePool },
+    Postgres { read: PgPool, write: PgPool },
+}
+
+impl Pools {
+    /// A transaction on the write connection, once the writes before it are done. On SQLite it
+    /// takes the write lock at once (`begin immediate`); on PostgreSQL the one connection alone
+    /// makes the writes of this process serial.
+    async fn begin_write(&self) -> Result<Transaction, sqlx::Error> {
+        Ok(match self {
+            Self::Sqlite { write, .. } => {
+                Transaction::Sqlite(write.begin_with("begin immediate").await?)
+            }
+            Self::Postgres { write, .. } => Transaction::Postgres(write.begin().await?),
+        })
+    }
+}
+
 /// Handle to the database; cheap to clone.
 #[derive(Debug, Clone)]
 pub struct Store {
-    /// Connections for reads.
-    pool: SqlitePool,
-    /// The one connection that writes.
-    writer: SqlitePool,
+    pools: Pools,
     /// The group-commit queue of session progress.
     progress: writer::Queue,
     /// Waits for a connection, for `/metrics`.
     waits: PoolWaits,
-    path: PathBuf,
+    location: Location,
     /// Changes made through this process, counted to answer unchanged lists cheaply.
     changes: Arc<AtomicU64>,
 }
@@ -98,7 +130,16 @@ const READ: PoolLabel = PoolLabel { pool: "read" };
 const WRITE: PoolLabel = PoolLabel { pool: "write" };
 
 impl Store {
-    /// Opens (creating it if missing) and migrates the database file at `path`.
+    /// Opens and migrates the database at `location`: a SQLite file (created if missing) or a
+    /// PostgreSQL database (which must exist).
+    pub async fn connect(location: &Location) -> Result<Self, StoreError> {
+        match location {
+            Location::Sqlite(path) => Self::open(path).await,
+            Location::Postgres(url) => Self::open_postgres(url).await,
+        }
+    }
+
+    /// Opens (creating it if missing) and migrates the SQLite database file at `path`.
     pub async fn open(path: &Path) -> Result<Self, StoreError> {
         let options = SqliteConnectOptions::new()
             .filename(path)
@@ -143,15 +184,60 @@ impl Store {
             .connect_with(options)
             .await
             .map_err(open_error)?;
+        Ok(Self::with(
+            Pools::Sqlite {
+                read: pool,
+                write: writer,
+            },
+            Location::Sqlite(path.to_owned()),
+        ))
+    }
+
+    /// Connects to and migrates the PostgreSQL database at `url` (`postgres://user@host/db`).
+    pub async fn open_postgres(url: &str) -> Result<Self, StoreError> {
+        let location = Location::Postgres(url.to_owned());
+        let connect_error = |source: sqlx::Error| StoreError::Connect {
+            location: location.to_string(),
+            source,
+        };
+        let options = PgConnectOptions::from_str(url)
+            .map_err(connect_error)?
+            .application_name("cycletune");
+        let writer = PgPoolOptions::new()
+            .max_connections(1)
+            .min_connections(1)
+            .idle_timeout(None)
+            .max_lifetime(None)
+            .acquire_timeout(BUSY_TIMEOUT)
+            .connect_with(options.clone())
+            .await
+            .map_err(connect_error)?;
+        POSTGRES_MIGRATOR.run(&writer).await?;
+        let pool = PgPoolOptions::new()
+            .max_connections(MAX_CONNECTIONS)
+            .acquire_timeout(BUSY_TIMEOUT)
+            .connect_with(options)
+            .await
+            .map_err(connect_error)?;
+        Ok(Self::with(
+            Pools::Postgres {
+                read: pool,
+                write: writer,
+            },
+            location,
+        ))
+    }
+
+    /// The store on `pools`, with its group-commit writer started.
+    fn with(pools: Pools, location: Location) -> Self {
         let waits = PoolWaits::new_with_constructor(pool_wait_histogram as fn() -> Histogram);
-        Ok(Self {
-            progress: writer::Queue::spawn(writer.clone(), waits.get_or_create_owned(&WRITE)),
-            pool,
-            writer,
+        Self {
+            progress: writer::Queue::spawn(pools.clone(), waits.get_or_create_owned(&WRITE)),
+            pools,
             waits,
-            path: path.to_owned(),
+            location,
             changes: Arc::new(AtomicU64::new(0)),
-        })
+        }
     }
 
     /// Counts a change that is now visible to readers (a committed write, a session's new
@@ -166,36 +252,54 @@ impl Store {
         self.changes.load(Ordering::Acquire)
     }
 
-    /// The database file.
-    pub fn path(&self) -> &Path {
-        &self.path
+    /// Where the database is.
+    pub fn location(&self) -> &Location {
+        &self.location
     }
 
-    /// The pool of read connections, for repositories that need more than one connection.
-    pub fn pool(&self) -> &SqlitePool {
-        &self.pool
+    /// The engine the database runs on.
+    pub fn backend(&self) -> Backend {
+        self.location.backend()
+    }
+
+    /// The migrations this binary applies to its engine.
+    pub fn migrator(&self) -> &'static sqlx::migrate::Migrator {
+        match self.backend() {
+            Backend::Sqlite => &MIGRATOR,
+            Backend::Postgres => &POSTGRES_MIGRATOR,
+        }
     }
 
     /// A connection for reads.
-    pub async fn read(&self) -> Result<PoolConnection<Sqlite>, StoreError> {
+    pub async fn read(&self) -> Result<Connection, StoreError> {
         let start = Instant::now();
-        let conn = self.pool.acquire().await;
+        let conn = match &self.pools {
+            Pools::Sqlite { read, .. } => read.acquire().await.map(Connection::Sqlite),
+            Pools::Postgres { read, .. } => read.acquire().await.map(Connection::Postgres),
+        };
         self.waits
             .get_or_create(&READ)
             .observe(start.elapsed().as_secs_f64());
         Ok(conn?)
     }
 
-    /// A write transaction on the one write connection, once the writes before it are done;
-    /// it takes the write lock at once, so that what it reads stays current until it commits.
-    /// Dropped without `commit`, it rolls back.
-    pub async fn write(&self) -> Result<Transaction<'static, Sqlite>, StoreError> {
+    /// A write transaction on the one write connection, once the writes before it are done,
+    /// so that what it reads stays current until it commits. Dropped without `commit`, it
+    /// rolls back.
+    pub async fn write(&self) -> Result<Transaction, StoreError> {
         let start = Instant::now();
-        let tx = self.writer.begin_with("begin immediate").await;
+        let tx = self.pools.begin_write().await;
         self.waits
             .get_or_create(&WRITE)
             .observe(start.elapsed().as_secs_f64());
         Ok(tx?)
+    }
+
+    /// Whether the database answers a query.
+    pub async fn ping(&self) -> Result<(), StoreError> {
+        let mut conn = self.read().await?;
+        db::on!(&mut conn, c => sqlx::query("select 1").execute(c).await.map(drop))?;
+        Ok(())
     }
 
     /// Waits for a connection so far, per pool, as `/metrics` shows them.
@@ -205,16 +309,18 @@ impl Store {
 
     /// Open, idle and most connections of the read pool and of the write connection.
     pub fn pool_usage(&self) -> [PoolUsage; 2] {
-        let usage = |pool: &'static str, of: &SqlitePool| PoolUsage {
-            pool,
-            open: of.size(),
-            idle: u32::try_from(of.num_idle()).unwrap_or(u32::MAX),
-            max: of.options().get_max_connections(),
-        };
-        [
-            usage(READ.pool, &self.pool),
-            usage(WRITE.pool, &self.writer),
-        ]
+        fn usage<DB: Database>(pool: &'static str, of: &Pool<DB>) -> PoolUsage {
+            PoolUsage {
+                pool,
+                open: of.size(),
+                idle: u32::try_from(of.num_idle()).unwrap_or(u32::MAX),
+                max: of.options().get_max_connections(),
+            }
+        }
+        match &self.pools {
+            Pools::Sqlite { read, write } => [usage(READ.pool, read), usage(WRITE.pool, write)],
+            Pools::Postgres { read, write } => [usage(READ.pool, read), usage(WRITE.pool, write)],
+        }
     }
 
     /// What keeps the database's schema from being the one this binary expects, one line per
@@ -222,23 +328,30 @@ impl Store {
     /// binary (a newer cycletune migrated the database). Empty when the schema is the expected one.
     pub async fn schema_mismatches(&self) -> Result<Vec<String>, StoreError> {
         let mut conn = self.read().await?;
-        // The migrator's table (`_sqlx_migrations`, the default this store never changes).
-        let has_table: Option<i64> = sqlx::query_scalar(
-            "select 1 from sqlite_master where type = 'table' and name = '_sqlx_migrations'",
-        )
-        .fetch_optional(&mut *conn)
-        .await?;
-        let applied: Vec<(i64, Vec<u8>, bool)> = match has_table {
-            Some(_) => {
+        // The migrator's table (`_sqlx_migrations`, the default this store never changes), in
+        // the schema the connection works in.
+        let has_table = match conn.backend() {
+            Backend::Sqlite => {
+                "select exists (select 1 from sqlite_master where type = 'table' \
+                 and name = '_sqlx_migrations')"
+            }
+            Backend::Postgres => "select to_regclass('_sqlx_migrations') is not null",
+        };
+        let has_table: bool =
+            db::on!(&mut conn, c => sqlx::query_scalar(has_table).fetch_one(c).await?);
+        let applied: Vec<(i64, Vec<u8>, bool)> = if has_table {
+            db::on!(&mut conn, c => {
                 sqlx::query_as(
                     "select version, checksum, success from _sqlx_migrations order by version",
                 )
-                .fetch_all(&mut *conn)
+                .fetch_all(c)
                 .await?
-            }
-            None => Vec::new(),
+            })
+        } else {
+            Vec::new()
         };
-        let expected: Vec<&sqlx::migrate::Migration> = MIGRATOR
+        let expected: Vec<&sqlx::migrate::Migration> = self
+            .migrator()
             .iter()
             .filter(|migration| !migration.migration_type.is_down_migration())
             .collect();
@@ -285,10 +398,18 @@ impl Store {
         self.progress.submit(write).await
     }
 
-    /// Closes every connection, checkpointing the WAL.
+    /// Closes every connection, checkpointing SQLite's WAL.
     pub async fn close(&self) {
-        self.pool.close().await;
-        self.writer.close().await;
+        match &self.pools {
+            Pools::Sqlite { read, write } => {
+                read.close().await;
+                write.close().await;
+            }
+            Pools::Postgres { read, write } => {
+                read.close().await;
+                write.close().await;
+            }
+        }
     }
 }
 
@@ -297,9 +418,9 @@ pub(crate) fn from_column<T: serde::de::DeserializeOwned>(
     table: &'static str,
     id: i64,
     column: &'static str,
-    text: &str,
+    text: String,
 ) -> Result<T, StoreError> {
-    serde_json::from_str(text).map_err(|err| StoreError::Corrupt {
+    serde_json::from_str(&text).map_err(|err| StoreError::Corrupt {
         table,
         id,
         reason: format!("column {column}: {err}"),

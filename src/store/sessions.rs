@@ -7,13 +7,11 @@
 //! view) are written in the same transaction as the measurement they follow from, so that
 //! listings need no replay.
 
-use serde::{Deserialize, Serialize};
-use sqlx::sqlite::SqliteRow;
-use sqlx::{Row, SqliteConnection};
-
+use super::db::{Conn, Sql, StoreRow, on};
 use super::{StoreError, from_column, rows, to_column};
 use crate::cell::{CellSpec, TaskSpec};
 use crate::session::{SessionSpec, StopReason};
+use serde::{Deserialize, Serialize};
 
 /// Where a session is, as operators and dashboards see it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -151,7 +149,7 @@ macro_rules! columns {
     };
 }
 
-fn record(row: &SqliteRow) -> Result<SessionRecord, StoreError> {
+fn record(row: &impl StoreRow) -> Result<SessionRecord, StoreError> {
     let session_id: i64 = row.try_get("session_id")?;
     let corrupt = |reason: String| StoreError::Corrupt {
         table: "session",
@@ -186,7 +184,7 @@ fn record(row: &SqliteRow) -> Result<SessionRecord, StoreError> {
 }
 
 /// The `session_id` column of `row`.
-fn session_id(row: &SqliteRow) -> Result<i64, StoreError> {
+fn session_id(row: &impl StoreRow) -> Result<i64, StoreError> {
     Ok(row.try_get("session_id")?)
 }
 
@@ -204,38 +202,43 @@ fn stop_reason_column(reason: Option<StopReason>) -> Result<Option<String>, Stor
 /// Stores a new running session of `task_id` on `cell_id`, with the cell and task as they are
 /// now; fails if the cell already has an active session (unique index).
 pub async fn insert(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     cell_id: i64,
     task_id: i64,
     spec: &SessionSpec,
     cell: &CellSpec,
     task: &TaskSpec,
 ) -> Result<SessionRecord, StoreError> {
-    let query = sqlx::query(concat!(
-        "insert into session (cell_id, task_id, spec, cell_snapshot, task_snapshot) \
-         values (?, ?, ?, ?, ?) returning ",
-        columns!()
-    ))
-    .bind(cell_id)
-    .bind(task_id)
-    .bind(to_column(spec)?)
-    .bind(to_column(cell)?)
-    .bind(to_column(task)?);
-    rows::one(conn, query, record).await
+    let (spec, cell, task) = (to_column(spec)?, to_column(cell)?, to_column(task)?);
+    on!(conn, c => {
+        let query = sqlx::query(concat!(
+            "insert into session (cell_id, task_id, spec, cell_snapshot, task_snapshot) \
+             values ($1, $2, $3, $4, $5) returning ",
+            columns!()
+        ))
+        .bind(cell_id)
+        .bind(task_id)
+        .bind(&spec)
+        .bind(&cell)
+        .bind(&task);
+        rows::one(c, query, record).await
+    })
 }
 
 /// The session `session_id`, if it exists.
 pub async fn get(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     session_id: i64,
 ) -> Result<Option<SessionRecord>, StoreError> {
-    let query = sqlx::query(concat!(
-        "select ",
-        columns!(),
-        " from session where session_id = ?"
-    ))
-    .bind(session_id);
-    rows::optional(conn, query, record).await
+    on!(conn, c => {
+        let query = sqlx::query(concat!(
+            "select ",
+            columns!(),
+            " from session where session_id = $1"
+        ))
+        .bind(session_id);
+        rows::optional(c, query, record).await
+    })
 }
 
 /// Which sessions a listing shows.
@@ -251,25 +254,29 @@ pub struct SessionFilter {
 
 /// At most `limit` sessions with a key above `after`, oldest first, that pass `filter`.
 pub async fn list(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     filter: &SessionFilter,
     after: i64,
     limit: u32,
 ) -> Result<Vec<SessionRecord>, StoreError> {
-    let query = sqlx::query(concat!(
+    static LIST: Sql = Sql::new(concat!(
         "select ",
         columns!(),
-        " from session where (?1 is null or cell_id = ?1) and (?2 is null or state = ?2) \
-         and (?3 is null or cell_id in \
-              (select cell_id from cell where instr(lower(name), lower(?3)) > 0)) \
-         and session_id > ?4 order by session_id limit ?5"
-    ))
-    .bind(filter.cell_id)
-    .bind(filter.state.map(SessionLifecycle::as_str))
-    .bind(filter.cell_name_contains.as_deref())
-    .bind(after)
-    .bind(limit);
-    rows::all(conn, query, record).await
+        " from session where ($1 is null or cell_id = $1) and ($2 is null or state = $2) \
+         and ($3 is null or cell_id in \
+              (select cell_id from cell where {instr}(lower(name), lower($3)) > 0)) \
+         and session_id > $4 order by session_id limit $5"
+    ));
+    let sql = LIST.on(conn.backend());
+    on!(conn, c => {
+        let query = sqlx::query(sql)
+            .bind(filter.cell_id)
+            .bind(filter.state.map(SessionLifecycle::as_str))
+            .bind(filter.cell_name_contains.as_deref())
+            .bind(after)
+            .bind(i64::from(limit));
+        rows::all(c, query, record).await
+    })
 }
 
 /// Which cells the fleet shows.
@@ -297,56 +304,61 @@ pub struct FleetRow {
 /// At most `limit` cells with a key above `after`, in key order, that pass `filter`, each with
 /// its latest session.
 pub async fn fleet(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     filter: &FleetFilter,
     after: i64,
     limit: u32,
 ) -> Result<Vec<FleetRow>, StoreError> {
-    let query = sqlx::query(
+    static FLEET: Sql = Sql::new(
         "select cell.cell_id, cell.name, latest.session_id, latest.state from cell \
          left join session as latest on latest.session_id = \
              (select max(session_id) from session where session.cell_id = cell.cell_id) \
-         where (?1 is null or cell.cell_id = ?1) and (?2 is null or latest.state = ?2) \
-         and (?3 is null or instr(lower(cell.name), lower(?3)) > 0) \
-         and cell.cell_id > ?4 order by cell.cell_id limit ?5",
-    )
-    .bind(filter.cell_id)
-    .bind(filter.state.map(SessionLifecycle::as_str))
-    .bind(filter.name_contains.as_deref())
-    .bind(after)
-    .bind(limit);
-    rows::all(conn, query, |row| {
-        Ok(FleetRow {
-            cell_id: row.try_get("cell_id")?,
-            name: row.try_get("name")?,
-            session_id: row.try_get("session_id")?,
+         where ($1 is null or cell.cell_id = $1) and ($2 is null or latest.state = $2) \
+         and ($3 is null or {instr}(lower(cell.name), lower($3)) > 0) \
+         and cell.cell_id > $4 order by cell.cell_id limit $5",
+    );
+    let sql = FLEET.on(conn.backend());
+    on!(conn, c => {
+        let query = sqlx::query(sql)
+            .bind(filter.cell_id)
+            .bind(filter.state.map(SessionLifecycle::as_str))
+            .bind(filter.name_contains.as_deref())
+            .bind(after)
+            .bind(i64::from(limit));
+        rows::all(c, query, |row| {
+            Ok(FleetRow {
+                cell_id: row.try_get("cell_id")?,
+                name: row.try_get("name")?,
+                session_id: row.try_get("session_id")?,
+            })
         })
+        .await
     })
-    .await
 }
 
 /// The latest session of every cell that has one, in cell order: its active session when it
 /// has one (a cell runs one at a time, and it is always its latest).
-pub async fn latest_per_cell(
-    conn: &mut SqliteConnection,
-) -> Result<Vec<SessionRecord>, StoreError> {
-    let query = sqlx::query(concat!(
-        "select ",
-        columns!(),
-        " from session where session_id in (select max(session_id) from session group by cell_id) \
-         order by cell_id"
-    ));
-    rows::all(conn, query, record).await
+pub async fn latest_per_cell(conn: &mut impl Conn) -> Result<Vec<SessionRecord>, StoreError> {
+    on!(conn, c => {
+        let query = sqlx::query(concat!(
+            "select ",
+            columns!(),
+            " from session where session_id in \
+             (select max(session_id) from session group by cell_id) order by cell_id"
+        ));
+        rows::all(c, query, record).await
+    })
 }
 
 /// How many sessions are in each state, every state listed (0 for none).
 pub async fn count_by_state(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
 ) -> Result<Vec<(SessionLifecycle, i64)>, StoreError> {
-    let counted: Vec<(String, i64)> =
+    let counted: Vec<(String, i64)> = on!(conn, c => {
         sqlx::query_as("select state, count(*) from session group by state")
-            .fetch_all(&mut *conn)
-            .await?;
+            .fetch_all(c)
+            .await?
+    });
     Ok(SessionLifecycle::ALL
         .into_iter()
         .map(|state| {
@@ -360,118 +372,130 @@ pub async fn count_by_state(
 }
 
 /// Keys of the running and paused sessions, oldest first: those to recover at start-up.
-pub async fn active_ids(conn: &mut SqliteConnection) -> Result<Vec<i64>, StoreError> {
-    let query = sqlx::query(
-        "select session_id from session where state in ('running', 'paused') \
-         order by session_id",
-    );
-    rows::all(conn, query, session_id).await
+pub async fn active_ids(conn: &mut impl Conn) -> Result<Vec<i64>, StoreError> {
+    on!(conn, c => {
+        let query = sqlx::query(
+            "select session_id from session where state in ('running', 'paused') \
+             order by session_id",
+        );
+        rows::all(c, query, session_id).await
+    })
 }
 
 /// The running or paused session of the cell `cell_id`, if it has one.
 pub async fn active_on_cell(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     cell_id: i64,
 ) -> Result<Option<SessionRecord>, StoreError> {
-    let query = sqlx::query(concat!(
-        "select ",
-        columns!(),
-        " from session where cell_id = ? and state in ('running', 'paused')"
-    ))
-    .bind(cell_id);
-    rows::optional(conn, query, record).await
+    on!(conn, c => {
+        let query = sqlx::query(concat!(
+            "select ",
+            columns!(),
+            " from session where cell_id = $1 and state in ('running', 'paused')"
+        ))
+        .bind(cell_id);
+        rows::optional(c, query, record).await
+    })
 }
 
 /// Keys of the sessions of the task `task_id` of the cell `cell_id`, oldest first.
 pub async fn ids_of_task(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     cell_id: i64,
     task_id: i64,
 ) -> Result<Vec<i64>, StoreError> {
-    let query = sqlx::query(
-        "select session_id from session where cell_id = ? and task_id = ? order by session_id",
-    )
-    .bind(cell_id)
-    .bind(task_id);
-    rows::all(conn, query, session_id).await
+    on!(conn, c => {
+        let query = sqlx::query(
+            "select session_id from session where cell_id = $1 and task_id = $2 \
+             order by session_id",
+        )
+        .bind(cell_id)
+        .bind(task_id);
+        rows::all(c, query, session_id).await
+    })
 }
 
 /// The cell and the task of the session `session_id` as they were at its start.
 pub async fn frozen(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     session_id: i64,
 ) -> Result<Option<(CellSpec, TaskSpec)>, StoreError> {
-    let query =
-        sqlx::query("select cell_snapshot, task_snapshot from session where session_id = ?")
-            .bind(session_id);
-    rows::optional(conn, query, |row| {
-        Ok((
-            from_column(
-                "session",
-                session_id,
-                "cell_snapshot",
-                row.try_get("cell_snapshot")?,
-            )?,
-            from_column(
-                "session",
-                session_id,
-                "task_snapshot",
-                row.try_get("task_snapshot")?,
-            )?,
-        ))
+    on!(conn, c => {
+        let query =
+            sqlx::query("select cell_snapshot, task_snapshot from session where session_id = $1")
+                .bind(session_id);
+        rows::optional(c, query, |row| {
+            Ok((
+                from_column(
+                    "session",
+                    session_id,
+                    "cell_snapshot",
+                    row.try_get("cell_snapshot")?,
+                )?,
+                from_column(
+                    "session",
+                    session_id,
+                    "task_snapshot",
+                    row.try_get("task_snapshot")?,
+                )?,
+            ))
+        })
+        .await
     })
-    .await
 }
 
 /// The status, history and result of an ended session as stored at its end, as JSON.
 pub async fn final_view(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     session_id: i64,
 ) -> Result<Option<String>, StoreError> {
-    let query = sqlx::query("select final_view from session where session_id = ?").bind(session_id);
     // No session and a session not ended (null column) both answer `None`.
-    let view = rows::optional(conn, query, |row| {
-        Ok(row.try_get::<Option<String>, _>("final_view")?)
-    })
-    .await?;
+    let view = on!(conn, c => {
+        let query =
+            sqlx::query("select final_view from session where session_id = $1").bind(session_id);
+        rows::optional(c, query, |row| Ok(row.try_get::<Option<String>>("final_view")?)).await?
+    });
     Ok(view.flatten())
 }
 
 /// The measurements of the session `session_id`, in cycle order.
 pub async fn measurements(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     session_id: i64,
 ) -> Result<Vec<StoredMeasurement>, StoreError> {
-    let query = sqlx::query(
-        "select cycle, body, data, created_at from measurement where session_id = ? \
-         order by cycle",
-    )
-    .bind(session_id);
-    rows::all(conn, query, |row| {
-        let cycle = cycle_of(row, session_id)?;
-        let data: Option<Vec<u8>> = row.try_get("data")?;
-        let body =
-            match data {
-                Some(bytes) => StoredBody::Values(bytes),
-                None => StoredBody::Json(row.try_get::<Option<String>, _>("body")?.ok_or_else(
-                    || StoreError::Corrupt {
-                        table: "measurement",
-                        id: session_id,
-                        reason: format!("cycle {cycle} has neither values nor a body"),
-                    },
-                )?),
-            };
-        Ok(StoredMeasurement {
-            cycle,
-            body,
-            created_at: row.try_get("created_at")?,
-        })
+    on!(conn, c => {
+        let query = sqlx::query(
+            "select cycle, body, data, created_at from measurement where session_id = $1 \
+             order by cycle",
+        )
+        .bind(session_id);
+        rows::all(c, query, |row| measurement(row, session_id)).await
     })
-    .await
+}
+
+/// A row of `measurements`, of the session `session_id`.
+fn measurement(row: &impl StoreRow, session_id: i64) -> Result<StoredMeasurement, StoreError> {
+    let cycle = cycle_of(row, session_id)?;
+    let data: Option<Vec<u8>> = row.try_get("data")?;
+    let body = match data {
+        Some(bytes) => StoredBody::Values(bytes),
+        None => StoredBody::Json(row.try_get::<Option<String>>("body")?.ok_or_else(|| {
+            StoreError::Corrupt {
+                table: "measurement",
+                id: session_id,
+                reason: format!("cycle {cycle} has neither values nor a body"),
+            }
+        })?),
+    };
+    Ok(StoredMeasurement {
+        cycle,
+        body,
+        created_at: row.try_get("created_at")?,
+    })
 }
 
 /// The cycle number of a measurement row of the session `session_id`.
-fn cycle_of(row: &SqliteRow, session_id: i64) -> Result<u64, StoreError> {
+fn cycle_of(row: &impl StoreRow, session_id: i64) -> Result<u64, StoreError> {
     let cycle: i64 = row.try_get("cycle")?;
     u64::try_from(cycle).map_err(|_| StoreError::Corrupt {
         table: "measurement",
@@ -484,7 +508,7 @@ fn cycle_of(row: &SqliteRow, session_id: i64) -> Result<u64, StoreError> {
 /// [`super::encoding::encode`] wrote them, their fingerprint, and the name of the token that
 /// posted it.
 pub async fn insert_measurement(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     session_id: i64,
     cycle: u64,
     values: &EncodedMeasurement,
@@ -492,18 +516,20 @@ pub async fn insert_measurement(
 ) -> Result<(), StoreError> {
     let cycle = i64::try_from(cycle)
         .map_err(|_| StoreError::Encode(format!("cycle {cycle} exceeds the storable range")))?;
-    sqlx::query(
-        "insert into measurement (session_id, cycle, data, digest, posted_by) \
-         values (?, ?, ?, ?, ?)",
-    )
-    .bind(session_id)
-    .bind(cycle)
-    .bind(&values.data[..])
-    // The fingerprint's bits, as SQLite integers are signed.
-    .bind(values.digest as i64)
-    .bind(posted_by)
-    .execute(&mut *conn)
-    .await?;
+    on!(conn, c => {
+        sqlx::query(
+            "insert into measurement (session_id, cycle, data, digest, posted_by) \
+             values ($1, $2, $3, $4, $5)",
+        )
+        .bind(session_id)
+        .bind(cycle)
+        .bind(&values.data[..])
+        // The fingerprint's bits, as both engines' integers are signed.
+        .bind(values.digest as i64)
+        .bind(posted_by)
+        .execute(c)
+        .await?;
+    });
     Ok(())
 }
 
@@ -540,41 +566,40 @@ pub struct MeasurementOrigin {
 
 /// Who posted each measurement of the session `session_id`, in cycle order.
 pub async fn measurement_origins(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     session_id: i64,
 ) -> Result<Vec<MeasurementOrigin>, StoreError> {
-    let query = sqlx::query(
-        "select cycle, posted_by, created_at from measurement where session_id = ? \
-         order by cycle",
-    )
-    .bind(session_id);
-    rows::all(conn, query, |row| {
-        Ok(MeasurementOrigin {
-            cycle: cycle_of(row, session_id)?,
-            posted_by: row.try_get("posted_by")?,
-            received_at: row.try_get("created_at")?,
+    on!(conn, c => {
+        let query = sqlx::query(
+            "select cycle, posted_by, created_at from measurement where session_id = $1 \
+             order by cycle",
+        )
+        .bind(session_id);
+        rows::all(c, query, |row| {
+            Ok(MeasurementOrigin {
+                cycle: cycle_of(row, session_id)?,
+                posted_by: row.try_get("posted_by")?,
+                received_at: row.try_get("created_at")?,
+            })
         })
+        .await
     })
-    .await
 }
 
 /// The cell of the session `session_id`, or `None` if there is no such session.
-pub async fn cell_of(
-    conn: &mut SqliteConnection,
-    session_id: i64,
-) -> Result<Option<i64>, StoreError> {
-    Ok(
-        sqlx::query_scalar("select cell_id from session where session_id = ?")
+pub async fn cell_of(conn: &mut impl Conn, session_id: i64) -> Result<Option<i64>, StoreError> {
+    Ok(on!(conn, c => {
+        sqlx::query_scalar("select cell_id from session where session_id = $1")
             .bind(session_id)
-            .fetch_optional(&mut *conn)
-            .await?,
-    )
+            .fetch_optional(c)
+            .await?
+    }))
 }
 
 /// Writes what the last measurement or change of state made of the session; returns the new
 /// `updated_at`, or `None` if there is no such session.
 pub async fn update(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     session_id: i64,
     progress: &SessionProgress,
 ) -> Result<Option<String>, StoreError> {
@@ -584,18 +609,22 @@ pub async fn update(
             progress.cycles_used
         ))
     })?;
-    let query = sqlx::query(
-        "update session set state = ?, stop_reason = ?, cycles_used = ?, \
-         nominal_cycle_time_s = ?, best_cycle_time_s = ?, final_view = ?, \
-         updated_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') \
-         where session_id = ? returning updated_at",
-    )
-    .bind(progress.state.as_str())
-    .bind(stop_reason_column(progress.stop_reason)?)
-    .bind(cycles_used)
-    .bind(progress.nominal_cycle_time_s)
-    .bind(progress.best_cycle_time_s)
-    .bind(progress.final_view.as_deref())
-    .bind(session_id);
-    rows::optional(conn, query, |row| Ok(row.try_get("updated_at")?)).await
+    static UPDATE: Sql = Sql::new(
+        "update session set state = $1, stop_reason = $2, cycles_used = $3, \
+         nominal_cycle_time_s = $4, best_cycle_time_s = $5, final_view = $6, \
+         updated_at = {now} where session_id = $7 returning updated_at",
+    );
+    let stop_reason = stop_reason_column(progress.stop_reason)?;
+    let sql = UPDATE.on(conn.backend());
+    on!(conn, c => {
+        let query = sqlx::query(sql)
+            .bind(progress.state.as_str())
+            .bind(stop_reason.as_deref())
+            .bind(cycles_used)
+            .bind(progress.nominal_cycle_time_s)
+            .bind(progress.best_cycle_time_s)
+            .bind(progress.final_view.as_deref())
+            .bind(session_id);
+        rows::optional(c, query, |row| Ok(row.try_get("updated_at")?)).await
+    })
 }

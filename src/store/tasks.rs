@@ -1,8 +1,6 @@
 //! Repository of cyclic tasks (table `task`), each belonging to one cell.
 
-use sqlx::sqlite::SqliteRow;
-use sqlx::{Row, SqliteConnection};
-
+use super::db::{Conn, Sql, StoreRow, on};
 use super::rows::{self, timestamps};
 use super::{StoreError, from_column, to_column};
 use crate::cell::TaskSpec;
@@ -34,7 +32,7 @@ fn stored(
     task_id: i64,
     cell_id: i64,
     spec: TaskSpec,
-    row: &SqliteRow,
+    row: &impl StoreRow,
 ) -> Result<TaskRecord, StoreError> {
     let (created_at, updated_at) = timestamps(row)?;
     Ok(TaskRecord {
@@ -46,7 +44,7 @@ fn stored(
     })
 }
 
-fn record(row: &SqliteRow) -> Result<TaskRecord, StoreError> {
+fn record(row: &impl StoreRow) -> Result<TaskRecord, StoreError> {
     let task_id: i64 = row.try_get("task_id")?;
     let spec = TaskSpec {
         name: row.try_get("name")?,
@@ -56,96 +54,102 @@ fn record(row: &SqliteRow) -> Result<TaskRecord, StoreError> {
 }
 
 /// The tasks of the cell `cell_id`, oldest first.
-pub async fn list(
-    conn: &mut SqliteConnection,
-    cell_id: i64,
-) -> Result<Vec<TaskRecord>, StoreError> {
+pub async fn list(conn: &mut impl Conn, cell_id: i64) -> Result<Vec<TaskRecord>, StoreError> {
     page(conn, cell_id, 0, u32::MAX).await
 }
 
 /// At most `limit` tasks of the cell `cell_id` whose key is above `after`, in key order.
 pub async fn page(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     cell_id: i64,
     after: i64,
     limit: u32,
 ) -> Result<Vec<TaskRecord>, StoreError> {
-    let query = sqlx::query(concat!(
-        "select ",
-        columns!(),
-        " from task where cell_id = ? and task_id > ? order by task_id limit ?"
-    ))
-    .bind(cell_id)
-    .bind(after)
-    .bind(limit);
-    rows::all(conn, query, record).await
+    on!(conn, c => {
+        let query = sqlx::query(concat!(
+            "select ",
+            columns!(),
+            " from task where cell_id = $1 and task_id > $2 order by task_id limit $3"
+        ))
+        .bind(cell_id)
+        .bind(after)
+        .bind(i64::from(limit));
+        rows::all(c, query, record).await
+    })
 }
 
 /// The task `task_id` of the cell `cell_id`, if both exist and belong together.
 pub async fn get(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     cell_id: i64,
     task_id: i64,
 ) -> Result<Option<TaskRecord>, StoreError> {
-    let query = sqlx::query(concat!(
-        "select ",
-        columns!(),
-        " from task where cell_id = ? and task_id = ?"
-    ))
-    .bind(cell_id)
-    .bind(task_id);
-    rows::optional(conn, query, record).await
+    on!(conn, c => {
+        let query = sqlx::query(concat!(
+            "select ",
+            columns!(),
+            " from task where cell_id = $1 and task_id = $2"
+        ))
+        .bind(cell_id)
+        .bind(task_id);
+        rows::optional(c, query, record).await
+    })
 }
 
 /// Stores a new task of the cell `cell_id` (validated by the caller against that cell).
 pub async fn insert(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     cell_id: i64,
     spec: &TaskSpec,
 ) -> Result<TaskRecord, StoreError> {
-    let query = sqlx::query(
-        "insert into task (cell_id, name, motions) values (?, ?, ?) \
-         returning task_id, created_at, updated_at",
-    )
-    .bind(cell_id)
-    .bind(&spec.name)
-    .bind(to_column(&spec.motions)?);
-    rows::one(conn, query, |row| {
-        stored(row.try_get("task_id")?, cell_id, spec.clone(), row)
+    let motions = to_column(&spec.motions)?;
+    on!(conn, c => {
+        let query = sqlx::query(
+            "insert into task (cell_id, name, motions) values ($1, $2, $3) \
+             returning task_id, created_at, updated_at",
+        )
+        .bind(cell_id)
+        .bind(&spec.name)
+        .bind(&motions);
+        rows::one(c, query, |row| {
+            stored(row.try_get("task_id")?, cell_id, spec.clone(), row)
+        })
+        .await
     })
-    .await
 }
 
 /// Replaces the task `task_id` of the cell `cell_id`; `None` if there is no such task.
 pub async fn replace(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     cell_id: i64,
     task_id: i64,
     spec: &TaskSpec,
 ) -> Result<Option<TaskRecord>, StoreError> {
-    let query = sqlx::query(
-        "update task set name = ?, motions = ?, \
-         updated_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') \
-         where cell_id = ? and task_id = ? returning created_at, updated_at",
-    )
-    .bind(&spec.name)
-    .bind(to_column(&spec.motions)?)
-    .bind(cell_id)
-    .bind(task_id);
-    rows::optional(conn, query, |row| {
-        stored(task_id, cell_id, spec.clone(), row)
+    static REPLACE: Sql = Sql::new(
+        "update task set name = $1, motions = $2, updated_at = {now} \
+         where cell_id = $3 and task_id = $4 returning created_at, updated_at",
+    );
+    let motions = to_column(&spec.motions)?;
+    let sql = REPLACE.on(conn.backend());
+    on!(conn, c => {
+        let query = sqlx::query(sql)
+            .bind(&spec.name)
+            .bind(&motions)
+            .bind(cell_id)
+            .bind(task_id);
+        rows::optional(c, query, |row| {
+            stored(task_id, cell_id, spec.clone(), row)
+        })
+        .await
     })
-    .await
 }
 
 /// Deletes the task `task_id` of the cell `cell_id`; false if there was no such task.
-pub async fn delete(
-    conn: &mut SqliteConnection,
-    cell_id: i64,
-    task_id: i64,
-) -> Result<bool, StoreError> {
-    let query = sqlx::query("delete from task where cell_id = ? and task_id = ?")
-        .bind(cell_id)
-        .bind(task_id);
-    rows::removed(conn, query).await
+pub async fn delete(conn: &mut impl Conn, cell_id: i64, task_id: i64) -> Result<bool, StoreError> {
+    on!(conn, c => {
+        let query = sqlx::query("delete from task where cell_id = $1 and task_id = $2")
+            .bind(cell_id)
+            .bind(task_id);
+        rows::removed(c, query).await
+    })
 }

@@ -5,10 +5,8 @@
 //! is a safe thing to store. The secret is returned once, by [`create`], and never stored; a
 //! request's token is found by the hash of what it presents ([`authenticate`]).
 
-use sqlx::sqlite::SqliteRow;
-use sqlx::{Row, SqliteConnection};
-
 use super::StoreError;
+use super::db::{Conn, Sql, StoreRow, on};
 use super::rows;
 
 /// What a token may do.
@@ -181,7 +179,7 @@ macro_rules! columns {
     };
 }
 
-fn record(row: &SqliteRow) -> Result<TokenRecord, StoreError> {
+fn record(row: &impl StoreRow) -> Result<TokenRecord, StoreError> {
     let token_id: i64 = row.try_get("token_id")?;
     let role: String = row.try_get("role")?;
     let role = Role::parse(&role).ok_or_else(|| StoreError::Corrupt {
@@ -247,7 +245,7 @@ pub fn looks_like_secret(text: &str) -> bool {
 /// Creates the token `new` on behalf of `created_by`; returns it and its secret, which is
 /// never available again. `Ok(None)` if an unrevoked token already has that name.
 pub async fn create(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     new: &NewToken,
     created_by: &str,
 ) -> Result<Option<(TokenRecord, String)>, StoreError> {
@@ -255,101 +253,106 @@ pub async fn create(
     let expires_in = new
         .expires_in_s
         .map(|s| i64::try_from(s).unwrap_or(i64::MAX));
-    let query = sqlx::query(concat!(
+    static CREATE: Sql = Sql::new(concat!(
         "insert into api_token (name, role, cell_id, secret_sha256, created_by, expires_at) ",
-        "select ?, ?, ?, ?, ?, case when ? is null then null ",
-        "else strftime('%Y-%m-%dT%H:%M:%fZ', 'now', '+' || ? || ' seconds') end ",
-        "where not exists (select 1 from api_token where name = ? and revoked_at is null) ",
+        "select $1, $2, $3, $4, $5, case when $6 is null then null else {later $6} end ",
+        "where not exists (select 1 from api_token where name = $1 and revoked_at is null) ",
         "returning ",
         columns!()
-    ))
-    .bind(&new.name)
-    .bind(new.role.as_str())
-    .bind(new.cell_id)
-    .bind(secret_hash(&secret))
-    .bind(created_by)
-    .bind(expires_in)
-    .bind(expires_in)
-    .bind(&new.name);
-    Ok(rows::optional(conn, query, record)
-        .await?
-        .map(|record| (record, secret)))
+    ));
+    let sql = CREATE.on(conn.backend());
+    let hash = secret_hash(&secret);
+    let created = on!(conn, c => {
+        let query = sqlx::query(sql)
+            .bind(&new.name)
+            .bind(new.role.as_str())
+            .bind(new.cell_id)
+            .bind(&hash)
+            .bind(created_by)
+            .bind(expires_in);
+        rows::optional(c, query, record).await?
+    });
+    Ok(created.map(|record| (record, secret)))
 }
 
 /// Every token, oldest first.
-pub async fn list(conn: &mut SqliteConnection) -> Result<Vec<TokenRecord>, StoreError> {
-    let query = sqlx::query(concat!(
-        "select ",
-        columns!(),
-        " from api_token order by token_id"
-    ));
-    rows::all(conn, query, record).await
+pub async fn list(conn: &mut impl Conn) -> Result<Vec<TokenRecord>, StoreError> {
+    on!(conn, c => {
+        let query = sqlx::query(concat!(
+            "select ",
+            columns!(),
+            " from api_token order by token_id"
+        ));
+        rows::all(c, query, record).await
+    })
 }
 
 /// The token `token_id`.
-pub async fn get(
-    conn: &mut SqliteConnection,
-    token_id: i64,
-) -> Result<Option<TokenRecord>, StoreError> {
-    let query = sqlx::query(concat!(
-        "select ",
-        columns!(),
-        " from api_token where token_id = ?"
-    ))
-    .bind(token_id);
-    rows::optional(conn, query, record).await
+pub async fn get(conn: &mut impl Conn, token_id: i64) -> Result<Option<TokenRecord>, StoreError> {
+    on!(conn, c => {
+        let query = sqlx::query(concat!(
+            "select ",
+            columns!(),
+            " from api_token where token_id = $1"
+        ))
+        .bind(token_id);
+        rows::optional(c, query, record).await
+    })
 }
 
 /// The unrevoked token named `name`.
 pub async fn find_unrevoked(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     name: &str,
 ) -> Result<Option<TokenRecord>, StoreError> {
-    let query = sqlx::query(concat!(
-        "select ",
-        columns!(),
-        " from api_token where name = ? and revoked_at is null"
-    ))
-    .bind(name);
-    rows::optional(conn, query, record).await
+    on!(conn, c => {
+        let query = sqlx::query(concat!(
+            "select ",
+            columns!(),
+            " from api_token where name = $1 and revoked_at is null"
+        ))
+        .bind(name);
+        rows::optional(c, query, record).await
+    })
 }
 
 /// Revokes the token `token_id` (a revoked one stays as it was); the token afterwards, or
 /// `None` if there is no such token.
 pub async fn revoke(
-    conn: &mut SqliteConnection,
+    conn: &mut impl Conn,
     token_id: i64,
 ) -> Result<Option<TokenRecord>, StoreError> {
-    sqlx::query(
-        "update api_token set revoked_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') \
-         where token_id = ? and revoked_at is null",
-    )
-    .bind(token_id)
-    .execute(&mut *conn)
-    .await?;
+    static REVOKE: Sql = Sql::new(
+        "update api_token set revoked_at = {now} where token_id = $1 and revoked_at is null",
+    );
+    let sql = REVOKE.on(conn.backend());
+    on!(conn, c => {
+        sqlx::query(sql).bind(token_id).execute(c).await?;
+    });
     get(conn, token_id).await
 }
 
 /// What the presented `secret` is: a valid, revoked, expired or unknown token.
-pub async fn authenticate(
-    conn: &mut SqliteConnection,
-    secret: &str,
-) -> Result<Presented, StoreError> {
+pub async fn authenticate(conn: &mut impl Conn, secret: &str) -> Result<Presented, StoreError> {
     if !looks_like_secret(secret) {
         return Ok(Presented::Unknown);
     }
-    let query = sqlx::query(concat!(
+    static AUTHENTICATE: Sql = Sql::new(concat!(
         "select ",
         columns!(),
-        ", coalesce(expires_at <= strftime('%Y-%m-%dT%H:%M:%fZ', 'now'), 0) as expired ",
-        "from api_token where secret_sha256 = ?"
-    ))
-    .bind(secret_hash(secret));
-    let found = rows::optional(conn, query, |row| {
-        let expired: bool = row.try_get("expired")?;
-        Ok((record(row)?, expired))
-    })
-    .await?;
+        ", (expires_at is not null and expires_at <= {now}) as expired ",
+        "from api_token where secret_sha256 = $1"
+    ));
+    let sql = AUTHENTICATE.on(conn.backend());
+    let hash = secret_hash(secret);
+    let found = on!(conn, c => {
+        let query = sqlx::query(sql).bind(&hash);
+        rows::optional(c, query, |row| {
+            let expired: bool = row.try_get("expired")?;
+            Ok((record(row)?, expired))
+        })
+        .await?
+    });
     Ok(match found {
         None => Presented::Unknown,
         Some((token, _)) if token.revoked_at.is_some() => Presented::Revoked(token),
@@ -359,24 +362,25 @@ pub async fn authenticate(
 }
 
 /// Whether the token `token_id` exists and is neither revoked nor expired.
-pub async fn is_valid(conn: &mut SqliteConnection, token_id: i64) -> Result<bool, StoreError> {
-    Ok(sqlx::query_scalar(
-        "select count(*) > 0 from api_token where token_id = ? and revoked_at is null \
-         and (expires_at is null or expires_at > strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))",
-    )
-    .bind(token_id)
-    .fetch_one(&mut *conn)
-    .await?)
+pub async fn is_valid(conn: &mut impl Conn, token_id: i64) -> Result<bool, StoreError> {
+    static IS_VALID: Sql = Sql::new(
+        "select count(*) > 0 from api_token where token_id = $1 and revoked_at is null \
+         and (expires_at is null or expires_at > {now})",
+    );
+    let sql = IS_VALID.on(conn.backend());
+    Ok(on!(conn, c => {
+        sqlx::query_scalar(sql).bind(token_id).fetch_one(c).await?
+    }))
 }
 
 /// Number of tokens that are neither revoked nor expired.
-pub async fn count_valid(conn: &mut SqliteConnection) -> Result<i64, StoreError> {
-    Ok(sqlx::query_scalar(
+pub async fn count_valid(conn: &mut impl Conn) -> Result<i64, StoreError> {
+    static COUNT_VALID: Sql = Sql::new(
         "select count(*) from api_token where revoked_at is null \
-         and (expires_at is null or expires_at > strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))",
-    )
-    .fetch_one(&mut *conn)
-    .await?)
+         and (expires_at is null or expires_at > {now})",
+    );
+    let sql = COUNT_VALID.on(conn.backend());
+    Ok(on!(conn, c => sqlx::query_scalar(sql).fetch_one(c).await?))
 }
 
 #[cfg(test)]

@@ -10,10 +10,11 @@
 use std::time::Instant;
 
 use prometheus_client::metrics::histogram::Histogram;
-use sqlx::{Sqlite, SqlitePool, Transaction};
 use tokio::sync::{mpsc, oneshot};
 
+use super::Pools;
 use super::StoreError;
+use super::db::{Transaction, on};
 use super::sessions::{self, EncodedMeasurement, SessionProgress};
 
 /// Most writes committed in one transaction.
@@ -45,7 +46,7 @@ pub(super) struct Queue {
 impl Queue {
     /// Starts the writer task on the write connection of `writer`; `waits` gets its waits for
     /// that connection [s].
-    pub(super) fn spawn(writer: SqlitePool, waits: Histogram) -> Self {
+    pub(super) fn spawn(writer: Pools, waits: Histogram) -> Self {
         let (sender, receiver) = mpsc::channel(QUEUE);
         tokio::spawn(run(writer, receiver, waits));
         Self { sender }
@@ -64,7 +65,7 @@ impl Queue {
 }
 
 async fn run(
-    writer: SqlitePool,
+    writer: Pools,
     mut receiver: mpsc::Receiver<(ProgressWrite, Reply)>,
     waits: Histogram,
 ) {
@@ -80,12 +81,12 @@ async fn run(
 /// Runs every write of `group` in one transaction; the outcome of each, in order. A failed
 /// commit fails them all.
 async fn commit_group(
-    writer: &SqlitePool,
+    writer: &Pools,
     group: &[(ProgressWrite, Reply)],
     waits: &Histogram,
 ) -> Vec<Result<Option<String>, StoreError>> {
     let start = Instant::now();
-    let begun = writer.begin_with("begin immediate").await;
+    let begun = writer.begin_write().await;
     waits.observe(start.elapsed().as_secs_f64());
     let mut tx = match begun {
         Ok(tx) => tx,
@@ -105,11 +106,10 @@ async fn commit_group(
 }
 
 /// One write inside its savepoint, rolled back alone when it fails.
-async fn one(
-    tx: &mut Transaction<'static, Sqlite>,
-    write: &ProgressWrite,
-) -> Result<Option<String>, StoreError> {
-    sqlx::query("savepoint progress").execute(&mut **tx).await?;
+async fn one(tx: &mut Transaction, write: &ProgressWrite) -> Result<Option<String>, StoreError> {
+    // The same statements on both engines; on PostgreSQL a failed statement aborts the
+    // transaction until the rollback to the savepoint, which this does before anything else.
+    on!(tx, c => sqlx::query("savepoint progress").execute(c).await.map(drop))?;
     let outcome = async {
         if let Some((cycle, body, posted_by)) = &write.measurement {
             sessions::insert_measurement(tx, write.session_id, *cycle, body, posted_by).await?;
@@ -129,9 +129,9 @@ async fn one(
         Ok(_) => "release progress",
         Err(_) => "rollback to progress",
     };
-    sqlx::query(end).execute(&mut **tx).await?;
+    on!(tx, c => sqlx::query(end).execute(c).await.map(drop))?;
     if outcome.is_err() {
-        sqlx::query("release progress").execute(&mut **tx).await?;
+        on!(tx, c => sqlx::query("release progress").execute(c).await.map(drop))?;
     }
     outcome
 }

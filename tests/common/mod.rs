@@ -1,5 +1,10 @@
-//! A real cycletune server for integration tests: random port, temporary SQLite file, a reqwest
+//! A real cycletune server for integration tests: random port, a fresh database, a reqwest
 //! client, and a direct view of the database to check that failed requests wrote nothing.
+//!
+//! The database is a temporary SQLite file, or, with `CYCLETUNE_TEST_BACKEND=postgres`, a
+//! PostgreSQL database of its own on the server `CYCLETUNE_TEST_POSTGRES` names
+//! (`postgres://postgres@127.0.0.1:5432` by default), created for the test and dropped after
+//! it: the same tests run on both engines (`.ci/run` runs the store-touching ones twice).
 //!
 //! The server needs a token for every request, as on a plant's network: an admin, an engineer
 //! and a viewer token are created before it starts, and `client` sends the engineer's. Tests of
@@ -8,15 +13,131 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use cycletune::api::{self, AppState, AuthMode, AuthSettings, Settings};
-use cycletune::store::Store;
 use cycletune::store::tokens::{self, NewToken, Role};
+use cycletune::store::{Backend, Connection, Location, Store};
 use reqwest::Method;
 use serde_json::Value;
-use sqlx::Row;
+use sqlx::{Connection as _, Row};
 use tokio::sync::oneshot;
 use tokio::task::JoinHandle;
+
+/// The engine the tests run on: PostgreSQL with `CYCLETUNE_TEST_BACKEND=postgres`, SQLite
+/// otherwise.
+pub fn backend() -> Backend {
+    match std::env::var("CYCLETUNE_TEST_BACKEND").as_deref() {
+        Ok("postgres") => Backend::Postgres,
+        Ok("sqlite" | "") | Err(_) => Backend::Sqlite,
+        Ok(other) => panic!("CYCLETUNE_TEST_BACKEND={other:?}: sqlite or postgres"),
+    }
+}
+
+/// The PostgreSQL server of the tests, without a database name.
+pub fn postgres_server() -> String {
+    std::env::var("CYCLETUNE_TEST_POSTGRES")
+        .unwrap_or_else(|_| "postgres://postgres@127.0.0.1:5432".to_owned())
+}
+
+/// Runs `sql` on the PostgreSQL server's maintenance database `test`, from a thread of its own
+/// (so that it can run where no runtime may block, in a drop).
+fn on_postgres_server(sql: String) {
+    let url = format!("{}/test", postgres_server());
+    std::thread::spawn(move || {
+        tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+            .expect("a runtime")
+            .block_on(async {
+                let mut conn = sqlx::PgConnection::connect(&url)
+                    .await
+                    .unwrap_or_else(|err| panic!("the PostgreSQL server at {url}: {err}"));
+                sqlx::raw_sql(sqlx::AssertSqlSafe(sql.clone()))
+                    .execute(&mut conn)
+                    .await
+                    .unwrap_or_else(|err| panic!("{sql}: {err}"));
+                let _ = conn.close().await;
+            });
+    })
+    .join()
+    .expect("the PostgreSQL statement ran");
+}
+
+/// A test's directory and database: `cycletune.db` in a temporary directory, or a fresh
+/// PostgreSQL database, dropped with it. Servers restarted on the same `TestDir` find the data
+/// of the ones before.
+pub struct TestDir {
+    dir: tempfile::TempDir,
+    database: Location,
+    /// The PostgreSQL database to drop at the end.
+    postgres: Option<String>,
+}
+
+impl TestDir {
+    /// A fresh directory and database on the tests' engine.
+    pub fn new() -> Self {
+        let dir = tempfile::tempdir().expect("temporary directory");
+        match backend() {
+            Backend::Sqlite => Self {
+                database: Location::Sqlite(dir.path().join("cycletune.db")),
+                dir,
+                postgres: None,
+            },
+            Backend::Postgres => {
+                static CREATED: AtomicU64 = AtomicU64::new(0);
+                let nanos = std::time::SystemTime::now()
+                    .duration_since(std::time::UNIX_EPOCH)
+                    .unwrap()
+                    .subsec_nanos();
+                let name = format!(
+                    "cycletune_test_{}_{}_{nanos}",
+                    std::process::id(),
+                    CREATED.fetch_add(1, Ordering::Relaxed)
+                );
+                on_postgres_server(format!("create database {name}"));
+                Self {
+                    database: Location::Postgres(format!("{}/{name}", postgres_server())),
+                    dir,
+                    postgres: Some(name),
+                }
+            }
+        }
+    }
+
+    /// The directory.
+    pub fn path(&self) -> &Path {
+        self.dir.path()
+    }
+
+    /// The database.
+    pub fn database(&self) -> &Location {
+        &self.database
+    }
+
+    /// The database as `cycletune serve --database` takes it: a path or a URL.
+    pub fn database_arg(&self) -> String {
+        match &self.database {
+            Location::Sqlite(path) => path.display().to_string(),
+            Location::Postgres(url) => url.clone(),
+        }
+    }
+}
+
+impl Default for TestDir {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Drop for TestDir {
+    fn drop(&mut self) {
+        if let Some(name) = self.postgres.take() {
+            // Forced: a server killed by its test may have left connections behind.
+            on_postgres_server(format!("drop database if exists {name} with (force)"));
+        }
+    }
+}
 
 /// The secrets of the tokens a test server starts with.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
@@ -41,7 +162,7 @@ pub struct TestServer {
     pub tokens: Tokens,
     /// The server's store, for direct looks at the database.
     pub store: Store,
-    dir: Arc<tempfile::TempDir>,
+    dir: Arc<TestDir>,
     shutdown: Option<oneshot::Sender<()>>,
     handle: Option<JoinHandle<std::io::Result<()>>>,
 }
@@ -72,19 +193,17 @@ impl Reply {
 impl TestServer {
     /// A server on a fresh temporary database with the default limits.
     pub async fn start() -> Self {
-        let dir = Arc::new(tempfile::tempdir().expect("temporary directory"));
-        Self::start_in(dir, Settings::default()).await
+        Self::start_in(Arc::new(TestDir::new()), Settings::default()).await
     }
 
     /// A server on a fresh temporary database with the given limits.
     pub async fn start_with(settings: Settings) -> Self {
-        let dir = Arc::new(tempfile::tempdir().expect("temporary directory"));
-        Self::start_in(dir, settings).await
+        Self::start_in(Arc::new(TestDir::new()), settings).await
     }
 
-    /// A server on `dir/cycletune.db`, which may already hold data, in the required mode and
-    /// without write rate limits (tests post faster than any gateway).
-    pub async fn start_in(dir: Arc<tempfile::TempDir>, settings: Settings) -> Self {
+    /// A server on the database of `dir`, which may already hold data, in the required mode
+    /// and without write rate limits (tests post faster than any gateway).
+    pub async fn start_in(dir: Arc<TestDir>, settings: Settings) -> Self {
         let settings = Settings {
             auth: AuthSettings {
                 mode: AuthMode::Required,
@@ -99,13 +218,12 @@ impl TestServer {
     /// A server on a fresh database, with the service's own defaults: on loopback, requests
     /// without a token are anonymous engineers.
     pub async fn start_anonymous() -> Self {
-        let dir = Arc::new(tempfile::tempdir().expect("temporary directory"));
-        Self::start_exact(dir, Settings::default()).await
+        Self::start_exact(Arc::new(TestDir::new()), Settings::default()).await
     }
 
-    /// A server on `dir/cycletune.db` with exactly `settings`.
-    pub async fn start_exact(dir: Arc<tempfile::TempDir>, settings: Settings) -> Self {
-        let store = Store::open(&dir.path().join("cycletune.db"))
+    /// A server on the database of `dir` with exactly `settings`.
+    pub async fn start_exact(dir: Arc<TestDir>, settings: Settings) -> Self {
+        let store = Store::connect(dir.database())
             .await
             .expect("open the database");
         // A restart on the same database finds the tokens of the first start.
@@ -182,7 +300,7 @@ impl TestServer {
     }
 
     /// Stops the server gracefully, closes the database, and returns its directory.
-    pub async fn stop(mut self) -> Arc<tempfile::TempDir> {
+    pub async fn stop(mut self) -> Arc<TestDir> {
         if let Some(tx) = self.shutdown.take() {
             let _ = tx.send(());
         }
@@ -196,7 +314,7 @@ impl TestServer {
         self.dir.clone()
     }
 
-    /// The database file.
+    /// The database file, on SQLite.
     pub fn database(&self) -> PathBuf {
         self.dir.path().join("cycletune.db")
     }
@@ -250,8 +368,9 @@ impl TestServer {
 
     /// Every row of every table, as text: equal snapshots mean an unchanged database.
     pub async fn snapshot(&self) -> String {
+        let backend = self.store.backend();
         let mut text = String::new();
-        for sql in [
+        let mut queries = vec![
             "select cell_id || '|' || name || '|' || robot || '|' || thermal || '|' \
              || created_at || '|' || updated_at as line from cell order by cell_id",
             "select task_id || '|' || cell_id || '|' || name || '|' || motions || '|' \
@@ -260,34 +379,101 @@ impl TestServer {
             "select session_id || '|' || cell_id || '|' || task_id || '|' || spec || '|' \
              || cell_snapshot || '|' || task_snapshot || '|' || state || '|' \
              || coalesce(stop_reason, '-') || '|' || cycles_used || '|' \
-             || coalesce(nominal_cycle_time_s, '-') || '|' || coalesce(best_cycle_time_s, '-') \
+             || coalesce(cast(nominal_cycle_time_s as text), '-') || '|' \
+             || coalesce(cast(best_cycle_time_s as text), '-') \
              || '|' || coalesce(final_view, '-') || '|' || created_at || '|' || updated_at \
              as line from session order by session_id",
             "select measurement_id || '|' || session_id || '|' || cycle || '|' \
-             || coalesce(body, hex(data)) || '|' || coalesce(digest, '-') || '|' \
+             || coalesce(body, {hex}) || '|' || coalesce(cast(digest as text), '-') || '|' \
              || coalesce(posted_by, '-') || '|' || created_at as line from measurement \
              order by measurement_id",
             // Access control (issue 14).
-            "select token_id || '|' || name || '|' || role || '|' || coalesce(cell_id, '-') \
+            "select token_id || '|' || name || '|' || role || '|' \
+             || coalesce(cast(cell_id as text), '-') \
              || '|' || secret_sha256 || '|' || created_by || '|' || created_at || '|' \
              || coalesce(expires_at, '-') || '|' || coalesce(revoked_at, '-') as line \
              from api_token order by token_id",
             "select audit_event_id || '|' || actor || '|' || method || '|' || path || '|' \
              || status as line from audit_event order by audit_event_id",
-            "select name || '|' || seq as line from sqlite_sequence order by name",
-        ] {
-            let rows = sqlx::query(sql)
-                .fetch_all(self.store.pool())
-                .await
-                .expect("snapshot query");
-            for row in rows {
-                let line: String = row.get("line");
+        ];
+        // PostgreSQL's identity sequences advance on rolled-back inserts too, by design: they
+        // are no stored data, and only SQLite's keys tell of a failed write.
+        if backend == Backend::Sqlite {
+            queries.push("select name || '|' || seq as line from sqlite_sequence order by name");
+        }
+        let hex = match backend {
+            Backend::Sqlite => "hex(data)",
+            Backend::Postgres => "upper(encode(data, 'hex'))",
+        };
+        for sql in queries {
+            let sql = sql.replace("{hex}", hex);
+            let lines: Vec<String> = self.query_all(&sql).await;
+            for line in lines {
                 text.push_str(&line);
                 text.push('\n');
             }
             text.push_str("--\n");
         }
         text
+    }
+
+    /// The first column of every row `sql` (plain SQL both engines read, no parameters)
+    /// selects on the server's database.
+    pub async fn query_all<T>(&self, sql: &str) -> Vec<T>
+    where
+        T: for<'r> sqlx::Decode<'r, sqlx::Sqlite>
+            + sqlx::Type<sqlx::Sqlite>
+            + for<'r> sqlx::Decode<'r, sqlx::Postgres>
+            + sqlx::Type<sqlx::Postgres>,
+    {
+        let sql = sqlx::AssertSqlSafe(sql.to_owned());
+        let conn = self.store.read().await.expect("a connection");
+        let rows = match conn {
+            Connection::Sqlite(mut conn) => sqlx::query(sql)
+                .fetch_all(&mut *conn)
+                .await
+                .expect("query")
+                .iter()
+                .map(|row| row.get(0))
+                .collect(),
+            Connection::Postgres(mut conn) => sqlx::query(sql)
+                .fetch_all(&mut *conn)
+                .await
+                .expect("query")
+                .iter()
+                .map(|row| row.get(0))
+                .collect(),
+        };
+        rows
+    }
+
+    /// The first column of the one row `sql` selects; see [`TestServer::query_all`].
+    pub async fn query_one<T>(&self, sql: &str) -> T
+    where
+        T: for<'r> sqlx::Decode<'r, sqlx::Sqlite>
+            + sqlx::Type<sqlx::Sqlite>
+            + for<'r> sqlx::Decode<'r, sqlx::Postgres>
+            + sqlx::Type<sqlx::Postgres>,
+    {
+        let mut rows = self.query_all(sql).await;
+        assert_eq!(rows.len(), 1, "{sql} selects one row");
+        rows.remove(0)
+    }
+
+    /// Runs `sql` (statements both engines read) on the server's database in one write
+    /// transaction, under the running server.
+    pub async fn tamper(&self, sql: &str) {
+        let sql = sqlx::AssertSqlSafe(sql.to_owned());
+        match self.store.write().await.expect("a write transaction") {
+            cycletune::store::Transaction::Sqlite(mut tx) => {
+                sqlx::raw_sql(sql).execute(&mut *tx).await.expect("tamper");
+                tx.commit().await.expect("commit");
+            }
+            cycletune::store::Transaction::Postgres(mut tx) => {
+                sqlx::raw_sql(sql).execute(&mut *tx).await.expect("tamper");
+                tx.commit().await.expect("commit");
+            }
+        }
     }
 }
 
