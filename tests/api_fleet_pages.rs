@@ -221,3 +221,20 @@ async fn the_session_list_filters_by_cell_name_and_answers_304_while_unchanged()
     assert_eq!(row["cycles_used"], 1);
     server.stop().await;
 }
+
+#[tokio::test]
+async fn a_search_with_a_control_character_is_refused_on_every_list() {
+    let server = TestServer::start().await;
+    for (path, field) in [
+        ("/v1/fleet?q=press%00", "q"),
+        ("/v1/sessions?q=%0Aline", "q"),
+        ("/v1/audit?actor=eng%00", "actor"),
+        ("/v1/audit?path=/v1/cells%00", "path"),
+    ] {
+        let reply = server
+            .send_as(Some(&server.tokens.admin), Method::GET, path, None, &[])
+            .await;
+        assert_problem(&reply, 422, Some(field));
+    }
+    server.stop().await;
+}

@@ -115,6 +115,48 @@ async fn a_second_active_session_on_a_cell_is_a_unique_violation() {
 }
 
 #[tokio::test]
+async fn searches_by_cell_name_fold_ascii_case_only_on_both_engines() {
+    let (store, _dir) = fresh_store().await;
+    let mut cell: CellSpec = serde_json::from_value(cell_example()).unwrap();
+    cell.name = "Zelle Ä-7".to_owned();
+    let task = task_spec(&task_example());
+    let spec = session_spec(&json!({"generator": {"kind": "bang_zero_bang"}}));
+    let mut tx = store.write().await.unwrap();
+    let cell_id = cells::insert(&mut tx, &cell).await.unwrap().cell_id;
+    let task_id = tasks::insert(&mut tx, cell_id, &task)
+        .await
+        .unwrap()
+        .task_id;
+    let session = sessions::insert(&mut tx, cell_id, task_id, &spec, &cell, &task)
+        .await
+        .unwrap()
+        .session_id;
+    tx.commit().await.unwrap();
+    let mut conn = store.read().await.unwrap();
+    for (search, found) in [
+        ("zELLE ä", false),
+        ("ZELLE Ä", true),
+        ("e ä-7", false),
+        ("lle", true),
+    ] {
+        let filter = sessions::SessionFilter {
+            cell_name_contains: Some(search.to_owned()),
+            ..Default::default()
+        };
+        let listed: Vec<i64> = sessions::list(&mut conn, &filter, 0, 10)
+            .await
+            .unwrap()
+            .iter()
+            .map(|record| record.session_id)
+            .collect();
+        let expected: Vec<i64> = if found { vec![session] } else { vec![] };
+        assert_eq!(listed, expected, "{search:?}");
+    }
+    drop(conn);
+    store.close().await;
+}
+
+#[tokio::test]
 async fn measurements_round_trip_bit_for_bit_and_a_refused_one_is_rolled_back_alone() {
     let (store, _dir) = fresh_store().await;
     let (_, _, session_id) = running_session(&store).await;

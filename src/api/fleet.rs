@@ -51,7 +51,20 @@ pub(super) fn parse_search(value: &str) -> Result<Option<String>, ApiError> {
             detail: format!("q: {chars} characters, at most {MAX_SEARCH_CHARS}"),
         });
     }
+    plain_text("q", value)?;
     Ok((!value.is_empty()).then(|| value.to_owned()))
+}
+
+/// Refuses a text query parameter with control characters: no name holds one, and PostgreSQL
+/// cannot even compare text with a NUL.
+pub(super) fn plain_text(field: &str, value: &str) -> Result<(), ApiError> {
+    if value.chars().any(char::is_control) {
+        return Err(ApiError::Validation {
+            field: field.to_owned(),
+            detail: format!("{field}: {value:?} must not contain control characters"),
+        });
+    }
+    Ok(())
 }
 
 /// A cell key given as a query parameter.

@@ -264,7 +264,10 @@ pub(super) async fn audit(
             }
         };
         match name.as_str() {
-            "actor" => filter.actor = Some(value.clone()),
+            "actor" => {
+                super::fleet::plain_text("actor", value)?;
+                filter.actor = Some(value.clone());
+            }
             "method" => {
                 // Only writes are audited: another method would select nothing, silently.
                 let method = value.to_ascii_uppercase();
@@ -276,7 +279,10 @@ pub(super) async fn audit(
                 }
                 filter.method = Some(method);
             }
-            "path" => filter.path_prefix = Some(value.clone()),
+            "path" => {
+                super::fleet::plain_text("path", value)?;
+                filter.path_prefix = Some(value.clone());
+            }
             "since" => filter.since = Some(time("since")?),
             "until" => filter.until = Some(time("until")?),
             "before" => {

@@ -11,7 +11,9 @@
 //!   milliseconds (`2026-12-15T08:00:00.123Z`), text on both engines so that both answer the
 //!   very same strings and compare them as such;
 //! - `{later $N}`: that time plus `$N` seconds;
-//! - `{instr}`: the function that finds a string in another (`instr`, `strpos`).
+//! - `{instr}`: the function that finds a string in another (`instr`, `strpos`);
+//! - `{lower X}`: `X` with its ASCII letters, and only those, in lower case, as SQLite's
+//!   `lower` does (PostgreSQL's folds whatever its locale knows).
 
 use std::fmt;
 use std::path::PathBuf;
@@ -58,6 +60,11 @@ impl Backend {
                 "to_char((statement_timestamp() + {arg} * interval '1 second') at time zone \
                  'utc', {PG_FORMAT})"
             ),
+            // SQLite's `lower` folds ASCII only; PostgreSQL's follows the database's locale.
+            (Self::Sqlite, "lower") => format!("lower({arg})"),
+            (Self::Postgres, "lower") => format!(
+                "translate({arg}, 'ABCDEFGHIJKLMNOPQRSTUVWXYZ', 'abcdefghijklmnopqrstuvwxyz')"
+            ),
             (Self::Sqlite, "instr") => "instr".to_owned(),
             (Self::Postgres, "instr") => "strpos".to_owned(),
             _ => panic!("no SQL fragment {{{name}}}"),
@@ -67,7 +74,7 @@ impl Backend {
 
 /// Where the database is: a SQLite file (a path, or a `sqlite:` URL) or a PostgreSQL server (a
 /// `postgres://` or `postgresql://` URL).
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Clone, PartialEq, Eq)]
 pub enum Location {
     /// A SQLite file, created if missing.
     Sqlite(PathBuf),
@@ -89,7 +96,10 @@ impl FromStr for Location {
     type Err = String;
 
     fn from_str(text: &str) -> Result<Self, Self::Err> {
-        if text.starts_with("postgres://") || text.starts_with("postgresql://") {
+        let scheme = text.split_once("://").map(|(scheme, _)| scheme);
+        if scheme.is_some_and(|s| {
+            s.eq_ignore_ascii_case("postgres") || s.eq_ignore_ascii_case("postgresql")
+        }) {
             return Ok(Self::Postgres(text.to_owned()));
         }
         let path = text
@@ -109,22 +119,51 @@ impl FromStr for Location {
 }
 
 impl fmt::Display for Location {
-    /// The path, or the URL without its password: fit for a log.
+    /// The path, or the URL without its password (in the user part or as a `password` option):
+    /// fit for a log.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Sqlite(path) => write!(f, "{}", path.display()),
-            Self::Postgres(url) => {
-                let (scheme, rest) = url.split_once("://").unwrap_or(("postgres", url));
-                match rest.split_once('@') {
-                    Some((user_info, host)) if user_info.contains(':') => {
-                        let user = user_info.split(':').next().unwrap_or_default();
-                        write!(f, "{scheme}://{user}:***@{host}")
-                    }
-                    _ => f.write_str(url),
-                }
-            }
+            Self::Postgres(url) => f.write_str(&redacted(url)),
         }
     }
+}
+
+impl fmt::Debug for Location {
+    /// As [`Display`](fmt::Display): a password never reaches a debug print either.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Sqlite(path) => f.debug_tuple("Sqlite").field(path).finish(),
+            Self::Postgres(url) => f.debug_tuple("Postgres").field(&redacted(url)).finish(),
+        }
+    }
+}
+
+/// `url` with every password it carries replaced by `***`; a URL that does not parse is not
+/// shown at all, since where its password ends cannot be told.
+fn redacted(url: &str) -> String {
+    let Ok(mut parsed) = url::Url::parse(url) else {
+        return "(a PostgreSQL URL that does not parse)".to_owned();
+    };
+    if parsed.password().is_some() {
+        // Only fails for URLs that cannot have a user part, which a parsed postgres URL has.
+        let _ = parsed.set_password(Some("***"));
+    }
+    if parsed.query_pairs().any(|(key, _)| key == "password") {
+        let pairs: Vec<(String, String)> = parsed
+            .query_pairs()
+            .map(|(key, value)| {
+                let value = if key == "password" {
+                    "***".to_owned()
+                } else {
+                    value.into_owned()
+                };
+                (key.into_owned(), value)
+            })
+            .collect();
+        parsed.query_pairs_mut().clear().extend_pairs(pairs);
+    }
+    parsed.to_string()
 }
 
 /// A connection of either engine, borrowed for one repository call.
@@ -200,8 +239,8 @@ impl Conn for Transaction {
 impl Conn for DbRef<'_> {
     fn db(&mut self) -> DbRef<'_> {
         match self {
-            Self::Sqlite(conn) => DbRef::Sqlite(&mut **conn),
-            Self::Postgres(conn) => DbRef::Postgres(&mut **conn),
+            Self::Sqlite(conn) => DbRef::Sqlite(conn),
+            Self::Postgres(conn) => DbRef::Postgres(conn),
         }
     }
 }
@@ -328,11 +367,44 @@ mod tests {
         assert_eq!(sqlite("postgresql://db/plant").backend(), Backend::Postgres);
         assert!(Location::from_str("sqlite:").is_err());
         assert!(Location::from_str("sqlite:c.db?mode=ro").is_err());
+        assert_eq!(
+            sqlite("POSTGRES://db/plant"),
+            Location::Postgres("POSTGRES://db/plant".to_owned())
+        );
+    }
+
+    #[test]
+    fn no_password_reaches_a_log() {
+        let shown = |url: &str| {
+            let location = Location::Postgres(url.to_owned());
+            let (display, debug) = (location.to_string(), format!("{location:?}"));
+            for text in [&display, &debug] {
+                assert!(!text.contains("s3cret") && !text.contains("ss@"), "{text}");
+            }
+            display
+        };
+        // A password with an `@`: the user part ends at the last one.
+        assert_eq!(
+            shown("postgres://u:p%40ss@db/plant"),
+            "postgres://u:***@db/plant"
+        );
+        assert!(shown("postgres://u:p@ss@db/plant").ends_with("@db/plant"));
+        assert_eq!(
+            shown("postgres://u@db/plant?password=s3cret&sslmode=require"),
+            "postgres://u@db/plant?password=***&sslmode=require"
+        );
+        assert_eq!(shown("postgres://db/plant"), "postgres://db/plant");
+        assert!(!shown("postgres://u:s3cret@[db/plant").contains("db"));
     }
 
     #[test]
     fn templates_expand_per_engine() {
         let template = "update t set at = {now}, until = {later $2} where {instr}(a, $1) > 0";
+        assert_eq!(
+            expand("{lower name}", Backend::Postgres),
+            "translate(name, 'ABCDEFGHIJKLMNOPQRSTUVWXYZ', 'abcdefghijklmnopqrstuvwxyz')"
+        );
+        assert_eq!(expand("{lower $3}", Backend::Sqlite), "lower($3)");
         let sqlite = expand(template, Backend::Sqlite);
         assert_eq!(
             sqlite,

@@ -55,6 +55,10 @@ pub use writer::{MAX_GROUP, ProgressWrite};
 /// How long a connection waits for another writer before giving up.
 pub const BUSY_TIMEOUT: Duration = Duration::from_secs(5);
 
+/// How long a request waits for a connection of either pool, on either engine; writes queue for
+/// the one write connection, a group commit at a time.
+pub const POOL_TIMEOUT: Duration = Duration::from_secs(30);
+
 /// Largest number of open connections for reads; WAL lets SQLite's run beside the writer.
 pub const MAX_CONNECTIONS: u32 = 8;
 
@@ -175,12 +179,14 @@ impl Store {
             .min_connections(1)
             .idle_timeout(None)
             .max_lifetime(None)
+            .acquire_timeout(POOL_TIMEOUT)
             .connect_with(options.clone())
             .await
             .map_err(open_error)?;
         MIGRATOR.run(&writer).await?;
         let pool = SqlitePoolOptions::new()
             .max_connections(MAX_CONNECTIONS)
+            .acquire_timeout(POOL_TIMEOUT)
             .connect_with(options)
             .await
             .map_err(open_error)?;
@@ -208,14 +214,14 @@ impl Store {
             .min_connections(1)
             .idle_timeout(None)
             .max_lifetime(None)
-            .acquire_timeout(BUSY_TIMEOUT)
+            .acquire_timeout(POOL_TIMEOUT)
             .connect_with(options.clone())
             .await
             .map_err(connect_error)?;
         POSTGRES_MIGRATOR.run(&writer).await?;
         let pool = PgPoolOptions::new()
             .max_connections(MAX_CONNECTIONS)
-            .acquire_timeout(BUSY_TIMEOUT)
+            .acquire_timeout(POOL_TIMEOUT)
             .connect_with(options)
             .await
             .map_err(connect_error)?;

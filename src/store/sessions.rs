@@ -264,7 +264,7 @@ pub async fn list(
         columns!(),
         " from session where ($1 is null or cell_id = $1) and ($2 is null or state = $2) \
          and ($3 is null or cell_id in \
-              (select cell_id from cell where {instr}(lower(name), lower($3)) > 0)) \
+              (select cell_id from cell where {instr}({lower name}, {lower $3}) > 0)) \
          and session_id > $4 order by session_id limit $5"
     ));
     let sql = LIST.on(conn.backend());
@@ -314,7 +314,7 @@ pub async fn fleet(
          left join session as latest on latest.session_id = \
              (select max(session_id) from session where session.cell_id = cell.cell_id) \
          where ($1 is null or cell.cell_id = $1) and ($2 is null or latest.state = $2) \
-         and ($3 is null or {instr}(lower(cell.name), lower($3)) > 0) \
+         and ($3 is null or {instr}({lower cell.name}, {lower $3}) > 0) \
          and cell.cell_id > $4 order by cell.cell_id limit $5",
     );
     let sql = FLEET.on(conn.backend());

@@ -94,7 +94,17 @@ async fn commit_group(
     };
     let mut outcomes = Vec::with_capacity(group.len());
     for (write, _) in group {
-        outcomes.push(one(&mut tx, write).await);
+        match one(&mut tx, write).await {
+            Ok(outcome) => outcomes.push(outcome),
+            // A savepoint that cannot be set, released or rolled back to leaves the transaction
+            // in doubt: on PostgreSQL it is aborted, and its commit would roll back while
+            // answering success. Nothing of the group is acknowledged; the transaction is
+            // dropped, which rolls it back.
+            Err(err) => {
+                tracing::error!(%err, writes = group.len(), "group commit abandoned");
+                return group.iter().map(|_| Err(shared(&err))).collect();
+            }
+        }
     }
     match tx.commit().await {
         Ok(()) => outcomes,
@@ -105,8 +115,12 @@ async fn commit_group(
     }
 }
 
-/// One write inside its savepoint, rolled back alone when it fails.
-async fn one(tx: &mut Transaction, write: &ProgressWrite) -> Result<Option<String>, StoreError> {
+/// One write inside its savepoint, rolled back alone when it fails: its outcome, or the error
+/// of the savepoint's own statements, which dooms the whole group.
+async fn one(
+    tx: &mut Transaction,
+    write: &ProgressWrite,
+) -> Result<Result<Option<String>, StoreError>, sqlx::Error> {
     // The same statements on both engines; on PostgreSQL a failed statement aborts the
     // transaction until the rollback to the savepoint, which this does before anything else.
     on!(tx, c => sqlx::query("savepoint progress").execute(c).await.map(drop))?;
@@ -133,7 +147,7 @@ async fn one(tx: &mut Transaction, write: &ProgressWrite) -> Result<Option<Strin
     if outcome.is_err() {
         on!(tx, c => sqlx::query("release progress").execute(c).await.map(drop))?;
     }
-    outcome
+    Ok(outcome)
 }
 
 /// A copy of an error that several requesters share.

@@ -42,7 +42,7 @@ pub fn postgres_server() -> String {
 
 /// Runs `sql` on the PostgreSQL server's maintenance database `test`, from a thread of its own
 /// (so that it can run where no runtime may block, in a drop).
-fn on_postgres_server(sql: String) {
+fn on_postgres_server(sql: String) -> Result<(), String> {
     let url = format!("{}/test", postgres_server());
     std::thread::spawn(move || {
         tokio::runtime::Builder::new_current_thread()
@@ -52,16 +52,18 @@ fn on_postgres_server(sql: String) {
             .block_on(async {
                 let mut conn = sqlx::PgConnection::connect(&url)
                     .await
-                    .unwrap_or_else(|err| panic!("the PostgreSQL server at {url}: {err}"));
-                sqlx::raw_sql(sqlx::AssertSqlSafe(sql.clone()))
+                    .map_err(|err| format!("the PostgreSQL server at {url}: {err}"))?;
+                let done = sqlx::raw_sql(sqlx::AssertSqlSafe(sql.clone()))
                     .execute(&mut conn)
                     .await
-                    .unwrap_or_else(|err| panic!("{sql}: {err}"));
+                    .map(drop)
+                    .map_err(|err| format!("{sql}: {err}"));
                 let _ = conn.close().await;
-            });
+                done
+            })
     })
     .join()
-    .expect("the PostgreSQL statement ran");
+    .map_err(|_| "the PostgreSQL statement's thread panicked".to_owned())?
 }
 
 /// A test's directory and database: `cycletune.db` in a temporary directory, or a fresh
@@ -95,7 +97,8 @@ impl TestDir {
                     std::process::id(),
                     CREATED.fetch_add(1, Ordering::Relaxed)
                 );
-                on_postgres_server(format!("create database {name}"));
+                on_postgres_server(format!("create database {name}"))
+                    .unwrap_or_else(|err| panic!("{err}"));
                 Self {
                     database: Location::Postgres(format!("{}/{name}", postgres_server())),
                     dir,
@@ -134,7 +137,13 @@ impl Drop for TestDir {
     fn drop(&mut self) {
         if let Some(name) = self.postgres.take() {
             // Forced: a server killed by its test may have left connections behind.
-            on_postgres_server(format!("drop database if exists {name} with (force)"));
+            // A failure is told, not raised: a panic here, while a failed test unwinds, would
+            // abort the whole test binary.
+            if let Err(err) =
+                on_postgres_server(format!("drop database if exists {name} with (force)"))
+            {
+                eprintln!("test database {name} left behind: {err}");
+            }
         }
     }
 }
@@ -428,7 +437,7 @@ impl TestServer {
     {
         let sql = sqlx::AssertSqlSafe(sql.to_owned());
         let conn = self.store.read().await.expect("a connection");
-        let rows = match conn {
+        match conn {
             Connection::Sqlite(mut conn) => sqlx::query(sql)
                 .fetch_all(&mut *conn)
                 .await
@@ -443,8 +452,7 @@ impl TestServer {
                 .iter()
                 .map(|row| row.get(0))
                 .collect(),
-        };
-        rows
+        }
     }
 
     /// The first column of the one row `sql` selects; see [`TestServer::query_all`].
