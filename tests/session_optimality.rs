@@ -252,6 +252,15 @@ fn the_derivative_free_strategy_ends_within_0_15_percent_of_the_best_bang_zero_b
         100.0 * (result.cycle_time_s / best - 1.0)
     );
     assert_eq!(engine.status().stop_reason, Some(StopReason::Converged));
+    let message = engine.status().message.unwrap_or_default();
+    println!("{message}");
+    assert!(
+        message.ends_with(&format!(
+            "; the cell's model, corrected by the cycles measured near it, refined it to {:.4} s",
+            result.cycle_time_s
+        )),
+        "{message}"
+    );
 }
 
 #[test]

@@ -139,7 +139,7 @@ fn the_live_guard_holds_the_safest_cycle_until_the_motors_read_cool() {
     let mut log = drive(&mut engine, &mut sim, 20);
     assert_eq!(engine.status().phase, SessionPhase::Optimize);
     let held = engine.pending().unwrap().clone();
-    // A hot reading on point 1 (T_max 38 °C): the next cycle is the safest known one.
+    // A hot reading on P2 (index 1, T_max 38 °C): the next cycle is the safest known one.
     let hot = with_readings(sim.run(&held).unwrap(), Some(vec![30.0, 38.5]));
     engine.record(&hot).unwrap();
     log.push(hot);
@@ -147,7 +147,7 @@ fn the_live_guard_holds_the_safest_cycle_until_the_motors_read_cool() {
     let guard = status.guard.clone().expect("the guard holds");
     assert_eq!(guard.since_cycle, held.cycle);
     assert_eq!(guard.guard_c, vec![38.0, 38.0]);
-    assert!(status.message.unwrap().contains("point 1: 38.5 °C"));
+    assert!(status.message.unwrap().contains("P2: 38.5 °C"));
     let safest = engine.history()[guard.safe_evaluation].clone();
     let worst = |c: &[f64]| c.iter().fold(f64::NEG_INFINITY, |a, b| a.max(*b));
     for row in engine.history().iter().filter(|r| r.cycle_time_s.is_some()) {

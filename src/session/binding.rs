@@ -93,30 +93,6 @@ impl Binding {
             Self::None => 3,
         }
     }
-
-    /// A few words for reports: `thermal point 0`, `joint 2 velocity limit`.
-    pub fn describe(&self) -> String {
-        match self {
-            Self::ThermalLimit { point } => format!("thermal point {point}"),
-            Self::JointLimit { quantity, joint } => {
-                let name = match quantity {
-                    JointQuantity::Velocity => "velocity",
-                    JointQuantity::Acceleration => "acceleration",
-                    JointQuantity::Deceleration => "deceleration",
-                    JointQuantity::Torque => "torque",
-                };
-                format!("joint {joint} {name} limit")
-            }
-            Self::UserBound { bound, scale } => {
-                let name = match bound {
-                    ScaleBound::MinScale => "min_scale",
-                    ScaleBound::MaxScale => "max_scale",
-                };
-                format!("user {name} {scale}")
-            }
-            Self::None => "none".into(),
-        }
-    }
 }
 
 /// What binds each BANG-zero-BANG setting of a motion.

@@ -1077,9 +1077,12 @@ impl Engine {
         let describe = |r: &[f64], hot: &[usize]| {
             hot.iter()
                 .map(|&j| {
+                    // Thermal points are P1, P2, … for people, as on the dashboard.
                     format!(
-                        "point {j}: {:.1} °C over a guard of {:.1} °C",
-                        r[j], guard_c[j]
+                        "P{}: {:.1} °C over a guard of {:.1} °C",
+                        j + 1,
+                        r[j],
+                        guard_c[j]
                     )
                 })
                 .collect::<Vec<_>>()
@@ -1614,11 +1617,13 @@ impl Engine {
         };
         self.message = Some(if self.best == Some(from) {
             format!(
-                "the derivative-free search converged at {before:.4} s; the cell's model,                  corrected by the cycles measured near it, confirmed nothing faster"
+                "the derivative-free search converged at {before:.4} s; the cell's model, \
+                 corrected by the cycles measured near it, confirmed nothing faster"
             )
         } else {
             format!(
-                "the derivative-free search converged at {before:.4} s; the cell's model,                  corrected by the cycles measured near it, refined it to {after:.4} s"
+                "the derivative-free search converged at {before:.4} s; the cell's model, \
+                 corrected by the cycles measured near it, refined it to {after:.4} s"
             )
         });
     }
@@ -1965,7 +1970,7 @@ fn describe_temperatures(predicted: &[f64], max: &[f64]) -> String {
         .iter()
         .zip(max)
         .enumerate()
-        .map(|(j, (t, m))| format!("point {j}: {t:.2} °C for a limit of {m:.2} °C"))
+        .map(|(j, (t, m))| format!("P{}: {t:.2} °C for a limit of {m:.2} °C", j + 1))
         .collect::<Vec<_>>()
         .join(", ")
 }
