@@ -35,6 +35,10 @@ fn demo_quick_writes_its_files() {
     // Words for people, not Rust's debug text: stop reasons as the API names them, motions,
     // joints and thermal points counted from 1.
     assert!(!stdout.contains("Some("), "{stdout}");
+    assert!(
+        stdout.lines().all(|line| line == line.trim_end()),
+        "no line ends in blanks: {stdout}"
+    );
     let stops: Vec<&str> = stdout
         .lines()
         .filter_map(|line| line.trim().strip_prefix("stopped ("))

@@ -129,6 +129,14 @@ fn the_progress_line_shows_the_dashboards_measures_counted_from_one() {
         "cycle   41  last 3.3112 s  best 3.2290 s  gain 5.2 %  headroom left P1 33.0 %, \
          P2 3.1 % near the limit, P3 -0.8 % over the limit"
     );
+    // A faster cycle screened within the limits, still to confirm, is shown beside the best.
+    status.candidate_cycle_time_s = Some(3.2101);
+    assert!(
+        progress_line(&status).contains("best 3.2290 s (candidate 3.2101 s)  gain 5.2 %"),
+        "{}",
+        progress_line(&status)
+    );
+    status.candidate_cycle_time_s = None;
     status.constraints.clear();
     status.best_cycle_time_s = None;
     status.gain = None;

@@ -381,11 +381,15 @@ fn run_scenario(
             }
         };
         if options.progress != Progress::Silent {
+            let message = status
+                .message
+                .as_deref()
+                .map(|message| format!(": {message}"))
+                .unwrap_or_default();
             println!(
-                "  stopped ({}) after {} cycles {}",
+                "  stopped ({}) after {} cycles{message}",
                 stop_words(status.stop_reason),
                 status.cycles_used,
-                status.message.clone().unwrap_or_default()
             );
         }
         let result = result.ok_or_else(|| DemoError::NoResult {

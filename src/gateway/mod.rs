@@ -124,8 +124,8 @@ pub struct GatewayRun {
 /// limit, as the dashboard marks it.
 pub const NEAR_LIMIT: f64 = 0.05;
 
-/// One progress line, with the dashboard's measures: cycles used, the last and the best cycle
-/// time, the gain over nominal, and per thermal point (P1, P2, … counted from 1 as people
+/// One progress line, with the dashboard's measures: cycles used, the last and the best
+/// (confirmed) cycle time, a faster candidate still to confirm, the gain over nominal, and per thermal point (P1, P2, … counted from 1 as people
 /// count) the share of its temperature headroom the last evaluation left unused.
 pub fn progress_line(status: &SessionStatus) -> String {
     let seconds = |t: Option<f64>| t.map_or("-".to_string(), |t| format!("{t:.4} s"));
@@ -154,8 +154,14 @@ pub fn progress_line(status: &SessionStatus) -> String {
     } else {
         headroom.join(", ")
     };
+    // The best is the confirmed one; a faster cycle screened within the limits waits for its
+    // confirmations, and without it the line would read as if the search had found nothing.
+    let candidate = match status.candidate_cycle_time_s {
+        Some(t) if status.best_cycle_time_s != Some(t) => format!(" (candidate {t:.4} s)"),
+        _ => String::new(),
+    };
     format!(
-        "cycle {:>4}  last {}  best {}  gain {gain}  headroom left {headroom}",
+        "cycle {:>4}  last {}  best {}{candidate}  gain {gain}  headroom left {headroom}",
         status.cycles_used,
         seconds(status.current_cycle_time_s),
         seconds(status.best_cycle_time_s),
