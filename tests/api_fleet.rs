@@ -12,7 +12,17 @@ async fn every_cell_comes_with_its_latest_session() {
     let server = TestServer::start().await;
     let reply = server.get("/v1/fleet").await;
     assert_eq!(reply.status, 200, "{}", reply.text);
-    assert_eq!(reply.json, json!({"cells": []}));
+    assert_eq!(
+        reply.json,
+        json!({
+            "cells": [],
+            "next_after": null,
+            "summary": {
+                "cells": 0, "running": 0, "attention": 0, "over_limit": 0, "failed": 0,
+                "stalled": 0, "first_attention": []
+            }
+        })
+    );
 
     let start = json!({"generator": {"kind": "bang_zero_bang"}});
     let idle = server

@@ -2,24 +2,40 @@
 //! dashboard asks once per refresh instead of twice per cell.
 //!
 //! Filters: `state` (of the latest session), `cell` (one cell), `q` (cells whose name contains
-//! it, ignoring ASCII case); pages: `after` (the last cell key of the previous page) and `limit`.
+//! it, ignoring ASCII case). Order: by cell key, or by `sort` over the whole filtered fleet
+//! ([`FleetSort`]: the keys and meanings of the dashboard's sort, computed here from the same
+//! session views), ties broken by cell key. Pages: `limit`, and `after`, which is the last
+//! cell key of the previous page in key order and, under a `sort`, the cursor `next_after`
+//! the previous page gave: the sort key of its last cell and that cell's key, so that a walk
+//! through the pages neither skips nor repeats a cell while nothing changes (not even when
+//! that last cell is deleted meanwhile). Every answer carries the alert counts of the whole
+//! filtered fleet ([`FleetSummary`]), not only of its page.
+//!
+//! The fleet is read in one query (the status of an ended session from its stored final
+//! view, cut out by the database), the active sessions from memory.
+//!
 //! The answer carries an `ETag` (a digest of its bytes); a request whose `If-None-Match` names
 //! it is answered `304 Not Modified` without a body, so that a dashboard that polls an unchanged
 //! fleet moves no data. While nothing changed since the same list was last answered, that 304
-//! is given without reading the database or the sessions ([`ListTags`]).
+//! is given without reading the database or the sessions ([`ListTags`]), until a running
+//! session of the list would be counted as stalled.
 
+use std::cmp::Ordering;
 use std::collections::HashMap;
 use std::future::Future;
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use axum::extract::{Query, State};
 use axum::http::{HeaderMap, HeaderValue, StatusCode, Uri, header};
 use axum::response::{IntoResponse, Response};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::sessions::{SessionBody, parse_state, unknown_parameter};
 use super::{ApiError, AppState};
 use crate::jobs::JobError;
-use crate::store::sessions::{self, FleetFilter};
+use crate::session::SessionStatus;
+use crate::store::audit::utc_millis;
+use crate::store::sessions::{self, FleetFilter, FleetRow, SessionLifecycle};
 
 /// One cell of the fleet.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -32,11 +48,190 @@ pub struct FleetCell {
     pub session: Option<SessionBody>,
 }
 
-/// A page of cells, in key order.
+/// A page of cells, with the counts of the whole filtered fleet.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FleetBody {
-    /// The cells.
+    /// The cells, in key order or in the order of `sort`.
     pub cells: Vec<FleetCell>,
+    /// The `after` of the next page; `None` on the last one.
+    pub next_after: Option<String>,
+    /// Counts over every cell that passes the filters, on any page.
+    pub summary: FleetSummary,
+}
+
+/// What needs attention across the fleet (every cell that passes the filters): the alerts of
+/// the dashboard, counted here.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct FleetSummary {
+    /// Cells.
+    pub cells: usize,
+    /// Cells whose latest session is running.
+    pub running: usize,
+    /// Cells with at least one alert.
+    pub attention: usize,
+    /// Cells whose last evaluation put a thermal point over its limit.
+    pub over_limit: usize,
+    /// Cells whose latest session failed.
+    pub failed: usize,
+    /// Cells whose running session got no measurement for [`STALLED_AFTER`].
+    pub stalled: usize,
+    /// The first [`FIRST_ATTENTION`] cells with an alert, as `sort=alerts` lists them.
+    pub first_attention: Vec<AttentionCell>,
+}
+
+/// A cell with an alert.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AttentionCell {
+    /// Key of the cell.
+    pub cell_id: i64,
+    /// Its name.
+    pub name: String,
+    /// Its alerts, most urgent first: `over_limit`, `failed`, `stalled`.
+    pub alerts: Vec<&'static str>,
+}
+
+/// Cells with an alert named in [`FleetSummary::first_attention`].
+pub const FIRST_ATTENTION: usize = 5;
+
+/// A running session whose gateway posted nothing for longer is stalled (the dashboard's
+/// `STALLED_AFTER_MS`).
+pub const STALLED_AFTER: Duration = Duration::from_secs(5 * 60);
+
+/// Share of a point's headroom under which it is near its limit (the dashboard's
+/// `NEAR_LIMIT`).
+pub const NEAR_LIMIT: f64 = 0.05;
+
+/// The orders of the fleet beside the cell key's, the dashboard's sort keys.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FleetSort {
+    /// Most alerts first, then the worst thermal state (over, near, ok), then name.
+    Alerts,
+    /// Name, ignoring case.
+    Name,
+    /// State of the latest session by name, cells without one last.
+    State,
+    /// Gain, highest first, cells without one last.
+    Gain,
+    /// Smallest temperature margin first, cells without one last.
+    Margin,
+}
+
+impl FleetSort {
+    const ALL: [Self; 5] = [
+        Self::Alerts,
+        Self::Name,
+        Self::State,
+        Self::Gain,
+        Self::Margin,
+    ];
+
+    fn as_str(self) -> &'static str {
+        match self {
+            Self::Alerts => "alerts",
+            Self::Name => "name",
+            Self::State => "state",
+            Self::Gain => "gain",
+            Self::Margin => "margin",
+        }
+    }
+
+    fn parse(value: &str) -> Result<Self, ApiError> {
+        Self::ALL
+            .into_iter()
+            .find(|sort| sort.as_str() == value)
+            .ok_or_else(|| ApiError::Validation {
+                field: "sort".to_owned(),
+                detail: format!(
+                    "sort: {value:?} is none of {}",
+                    Self::ALL.map(Self::as_str).join(", ")
+                ),
+            })
+    }
+}
+
+/// The sort key of a cell, compared as the dashboard compares its keys.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+enum SortKey {
+    /// Alerts (more first), thermal state (2 over, 1 near, 0 otherwise; higher first), name.
+    Alerts(u8, u8, String),
+    /// A text, in the order of its UTF-16 code units as JavaScript compares strings.
+    Text(String),
+    /// A number, lower first; `None` (the dashboard's `Infinity`) after every number.
+    Number(Option<f64>),
+}
+
+fn compare_text(a: &str, b: &str) -> Ordering {
+    a.encode_utf16().cmp(b.encode_utf16())
+}
+
+impl SortKey {
+    fn compare(&self, other: &Self) -> Ordering {
+        match (self, other) {
+            (Self::Alerts(a, s, n), Self::Alerts(b, t, m)) => b
+                .cmp(a)
+                .then_with(|| t.cmp(s))
+                .then_with(|| compare_text(n, m)),
+            (Self::Text(a), Self::Text(b)) => compare_text(a, b),
+            (Self::Number(a), Self::Number(b)) => match (a, b) {
+                (Some(a), Some(b)) => a.partial_cmp(b).unwrap_or(Ordering::Equal),
+                (Some(_), None) => Ordering::Less,
+                (None, Some(_)) => Ordering::Greater,
+                (None, None) => Ordering::Equal,
+            },
+            // Keys of two sorts are never compared: a cursor names its sort.
+            _ => Ordering::Equal,
+        }
+    }
+}
+
+/// Where a page under a sort starts: after this sort key and cell key.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Cursor(String, SortKey, i64);
+
+impl Cursor {
+    /// The cursor as `after`: hexadecimal digits of its JSON, opaque and safe in an address.
+    fn encode(&self) -> String {
+        let json = serde_json::to_vec(self).unwrap_or_default();
+        json.iter().map(|byte| format!("{byte:02x}")).collect()
+    }
+
+    fn decode(value: &str, sort: FleetSort) -> Result<Self, ApiError> {
+        let refused = || ApiError::Validation {
+            field: "after".to_owned(),
+            detail: format!(
+                "after: {value:?} is no cursor of sort={}; give the next_after of the page before",
+                sort.as_str()
+            ),
+        };
+        if !value.len().is_multiple_of(2) || !value.is_ascii() {
+            return Err(refused());
+        }
+        let bytes = (0..value.len())
+            .step_by(2)
+            .map(|at| u8::from_str_radix(&value[at..at + 2], 16))
+            .collect::<Result<Vec<u8>, _>>()
+            .map_err(|_| refused())?;
+        let cursor: Self = serde_json::from_slice(&bytes).map_err(|_| refused())?;
+        let fits = matches!(
+            (sort, &cursor.1),
+            (FleetSort::Alerts, SortKey::Alerts(..))
+                | (FleetSort::Name | FleetSort::State, SortKey::Text(_))
+                | (FleetSort::Gain | FleetSort::Margin, SortKey::Number(_))
+        );
+        if cursor.0 != sort.as_str() || !fits {
+            return Err(refused());
+        }
+        Ok(cursor)
+    }
+}
+
+/// Where a page starts.
+#[derive(Debug, Clone, PartialEq)]
+enum After {
+    /// After this cell key, in key order.
+    Key(i64),
+    /// After this cursor, under its sort.
+    Cursor(Cursor),
 }
 
 /// Longest name search `q` [characters].
@@ -87,55 +282,285 @@ pub(super) async fn fleet(
 ) -> Result<Response, ApiError> {
     let mut filter = FleetFilter::default();
     let mut page = super::Page::default();
+    let mut sort = None;
+    let mut after = None;
     for (name, value) in &query {
-        if page.take(name, value)? {
+        if name != "after" && page.take(name, value)? {
             continue;
         }
         match name.as_str() {
+            "after" => after = Some(value),
+            "sort" => sort = Some(FleetSort::parse(value)?),
             "cell" => filter.cell_id = Some(parse_cell(value)?),
             "state" => filter.state = Some(parse_state(value)?),
             "q" => filter.name_contains = parse_search(value)?,
-            other => return Err(unknown_parameter(other, "state, cell, q, after, limit")),
+            other => {
+                return Err(unknown_parameter(
+                    other,
+                    "state, cell, q, sort, after, limit",
+                ));
+            }
         }
     }
+    let after = match (sort, after) {
+        (Some(sort), Some(value)) => After::Cursor(Cursor::decode(value, sort)?),
+        (None, Some(value)) => {
+            page.take("after", value)?;
+            After::Key(page.after)
+        }
+        (_, None) => After::Key(0),
+    };
     let key = format!("fleet?{}", uri.query().unwrap_or_default());
-    conditional_list(&state, key, &headers, fleet_page(&state, filter, page)).await
+    let build = fleet_page(&state, filter, sort, after, page.limit);
+    conditional_list_until(&state, key, &headers, build).await
 }
 
-/// One page of the fleet.
+/// A cell of the fleet with what its order and its alerts need.
+struct Entry {
+    cell: FleetCell,
+    alerts: Vec<&'static str>,
+    safety: u8,
+}
+
+impl Entry {
+    fn key(&self, sort: FleetSort) -> SortKey {
+        let status = self.cell.session.as_ref().map(|s| &s.progress);
+        let margins = || {
+            status
+                .into_iter()
+                .flat_map(|s| s.constraints.iter())
+                .filter(|c| c.is_finite())
+                .map(|c| -c)
+        };
+        match sort {
+            FleetSort::Alerts => SortKey::Alerts(
+                u8::try_from(self.alerts.len()).unwrap_or(u8::MAX),
+                self.safety,
+                self.cell.name.clone(),
+            ),
+            FleetSort::Name => SortKey::Text(self.cell.name.to_lowercase()),
+            FleetSort::State => SortKey::Text(
+                self.cell
+                    .session
+                    .as_ref()
+                    .map_or("~", |s| s.state.as_str())
+                    .to_owned(),
+            ),
+            FleetSort::Gain => SortKey::Number(
+                status
+                    .and_then(|s| s.gain)
+                    .filter(|g| g.is_finite())
+                    .map(|g| -g),
+            ),
+            FleetSort::Margin => SortKey::Number(margins().reduce(f64::min)),
+        }
+    }
+}
+
+/// The alerts of a session at `now_ms` (most urgent first), its thermal state (2 over its
+/// limit, 1 near it, 0 otherwise), and when it would stall if nothing comes [ms since 1970].
+fn alerts_of(session: &SessionBody, now_ms: i64) -> (Vec<&'static str>, u8, Option<i64>) {
+    let margins = session
+        .progress
+        .constraints
+        .iter()
+        .filter(|c| c.is_finite())
+        .map(|c| -c);
+    let safety = margins.fold(0, |worst, margin| {
+        worst.max(if margin < 0.0 {
+            2
+        } else if margin < NEAR_LIMIT {
+            1
+        } else {
+            0
+        })
+    });
+    let mut alerts = Vec::new();
+    if safety == 2 {
+        alerts.push("over_limit");
+    }
+    if session.state == SessionLifecycle::Failed {
+        alerts.push("failed");
+    }
+    let mut stalls_at = None;
+    if session.state == SessionLifecycle::Running
+        && let Some(updated) = utc_millis(&session.updated_at)
+    {
+        let stall_ms = i64::try_from(STALLED_AFTER.as_millis()).unwrap_or(i64::MAX);
+        if now_ms - updated > stall_ms {
+            alerts.push("stalled");
+        } else {
+            stalls_at = Some(updated + stall_ms + 1);
+        }
+    }
+    (alerts, safety, stalls_at)
+}
+
+/// The latest session of a fleet row as `GET /v1/sessions/{id}` answers it: an active one from
+/// memory, an ended one from the status of its final view; `None` if it was deleted since.
+async fn session_of(state: &AppState, row: FleetRow) -> Result<Option<SessionBody>, ApiError> {
+    let Some(record) = row.session else {
+        return Ok(None);
+    };
+    if !record.state.is_active()
+        && let Some(status) = row
+            .final_status
+            .as_deref()
+            .and_then(|text| serde_json::from_str::<SessionStatus>(text).ok())
+    {
+        return Ok(Some(SessionBody {
+            session_id: record.session_id,
+            cell_id: record.cell_id,
+            task_id: record.task_id,
+            state: record.state,
+            stop_reason: record.stop_reason,
+            spec: record.spec,
+            progress: status,
+            created_at: record.created_at,
+            updated_at: record.updated_at,
+        }));
+    }
+    match state.sessions.view(record.session_id).await {
+        Ok(view) => Ok(Some(SessionBody::from(&*view))),
+        Err(JobError::SessionNotFound(_)) => Ok(None),
+        Err(err) => Err(err.into()),
+    }
+}
+
+/// One page of the fleet, and until when its answer holds if nothing is written (the moment
+/// its first running session would stall).
 async fn fleet_page(
     state: &AppState,
     filter: FleetFilter,
-    page: super::Page,
-) -> Result<FleetBody, ApiError> {
+    sort: Option<FleetSort>,
+    after: After,
+    limit: u32,
+) -> Result<(FleetBody, Option<Instant>), ApiError> {
     let rows = {
         let mut conn = state.store.read().await?;
-        sessions::fleet(&mut conn, &filter, page.after, page.limit).await?
+        sessions::fleet(&mut conn, &filter).await?
     };
-    let mut out = Vec::with_capacity(rows.len());
+    let now_ms = SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0, |d| i64::try_from(d.as_millis()).unwrap_or(i64::MAX));
+    let mut stalls_at: Option<i64> = None;
+    let mut entries = Vec::with_capacity(rows.len());
     for row in rows {
-        let session = match row.session_id {
-            Some(session_id) => match state.sessions.view(session_id).await {
-                Ok(view) => Some(SessionBody::from(&*view)),
-                // Deleted since the list was read.
-                Err(JobError::SessionNotFound(_)) => None,
-                Err(err) => return Err(err.into()),
-            },
-            None => None,
-        };
-        // The state may have changed since the page was read: the filter holds for the answer.
+        let (cell_id, name) = (row.cell_id, row.name.clone());
+        let session = session_of(state, row).await?;
+        // The state may have changed since the fleet was read: the filter holds for the answer.
         if let Some(wanted) = filter.state
             && session.as_ref().map(|s| s.state) != Some(wanted)
         {
             continue;
         }
-        out.push(FleetCell {
-            cell_id: row.cell_id,
-            name: row.name,
-            session,
+        let (alerts, safety) = match &session {
+            Some(session) => {
+                let (alerts, safety, stalls) = alerts_of(session, now_ms);
+                if let Some(at) = stalls {
+                    stalls_at = Some(stalls_at.map_or(at, |first| first.min(at)));
+                }
+                (alerts, safety)
+            }
+            None => (Vec::new(), 0),
+        };
+        entries.push(Entry {
+            cell: FleetCell {
+                cell_id,
+                name,
+                session,
+            },
+            alerts,
+            safety,
         });
     }
-    Ok(FleetBody { cells: out })
+    let summary = summarize(&entries);
+
+    // In key order from the store; under a sort, by its key and then the cell key.
+    let mut keys = None;
+    let start = match sort {
+        Some(sort) => {
+            let mut keyed: Vec<(SortKey, Entry)> =
+                entries.into_iter().map(|e| (e.key(sort), e)).collect();
+            keyed.sort_by(|(a, x), (b, y)| a.compare(b).then(x.cell.cell_id.cmp(&y.cell.cell_id)));
+            let start = match &after {
+                After::Cursor(cursor) => keyed.partition_point(|(key, e)| {
+                    key.compare(&cursor.1)
+                        .then(e.cell.cell_id.cmp(&cursor.2))
+                        .is_le()
+                }),
+                After::Key(_) => 0,
+            };
+            let (sorted_keys, sorted): (Vec<_>, Vec<_>) = keyed.into_iter().unzip();
+            entries = sorted;
+            keys = Some(sorted_keys);
+            start
+        }
+        None => match after {
+            After::Key(key) => entries.partition_point(|e| e.cell.cell_id <= key),
+            After::Cursor(_) => 0,
+        },
+    };
+    let end = entries.len().min(start.saturating_add(limit as usize));
+    let next_after = (end < entries.len() && end > start).then(|| {
+        let last = &entries[end - 1];
+        match (sort, &keys) {
+            (Some(sort), Some(keys)) => Cursor(
+                sort.as_str().to_owned(),
+                keys[end - 1].clone(),
+                last.cell.cell_id,
+            )
+            .encode(),
+            _ => last.cell.cell_id.to_string(),
+        }
+    });
+    let cells = entries
+        .into_iter()
+        .skip(start)
+        .take(end - start)
+        .map(|e| e.cell)
+        .collect();
+    let until = stalls_at
+        .map(|at| Instant::now() + Duration::from_millis(u64::try_from(at - now_ms).unwrap_or(0)));
+    Ok((
+        FleetBody {
+            cells,
+            next_after,
+            summary,
+        },
+        until,
+    ))
+}
+
+/// The counts of the whole filtered fleet.
+fn summarize(entries: &[Entry]) -> FleetSummary {
+    let mut summary = FleetSummary {
+        cells: entries.len(),
+        ..FleetSummary::default()
+    };
+    let mut attention: Vec<(SortKey, &Entry)> = Vec::new();
+    for entry in entries {
+        let state = entry.cell.session.as_ref().map(|s| s.state);
+        summary.running += usize::from(state == Some(SessionLifecycle::Running));
+        summary.over_limit += usize::from(entry.alerts.contains(&"over_limit"));
+        summary.failed += usize::from(entry.alerts.contains(&"failed"));
+        summary.stalled += usize::from(entry.alerts.contains(&"stalled"));
+        if !entry.alerts.is_empty() {
+            attention.push((entry.key(FleetSort::Alerts), entry));
+        }
+    }
+    summary.attention = attention.len();
+    attention.sort_by(|(a, x), (b, y)| a.compare(b).then(x.cell.cell_id.cmp(&y.cell.cell_id)));
+    summary.first_attention = attention
+        .into_iter()
+        .take(FIRST_ATTENTION)
+        .map(|(_, e)| AttentionCell {
+            cell_id: e.cell.cell_id,
+            name: e.cell.name.clone(),
+            alerts: e.alerts.clone(),
+        })
+        .collect();
+    summary
 }
 
 /// Most lists whose tags are kept; past it the oldest half is forgotten.
@@ -146,29 +571,35 @@ const MAX_LIST_TAGS: usize = 4096;
 /// a poll that names its tag is answered 304 without reading the database or the sessions.
 #[derive(Debug, Default)]
 pub struct ListTags {
-    tags: std::sync::Mutex<HashMap<String, (u64, String)>>,
+    tags: std::sync::Mutex<HashMap<String, Remembered>>,
 }
+
+/// A list's tag, the count of changes it was built after, and until when it holds without a
+/// change (`None`: as long as nothing changes).
+type Remembered = (u64, String, Option<Instant>);
 
 impl ListTags {
     /// The tag of the list `key` if nothing changed since it was built at `changes`.
     fn unchanged(&self, key: &str, changes: u64) -> Option<String> {
         let tags = self.tags.lock().ok()?;
         tags.get(key)
-            .filter(|(built_at, _)| *built_at == changes)
-            .map(|(_, tag)| tag.clone())
+            .filter(|(built_at, _, until)| {
+                *built_at == changes && until.is_none_or(|until| Instant::now() < until)
+            })
+            .map(|(_, tag, _)| tag.clone())
     }
 
     /// Keeps the tag of the list `key` built after `changes` were counted.
-    fn remember(&self, key: String, changes: u64, tag: String) {
+    fn remember(&self, key: String, changes: u64, tag: String, until: Option<Instant>) {
         if let Ok(mut tags) = self.tags.lock() {
             if tags.len() >= MAX_LIST_TAGS && !tags.contains_key(&key) {
                 // Forget the lists built longest ago: their counts are the lowest.
-                let mut counts: Vec<u64> = tags.values().map(|(c, _)| *c).collect();
+                let mut counts: Vec<u64> = tags.values().map(|(c, _, _)| *c).collect();
                 counts.sort_unstable();
                 let median = counts[counts.len() / 2];
-                tags.retain(|_, (c, _)| *c > median);
+                tags.retain(|_, (c, _, _)| *c > median);
             }
-            tags.insert(key, (changes, tag));
+            tags.insert(key, (changes, tag, until));
         }
     }
 }
@@ -182,6 +613,18 @@ pub(super) async fn conditional_list<T: Serialize>(
     headers: &HeaderMap,
     build: impl Future<Output = Result<T, ApiError>>,
 ) -> Result<Response, ApiError> {
+    let build = async { Ok((build.await?, None)) };
+    conditional_list_until(state, key, headers, build).await
+}
+
+/// [`conditional_list`] for a list that `build` says holds, if nothing is written, only until
+/// a given instant (a count that grows with time).
+pub(super) async fn conditional_list_until<T: Serialize>(
+    state: &AppState,
+    key: String,
+    headers: &HeaderMap,
+    build: impl Future<Output = Result<(T, Option<Instant>), ApiError>>,
+) -> Result<Response, ApiError> {
     // Read before building: a change counted after this read makes the next poll rebuild.
     let changes = state.store.changes();
     if let Some(tag) = state.lists.unchanged(&key, changes)
@@ -189,8 +632,9 @@ pub(super) async fn conditional_list<T: Serialize>(
     {
         return not_modified(tag);
     }
-    let (response, tag) = conditional_json(headers, &build.await?)?;
-    state.lists.remember(key, changes, tag);
+    let (value, until) = build.await?;
+    let (response, tag) = conditional_json(headers, &value)?;
+    state.lists.remember(key, changes, tag, until);
     Ok(response)
 }
 

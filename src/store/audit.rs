@@ -160,6 +160,24 @@ pub async fn list(
 /// `None` if it names no time. A day past its month's end runs into the next month, as in
 /// SQLite's date functions.
 pub fn utc_text(time: &str) -> Option<String> {
+    let epoch_millis = utc_millis(time)?;
+    let days = epoch_millis.div_euclid(86_400_000);
+    let of_day = epoch_millis.rem_euclid(86_400_000);
+    let (year, month, day) = civil_from_days(days);
+    if !(0..=9999).contains(&year) {
+        return None;
+    }
+    Some(format!(
+        "{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}.{:03}Z",
+        of_day / 3_600_000,
+        of_day / 60_000 % 60,
+        of_day / 1000 % 60,
+        of_day % 1000
+    ))
+}
+
+/// `time`, read as [`utc_text`] reads it, in milliseconds since 1970-01-01T00:00:00Z.
+pub fn utc_millis(time: &str) -> Option<i64> {
     let bytes = time.as_bytes();
     let number = |range: std::ops::Range<usize>| -> Option<i64> {
         let part = bytes.get(range)?;
@@ -223,23 +241,11 @@ pub fn utc_text(time: &str) -> Option<String> {
             sign * (digits(&offset[1..3])? * 60 + digits(&offset[4..6])?)
         }
     };
-    let epoch_millis =
+    Some(
         ((days_from_civil(year, month, day) * 24 + hour) * 60 + minute - offset_minutes) * 60_000
             + second * 1000
-            + millis;
-    let days = epoch_millis.div_euclid(86_400_000);
-    let of_day = epoch_millis.rem_euclid(86_400_000);
-    let (year, month, day) = civil_from_days(days);
-    if !(0..=9999).contains(&year) {
-        return None;
-    }
-    Some(format!(
-        "{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}.{:03}Z",
-        of_day / 3_600_000,
-        of_day / 60_000 % 60,
-        of_day / 1000 % 60,
-        of_day % 1000
-    ))
+            + millis,
+    )
 }
 
 /// Days from 1970-01-01 to the proleptic Gregorian `year-month-day` (H. Hinnant,

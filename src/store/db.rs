@@ -13,7 +13,9 @@
 //! - `{later $N}`: that time plus `$N` seconds;
 //! - `{instr}`: the function that finds a string in another (`instr`, `strpos`);
 //! - `{lower X}`: `X` with its ASCII letters, and only those, in lower case, as SQLite's
-//!   `lower` does (PostgreSQL's folds whatever its locale knows).
+//!   `lower` does (PostgreSQL's folds whatever its locale knows);
+//! - `{status_json X}`: the member `status` of the JSON object in the text `X`, as JSON text
+//!   (`null` when `X` is).
 
 use std::fmt;
 use std::path::PathBuf;
@@ -65,6 +67,8 @@ impl Backend {
             (Self::Postgres, "lower") => format!(
                 "translate({arg}, 'ABCDEFGHIJKLMNOPQRSTUVWXYZ', 'abcdefghijklmnopqrstuvwxyz')"
             ),
+            (Self::Sqlite, "status_json") => format!("json_extract({arg}, '$.status')"),
+            (Self::Postgres, "status_json") => format!("(({arg})::json -> 'status')::text"),
             (Self::Sqlite, "instr") => "instr".to_owned(),
             (Self::Postgres, "instr") => "strpos".to_owned(),
             _ => panic!("no SQL fragment {{{name}}}"),

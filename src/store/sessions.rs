@@ -291,45 +291,52 @@ pub struct FleetFilter {
 }
 
 /// A cell of the fleet and its latest session, if any.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct FleetRow {
     /// Key of the cell.
     pub cell_id: i64,
     /// Its name.
     pub name: String,
     /// Its latest session (its active one, when it has one).
-    pub session_id: Option<i64>,
+    pub session: Option<SessionRecord>,
+    /// The status part of that session's final view (JSON), once it has ended and the view
+    /// was stored: the fleet needs no more of it, and its history can be long.
+    pub final_status: Option<String>,
 }
 
-/// At most `limit` cells with a key above `after`, in key order, that pass `filter`, each with
-/// its latest session.
+/// Every cell that passes `filter`, in key order, each with its latest session: one query,
+/// however many cells, so that the fleet can be sorted and counted as a whole.
 pub async fn fleet(
     conn: &mut impl Conn,
     filter: &FleetFilter,
-    after: i64,
-    limit: u32,
 ) -> Result<Vec<FleetRow>, StoreError> {
+    // The status alone is taken out of the final view by the database: the history, most of
+    // the view, is neither sent nor parsed.
     static FLEET: Sql = Sql::new(
-        "select cell.cell_id, cell.name, latest.session_id, latest.state from cell \
+        "select cell.cell_id as fleet_cell_id, cell.name as fleet_cell_name, \
+         latest.session_id, latest.cell_id, latest.task_id, latest.spec, latest.state, \
+         latest.stop_reason, latest.cycles_used, latest.nominal_cycle_time_s, \
+         latest.best_cycle_time_s, latest.created_at, latest.updated_at, \
+         {status_json latest.final_view} as final_status from cell \
          left join session as latest on latest.session_id = \
              (select max(session_id) from session where session.cell_id = cell.cell_id) \
          where ($1 is null or cell.cell_id = $1) and ($2 is null or latest.state = $2) \
          and ($3 is null or {instr}({lower cell.name}, {lower $3}) > 0) \
-         and cell.cell_id > $4 order by cell.cell_id limit $5",
+         order by cell.cell_id",
     );
     let sql = FLEET.on(conn.backend());
     on!(conn, c => {
         let query = sqlx::query(sql)
             .bind(filter.cell_id)
             .bind(filter.state.map(SessionLifecycle::as_str))
-            .bind(filter.name_contains.as_deref())
-            .bind(after)
-            .bind(i64::from(limit));
+            .bind(filter.name_contains.as_deref());
         rows::all(c, query, |row| {
+            let session_id: Option<i64> = row.try_get("session_id")?;
             Ok(FleetRow {
-                cell_id: row.try_get("cell_id")?,
-                name: row.try_get("name")?,
-                session_id: row.try_get("session_id")?,
+                cell_id: row.try_get("fleet_cell_id")?,
+                name: row.try_get("fleet_cell_name")?,
+                session: session_id.map(|_| record(row)).transpose()?,
+                final_status: row.try_get("final_status")?,
             })
         })
         .await
