@@ -1205,15 +1205,48 @@ paths:
       operationId: fleet
       summary: The cells with their latest session, a page at a time, for fleet dashboards
       description: |
-        One row per cell, in key order: its key, its name and its latest session as
+        One row per cell: its key, its name and its latest session as
         `GET /v1/sessions/{session_id}` returns it (the active one when the cell has one), or
         null before its first session. Filtered by the state of the latest session, by cell
-        and by name; a page at a time (`after` the last cell key of the page before). The
-        answer carries an `ETag`; sent back in `If-None-Match`, it is answered 304 without a
-        body while the page is unchanged, so that polling an unchanged fleet moves no data.
+        and by name; in key order, or sorted across the whole filtered fleet by `sort` before
+        paging (ties by cell key); a page at a time (`after` is the `next_after` of the page
+        before). Every page carries `summary`, the alert counts of every cell that passes the
+        filters, not only of the page. The answer carries an `ETag`; sent back in
+        `If-None-Match`, it is answered 304 without a body while the page is unchanged, so
+        that polling an unchanged fleet moves no data.
       parameters:
-        - $ref: "#/components/parameters/After"
+        - name: after
+          in: query
+          required: false
+          description: |
+            Where the page starts: the `next_after` of the page before. In key order (no
+            `sort`) it is the last cell key of the page before, a whole number (0 from the
+            start). Under a `sort` it is an opaque cursor holding that sort, the last cell's
+            sort key and its cell key, so that a walk through the pages neither skips nor
+            repeats a cell while nothing changes, even when that cell is deleted meanwhile; a
+            cursor of another sort, or a cell key under a sort, is refused (422 naming
+            `after`).
+          schema:
+            type: string
+            maxLength: 4000
+          example: 5b22616c65727473222c7b22416c65727473223a5b302c302c2243656c6c2d303437225d7d2c34375d
         - $ref: "#/components/parameters/Limit"
+        - name: sort
+          in: query
+          required: false
+          description: |
+            Sorts the whole filtered fleet before paging, with the keys and meanings of the
+            dashboard's cells page; ties by cell key; without it, in cell key order.
+            `alerts`: most alerts first (over limit, failed, stalled gateway), then the worst
+            thermal state (over, near, ok), then name (case-sensitive); `name`: name, ignoring
+            case; `state`: state of the latest session by name, cells without one last; `gain`:
+            highest gain first, cells without one last; `margin`: smallest temperature margin
+            (share of a point's headroom left) first, cells without one last. Any other value
+            is refused (422 naming `sort`).
+          schema:
+            type: string
+            enum: [alerts, name, state, gain, margin]
+          example: alerts
         - name: cell
           in: query
           required: false
@@ -3121,8 +3154,38 @@ components:
       enum: [converged, max_cycles, outer_iterations_exhausted, penalty_too_weak, infeasible_start, too_many_aborted_cycles, optimizer_failed, no_improvement, trust_region_exhausted]
     Fleet:
       type: object
-      required: [cells]
+      required: [cells, next_after, summary]
+      example:
+        cells:
+          - cell_id: 47
+            name: Cell-047
+            session: null
+        next_after: 5b22616c65727473222c7b22416c65727473223a5b302c302c2243656c6c2d303437225d7d2c34375d
+        summary:
+          cells: 1000
+          running: 812
+          attention: 3
+          over_limit: 1
+          failed: 1
+          stalled: 1
+          first_attention:
+            - cell_id: 613
+              name: Press-613
+              alerts: [over_limit]
+            - cell_id: 212
+              name: Paint-212
+              alerts: [failed]
+            - cell_id: 88
+              name: Weld-088
+              alerts: [stalled]
       properties:
+        next_after:
+          description: The `after` of the next page; null on the last one.
+          oneOf:
+            - type: string
+            - type: "null"
+        summary:
+          $ref: "#/components/schemas/FleetSummary"
         cells:
           type: array
           items:
@@ -3138,6 +3201,52 @@ components:
                 oneOf:
                   - $ref: "#/components/schemas/Session"
                   - type: "null"
+    FleetSummary:
+      type: object
+      description: |
+        What needs attention across the fleet: counts over every cell that passes the
+        filters, on any page, with the alerts of the dashboard. A point is over its limit when
+        the last evaluation left it a negative margin; a running session is stalled when its
+        gateway posted nothing for 5 minutes (by the server's clock).
+      required: [cells, running, attention, over_limit, failed, stalled, first_attention]
+      properties:
+        cells:
+          type: integer
+          description: Cells.
+        running:
+          type: integer
+          description: Cells whose latest session is running.
+        attention:
+          type: integer
+          description: Cells with at least one alert.
+        over_limit:
+          type: integer
+          description: Cells whose last evaluation put a thermal point over its limit.
+        failed:
+          type: integer
+          description: Cells whose latest session failed.
+        stalled:
+          type: integer
+          description: Cells whose running session got no measurement for 5 minutes.
+        first_attention:
+          type: array
+          maxItems: 5
+          description: The first 5 cells with an alert, in the order of `sort=alerts`.
+          items:
+            type: object
+            required: [cell_id, name, alerts]
+            properties:
+              cell_id:
+                type: integer
+                format: int64
+              name:
+                type: string
+              alerts:
+                type: array
+                description: Its alerts, most urgent first.
+                items:
+                  type: string
+                  enum: [over_limit, failed, stalled]
     Session:
       type: object
       required: [session_id, cell_id, task_id, state, stop_reason, spec, progress, created_at, updated_at]

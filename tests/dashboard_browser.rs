@@ -217,3 +217,46 @@ async fn a_point_near_its_limit_is_marked_in_words_not_only_in_colour() {
     screenshot(&browser, &index, "dashboard-near-limit.png", "1280,500").await;
     server.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_alert_beyond_the_first_page_is_announced_for_the_whole_fleet() {
+    let Some(browser) = browser_or_skip() else {
+        return;
+    };
+    // A hundred quiet cells, then one over its limit (34.3 °C) whose name sorts last: by name,
+    // it is on the second page of 100.
+    let server = TestServer::start_anonymous().await;
+    for n in 0..100 {
+        let cell = with(cell_example(), "/name", json!(format!("cell-{n:03}")));
+        server.create("/v1/cells", &cell).await;
+    }
+    let (session_id, _) = common::nominal_session_with_limit(&server, "zz-hot", 34.3).await;
+    let hot = server.get(&format!("/v1/sessions/{session_id}")).await.json["cell_id"]
+        .as_i64()
+        .expect("cell_id");
+
+    let by_name = format!("{}/?sort=name", server.base);
+    let dom = dump_dom(&browser, &by_name).await;
+    assert!(dom.contains("Updated "), "the first poll completed: {dom}");
+    assert!(
+        !dom.contains(&format!("data-cell=\"{hot}\"")),
+        "the hot cell is not on the first page by name"
+    );
+    assert!(
+        dom.contains("⚠ 1 cell needs attention across the fleet (1 over limit): zz-hot"),
+        "the banner names it all the same: {dom}"
+    );
+    assert!(dom.contains("List them first"), "{dom}");
+    assert!(dom.contains("100 cells on this page, 101 in all"), "{dom}");
+    assert!(dom.contains("Next 100 cells"), "{dom}");
+
+    // Alerts first (the page's default order): the hot cell leads the first page.
+    let dom = dump_dom(&browser, &format!("{}/", server.base)).await;
+    let first_row = dom.find("data-cell=").expect("rows");
+    assert!(
+        dom[first_row..].starts_with(&format!("data-cell=\"{hot}\"")),
+        "the alert is the first row: {dom}"
+    );
+    assert!(dom.contains("(listed first)"), "{dom}");
+    server.stop().await;
+}

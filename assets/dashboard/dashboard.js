@@ -202,37 +202,18 @@ function cellRow(cell, now) {
   return row;
 }
 
-// Sort keys of the cells page; within a page, as the fleet route pages by cell key.
-const CELL_SORTS = {
-  alerts: (cell, now) => [-alertsOf(statusOf(cell.session), now).length, -safetyRank(cell), cell.name || ""],
-  name: (cell) => [(cell.name || "").toLowerCase()],
-  state: (cell) => [cell.session ? cell.session.state : "~"],
-  gain: (cell) => {
-    const status = statusOf(cell.session);
-    return [status && isNumber(status.gain) ? -status.gain : Infinity];
-  },
-  margin: (cell) => {
-    const margins = marginsOf(statusOf(cell.session) && statusOf(cell.session).constraints).filter(isNumber);
-    return [margins.length ? Math.min(...margins) : Infinity];
-  },
-};
+// The orders of the cells page: GET /v1/fleet sorts the whole fleet before paging, with the
+// same keys (alerts first, name, state, gain, margin), ties broken by cell key.
+const CELL_SORTS = ["alerts", "name", "state", "gain", "margin"];
 
-function safetyRank(cell) {
-  const status = statusOf(cell.session);
-  const worst = status ? worstSafety(marginsOf(status.constraints)) : null;
-  return worst === SAFETY.over ? 2 : worst === SAFETY.near ? 1 : 0;
+function cellSort() {
+  const asked = new URLSearchParams(location.search).get("sort");
+  return CELL_SORTS.includes(asked) ? asked : CELL_SORTS[0];
 }
 
-function compareKeys(a, b) {
-  for (let i = 0; i < a.length; i += 1) {
-    if (a[i] < b[i]) return -1;
-    if (a[i] > b[i]) return 1;
-  }
-  return 0;
-}
-
-// The cells page shows one page of the fleet: a page of cells after the key `after` of its
-// address, filtered by its `q` (name) and `state`, as GET /v1/fleet answers them.
+// The cells page shows one page of the fleet: a page of cells after the cursor `after` of its
+// address, filtered by its `q` (name) and `state`, in the order of its `sort`, as GET
+// /v1/fleet answers them, with the counts of the whole filtered fleet.
 const PAGE_SIZES = [100, 250, 1000];
 // The ETag of the fleet page shown: while the fleet is unchanged, the poll is answered 304
 // without a body and nothing is redrawn.
@@ -245,7 +226,7 @@ function pageSize() {
 
 function fleetPath() {
   const own = new URLSearchParams(location.search);
-  const query = new URLSearchParams({ limit: String(pageSize()) });
+  const query = new URLSearchParams({ limit: String(pageSize()), sort: cellSort() });
   for (const name of ["after", "q", "state"]) {
     const value = own.get(name);
     if (value) query.set(name, value);
@@ -253,8 +234,8 @@ function fleetPath() {
   return `/v1/fleet?${query}`;
 }
 
-// Links to the first and the next page, keeping the filters.
-function drawPager(cells) {
+// Links to the first and the next page, keeping the filters and the order.
+function drawPager(fleet) {
   const pager = document.getElementById("pager");
   if (!pager) return;
   const own = new URLSearchParams(location.search);
@@ -264,9 +245,10 @@ function drawPager(cells) {
     first.delete("after");
     links.push(el("a", { href: `/?${first}` }, "First page"));
   }
-  if (cells.length === pageSize()) {
+  if (fleet.next_after) {
     const next = new URLSearchParams(own);
-    next.set("after", String(cells[cells.length - 1].cell_id));
+    next.set("sort", cellSort());
+    next.set("after", fleet.next_after);
     links.push(el("a", { href: `/?${next}` }, `Next ${pageSize()} cells`));
   }
   pager.replaceChildren(...links);
@@ -281,37 +263,63 @@ function fillFilters() {
     const field = form.elements.namedItem(name);
     if (field && own.get(name)) field.value = own.get(name);
   }
-  // Sorting needs no new request: the page sorts what it has.
+  // Another order is another walk through the fleet: from its first page, asked at once.
   form.elements.namedItem("sort").addEventListener("change", () => {
     const params = new URLSearchParams(location.search);
     params.set("sort", form.elements.namedItem("sort").value);
+    params.delete("after");
     history.replaceState(null, "", `/?${params}`);
-    if (lastFleet) drawCells(lastFleet);
+    refreshCells().catch((error) => setUpdated(`Update failed (${error.message}); retrying`));
   });
 }
 
 let lastFleet = null;
 let lastDrawn = 0;
 
-function drawCells(cells) {
+// Words of the fleet-wide alert counts of GET /v1/fleet's summary.
+const ALERT_WORDS = { over_limit: "over limit", failed: "failed", stalled: "stalled gateway" };
+
+function drawBanner(summary) {
+  const banner = document.getElementById("alerts");
+  const count = summary ? summary.attention : 0;
+  banner.hidden = !count;
+  if (!count) {
+    banner.replaceChildren();
+    return;
+  }
+  const kinds = Object.entries(ALERT_WORDS)
+    .filter(([field]) => summary[field])
+    .map(([field, words]) => `${summary[field]} ${words}`);
+  const names = (summary.first_attention || []).map((c) => c.name);
+  const parts = [
+    `⚠ ${count} cell${count > 1 ? "s need" : " needs"} attention across the fleet (${kinds.join(", ")}): `
+      + `${names.join(", ")}${count > names.length ? ", …" : ""}`,
+  ];
+  if (cellSort() !== "alerts" || new URLSearchParams(location.search).get("after")) {
+    const first = new URLSearchParams(location.search);
+    first.set("sort", "alerts");
+    first.delete("after");
+    parts.push(" ", el("a", { href: `/?${first}` }, "List them first"));
+  } else {
+    parts.push(" (listed first)");
+  }
+  banner.replaceChildren(...parts);
+}
+
+function drawCells(fleet) {
   const now = Date.now();
   lastDrawn = now;
-  const sort = CELL_SORTS[new URLSearchParams(location.search).get("sort")] || CELL_SORTS.alerts;
-  const sorted = cells.map((cell) => ({ cell, key: sort(cell, now) }))
-    .sort((a, b) => compareKeys(a.key, b.key) || a.cell.cell_id - b.cell.cell_id)
-    .map((entry) => entry.cell);
-  const rows = sorted.map((cell) => cellRow(cell, now));
+  const cells = fleet.cells || [];
+  // In the server's order: it sorted the whole fleet.
+  const rows = cells.map((cell) => cellRow(cell, now));
   const body = document.getElementById("cells-body");
   if (!rows.length) rows.push(el("tr", {}, el("td", { colspan: 9 }, "No cell matches.")));
   body.replaceChildren(...rows);
   labelCells(document.getElementById("cells"));
-  const alerting = cells.filter((cell) => alertsOf(statusOf(cell.session), now).length);
-  const banner = document.getElementById("alerts");
-  banner.hidden = !alerting.length;
-  banner.textContent = alerting.length
-    ? `⚠ ${alerting.length} cell${alerting.length > 1 ? "s on this page need" : " on this page needs"} attention: ${alerting.slice(0, 5).map((c) => c.name).join(", ")}${alerting.length > 5 ? ", …" : ""} (listed first when sorted by alerts)`
-    : "";
-  document.getElementById("count").textContent = `${cells.length} cell${cells.length === 1 ? "" : "s"} on this page`;
+  drawBanner(fleet.summary);
+  const total = fleet.summary ? fleet.summary.cells : cells.length;
+  document.getElementById("count").textContent =
+    `${cells.length} cell${cells.length === 1 ? "" : "s"} on this page, ${total} in all`;
 }
 
 async function refreshCells() {
@@ -332,7 +340,7 @@ async function refreshCells() {
   const fleet = await response.json();
   const etag = response.headers.get("etag");
   shownFleet = etag ? { path, etag } : null;
-  lastFleet = fleet ? fleet.cells : [];
+  lastFleet = fleet || { cells: [] };
   drawCells(lastFleet);
   drawPager(lastFleet);
 }

@@ -32,6 +32,10 @@ from .dh_link import DhLink
 from .estimate import Estimate
 from .fleet import Fleet
 from .fleet_cell import FleetCell
+from .fleet_sort import FleetSort
+from .fleet_summary import FleetSummary
+from .fleet_summary_first_attention_item import FleetSummaryFirstAttentionItem
+from .fleet_summary_first_attention_item_alerts_item import FleetSummaryFirstAttentionItemAlertsItem
 from .guard_status import GuardStatus
 from .health import Health
 from .history_row import HistoryRow
@@ -159,6 +163,10 @@ __all__ = (
     "Estimate",
     "Fleet",
     "FleetCell",
+    "FleetSort",
+    "FleetSummary",
+    "FleetSummaryFirstAttentionItem",
+    "FleetSummaryFirstAttentionItemAlertsItem",
     "GuardStatus",
     "Health",
     "HistoryRow",

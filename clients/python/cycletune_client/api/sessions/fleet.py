@@ -6,6 +6,7 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.fleet import Fleet
+from ...models.fleet_sort import FleetSort
 from ...models.problem import Problem
 from ...models.session_state import SessionState
 from ...types import UNSET, Response, Unset
@@ -13,8 +14,9 @@ from ...types import UNSET, Response, Unset
 
 def _get_kwargs(
     *,
-    after: int | Unset = 0,
+    after: str | Unset = UNSET,
     limit: int | Unset = 100,
+    sort: FleetSort | Unset = UNSET,
     cell: int | Unset = UNSET,
     state: SessionState | Unset = UNSET,
     q: str | Unset = UNSET,
@@ -29,6 +31,12 @@ def _get_kwargs(
     params["after"] = after
 
     params["limit"] = limit
+
+    json_sort: str | Unset = UNSET
+    if not isinstance(sort, Unset):
+        json_sort = sort.value
+
+    params["sort"] = json_sort
 
     params["cell"] = cell
 
@@ -102,8 +110,9 @@ def _build_response(
 def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
-    after: int | Unset = 0,
+    after: str | Unset = UNSET,
     limit: int | Unset = 100,
+    sort: FleetSort | Unset = UNSET,
     cell: int | Unset = UNSET,
     state: SessionState | Unset = UNSET,
     q: str | Unset = UNSET,
@@ -111,16 +120,20 @@ def sync_detailed(
 ) -> Response[Any | Fleet | Problem]:
     """The cells with their latest session, a page at a time, for fleet dashboards
 
-     One row per cell, in key order: its key, its name and its latest session as
+     One row per cell: its key, its name and its latest session as
     `GET /v1/sessions/{session_id}` returns it (the active one when the cell has one), or
     null before its first session. Filtered by the state of the latest session, by cell
-    and by name; a page at a time (`after` the last cell key of the page before). The
-    answer carries an `ETag`; sent back in `If-None-Match`, it is answered 304 without a
-    body while the page is unchanged, so that polling an unchanged fleet moves no data.
+    and by name; in key order, or sorted across the whole filtered fleet by `sort` before
+    paging (ties by cell key); a page at a time (`after` is the `next_after` of the page
+    before). Every page carries `summary`, the alert counts of every cell that passes the
+    filters, not only of the page. The answer carries an `ETag`; sent back in
+    `If-None-Match`, it is answered 304 without a body while the page is unchanged, so
+    that polling an unchanged fleet moves no data.
 
     Args:
-        after (int | Unset):  Default: 0.
+        after (str | Unset):
         limit (int | Unset):  Default: 100.
+        sort (FleetSort | Unset):
         cell (int | Unset):
         state (SessionState | Unset): running: waiting for the pending cycle's measurement;
             paused: held by an operator;
@@ -140,6 +153,7 @@ def sync_detailed(
     kwargs = _get_kwargs(
         after=after,
         limit=limit,
+        sort=sort,
         cell=cell,
         state=state,
         q=q,
@@ -156,8 +170,9 @@ def sync_detailed(
 def sync(
     *,
     client: AuthenticatedClient | Client,
-    after: int | Unset = 0,
+    after: str | Unset = UNSET,
     limit: int | Unset = 100,
+    sort: FleetSort | Unset = UNSET,
     cell: int | Unset = UNSET,
     state: SessionState | Unset = UNSET,
     q: str | Unset = UNSET,
@@ -165,16 +180,20 @@ def sync(
 ) -> Any | Fleet | Problem | None:
     """The cells with their latest session, a page at a time, for fleet dashboards
 
-     One row per cell, in key order: its key, its name and its latest session as
+     One row per cell: its key, its name and its latest session as
     `GET /v1/sessions/{session_id}` returns it (the active one when the cell has one), or
     null before its first session. Filtered by the state of the latest session, by cell
-    and by name; a page at a time (`after` the last cell key of the page before). The
-    answer carries an `ETag`; sent back in `If-None-Match`, it is answered 304 without a
-    body while the page is unchanged, so that polling an unchanged fleet moves no data.
+    and by name; in key order, or sorted across the whole filtered fleet by `sort` before
+    paging (ties by cell key); a page at a time (`after` is the `next_after` of the page
+    before). Every page carries `summary`, the alert counts of every cell that passes the
+    filters, not only of the page. The answer carries an `ETag`; sent back in
+    `If-None-Match`, it is answered 304 without a body while the page is unchanged, so
+    that polling an unchanged fleet moves no data.
 
     Args:
-        after (int | Unset):  Default: 0.
+        after (str | Unset):
         limit (int | Unset):  Default: 100.
+        sort (FleetSort | Unset):
         cell (int | Unset):
         state (SessionState | Unset): running: waiting for the pending cycle's measurement;
             paused: held by an operator;
@@ -195,6 +214,7 @@ def sync(
         client=client,
         after=after,
         limit=limit,
+        sort=sort,
         cell=cell,
         state=state,
         q=q,
@@ -205,8 +225,9 @@ def sync(
 async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
-    after: int | Unset = 0,
+    after: str | Unset = UNSET,
     limit: int | Unset = 100,
+    sort: FleetSort | Unset = UNSET,
     cell: int | Unset = UNSET,
     state: SessionState | Unset = UNSET,
     q: str | Unset = UNSET,
@@ -214,16 +235,20 @@ async def asyncio_detailed(
 ) -> Response[Any | Fleet | Problem]:
     """The cells with their latest session, a page at a time, for fleet dashboards
 
-     One row per cell, in key order: its key, its name and its latest session as
+     One row per cell: its key, its name and its latest session as
     `GET /v1/sessions/{session_id}` returns it (the active one when the cell has one), or
     null before its first session. Filtered by the state of the latest session, by cell
-    and by name; a page at a time (`after` the last cell key of the page before). The
-    answer carries an `ETag`; sent back in `If-None-Match`, it is answered 304 without a
-    body while the page is unchanged, so that polling an unchanged fleet moves no data.
+    and by name; in key order, or sorted across the whole filtered fleet by `sort` before
+    paging (ties by cell key); a page at a time (`after` is the `next_after` of the page
+    before). Every page carries `summary`, the alert counts of every cell that passes the
+    filters, not only of the page. The answer carries an `ETag`; sent back in
+    `If-None-Match`, it is answered 304 without a body while the page is unchanged, so
+    that polling an unchanged fleet moves no data.
 
     Args:
-        after (int | Unset):  Default: 0.
+        after (str | Unset):
         limit (int | Unset):  Default: 100.
+        sort (FleetSort | Unset):
         cell (int | Unset):
         state (SessionState | Unset): running: waiting for the pending cycle's measurement;
             paused: held by an operator;
@@ -243,6 +268,7 @@ async def asyncio_detailed(
     kwargs = _get_kwargs(
         after=after,
         limit=limit,
+        sort=sort,
         cell=cell,
         state=state,
         q=q,
@@ -257,8 +283,9 @@ async def asyncio_detailed(
 async def asyncio(
     *,
     client: AuthenticatedClient | Client,
-    after: int | Unset = 0,
+    after: str | Unset = UNSET,
     limit: int | Unset = 100,
+    sort: FleetSort | Unset = UNSET,
     cell: int | Unset = UNSET,
     state: SessionState | Unset = UNSET,
     q: str | Unset = UNSET,
@@ -266,16 +293,20 @@ async def asyncio(
 ) -> Any | Fleet | Problem | None:
     """The cells with their latest session, a page at a time, for fleet dashboards
 
-     One row per cell, in key order: its key, its name and its latest session as
+     One row per cell: its key, its name and its latest session as
     `GET /v1/sessions/{session_id}` returns it (the active one when the cell has one), or
     null before its first session. Filtered by the state of the latest session, by cell
-    and by name; a page at a time (`after` the last cell key of the page before). The
-    answer carries an `ETag`; sent back in `If-None-Match`, it is answered 304 without a
-    body while the page is unchanged, so that polling an unchanged fleet moves no data.
+    and by name; in key order, or sorted across the whole filtered fleet by `sort` before
+    paging (ties by cell key); a page at a time (`after` is the `next_after` of the page
+    before). Every page carries `summary`, the alert counts of every cell that passes the
+    filters, not only of the page. The answer carries an `ETag`; sent back in
+    `If-None-Match`, it is answered 304 without a body while the page is unchanged, so
+    that polling an unchanged fleet moves no data.
 
     Args:
-        after (int | Unset):  Default: 0.
+        after (str | Unset):
         limit (int | Unset):  Default: 100.
+        sort (FleetSort | Unset):
         cell (int | Unset):
         state (SessionState | Unset): running: waiting for the pending cycle's measurement;
             paused: held by an operator;
@@ -297,6 +328,7 @@ async def asyncio(
             client=client,
             after=after,
             limit=limit,
+            sort=sort,
             cell=cell,
             state=state,
             q=q,
