@@ -399,14 +399,11 @@ fn alerts_of(session: &SessionBody, now_ms: i64) -> (Vec<&'static str>, u8, Opti
 /// The latest session of a fleet row as `GET /v1/sessions/{id}` answers it: an active one from
 /// memory, an ended one from the status of its final view; `None` if it was deleted since.
 async fn session_of(state: &AppState, row: FleetRow) -> Result<Option<SessionBody>, ApiError> {
-    let Some(record) = row.session else {
+    let Some(session_id) = row.session_id else {
         return Ok(None);
     };
-    if !record.state.is_active()
-        && let Some(status) = row
-            .final_status
-            .as_deref()
-            .and_then(|text| serde_json::from_str::<SessionStatus>(text).ok())
+    if let Some((record, Some(text))) = row.ended
+        && let Ok(status) = serde_json::from_str::<SessionStatus>(&text)
     {
         return Ok(Some(SessionBody {
             session_id: record.session_id,
@@ -420,7 +417,7 @@ async fn session_of(state: &AppState, row: FleetRow) -> Result<Option<SessionBod
             updated_at: record.updated_at,
         }));
     }
-    match state.sessions.view(record.session_id).await {
+    match state.sessions.view(session_id).await {
         Ok(view) => Ok(Some(SessionBody::from(&*view))),
         Err(JobError::SessionNotFound(_)) => Ok(None),
         Err(err) => Err(err.into()),
@@ -701,6 +698,36 @@ fn matches_if_none_match(headers: &HeaderMap, tag: &str) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_remembered_tag_holds_until_its_instant_or_a_change() {
+        let tags = ListTags::default();
+        let now = Instant::now();
+        tags.remember("a".into(), 7, "\"a\"".into(), None);
+        tags.remember("b".into(), 7, "\"b\"".into(), Some(now + STALLED_AFTER));
+        tags.remember("c".into(), 7, "\"c\"".into(), Some(now));
+        assert_eq!(tags.unchanged("a", 7).as_deref(), Some("\"a\""));
+        assert_eq!(tags.unchanged("b", 7).as_deref(), Some("\"b\""));
+        assert_eq!(
+            tags.unchanged("c", 7),
+            None,
+            "a running session has stalled since"
+        );
+        assert_eq!(tags.unchanged("a", 8), None, "something was written since");
+    }
+
+    #[test]
+    fn a_cursor_names_its_sort() {
+        let cursor = Cursor("name".into(), SortKey::Text("press-1".into()), 12);
+        let text = cursor.encode();
+        assert!(text.bytes().all(|b| b.is_ascii_hexdigit()), "{text}");
+        assert_eq!(Cursor::decode(&text, FleetSort::Name).unwrap(), cursor);
+        for sort in [FleetSort::State, FleetSort::Gain, FleetSort::Alerts] {
+            assert!(Cursor::decode(&text, sort).is_err(), "{sort:?}");
+        }
+        assert!(Cursor::decode("7b", FleetSort::Name).is_err());
+        assert!(Cursor::decode("12", FleetSort::Name).is_err());
+    }
 
     #[test]
     fn if_none_match_compares_weakly_and_takes_lists() {

@@ -298,10 +298,11 @@ pub struct FleetRow {
     /// Its name.
     pub name: String,
     /// Its latest session (its active one, when it has one).
-    pub session: Option<SessionRecord>,
-    /// The status part of that session's final view (JSON), once it has ended and the view
-    /// was stored: the fleet needs no more of it, and its history can be long.
-    pub final_status: Option<String>,
+    pub session_id: Option<i64>,
+    /// That session once it has ended, with the status part of its final view (JSON) if
+    /// stored: the fleet needs no more of the view, and its history can be long. `None` for
+    /// an active session, whose row its view in memory holds fresher.
+    pub ended: Option<(SessionRecord, Option<String>)>,
 }
 
 /// Every cell that passes `filter`, in key order, each with its latest session: one query,
@@ -317,7 +318,8 @@ pub async fn fleet(
          latest.session_id, latest.cell_id, latest.task_id, latest.spec, latest.state, \
          latest.stop_reason, latest.cycles_used, latest.nominal_cycle_time_s, \
          latest.best_cycle_time_s, latest.created_at, latest.updated_at, \
-         {status_json latest.final_view} as final_status from cell \
+         case when latest.state in ('running', 'paused') then null \
+             else {status_json latest.final_view} end as final_status from cell \
          left join session as latest on latest.session_id = \
              (select max(session_id) from session where session.cell_id = cell.cell_id) \
          where ($1 is null or cell.cell_id = $1) and ($2 is null or latest.state = $2) \
@@ -332,11 +334,21 @@ pub async fn fleet(
             .bind(filter.name_contains.as_deref());
         rows::all(c, query, |row| {
             let session_id: Option<i64> = row.try_get("session_id")?;
+            let state: Option<String> = row.try_get("state")?;
+            let active = state
+                .as_deref()
+                .and_then(SessionLifecycle::parse)
+                .is_some_and(SessionLifecycle::is_active);
+            // The columns of an active session are not decoded: its view has them.
+            let ended = match session_id {
+                Some(_) if !active => Some((record(row)?, row.try_get("final_status")?)),
+                _ => None,
+            };
             Ok(FleetRow {
                 cell_id: row.try_get("fleet_cell_id")?,
                 name: row.try_get("fleet_cell_name")?,
-                session: session_id.map(|_| record(row)).transpose()?,
-                final_status: row.try_get("final_status")?,
+                session_id,
+                ended,
             })
         })
         .await
