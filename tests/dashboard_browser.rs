@@ -224,8 +224,18 @@ async fn an_alert_beyond_the_first_page_is_announced_for_the_whole_fleet() {
         return;
     };
     // A hundred quiet cells, then one over its limit (34.3 °C) whose name sorts last: by name,
-    // it is on the second page of 100.
-    let server = TestServer::start_anonymous().await;
+    // it is on the second page of 100. Anonymous on loopback, as the quick start, but without
+    // the write rate limit: the setup posts faster than any engineer.
+    let defaults = cycletune::api::Settings::default();
+    let settings = cycletune::api::Settings {
+        auth: cycletune::api::AuthSettings {
+            write_rate_per_s: 0,
+            ..defaults.auth.clone()
+        },
+        ..defaults
+    };
+    let server =
+        TestServer::start_exact(std::sync::Arc::new(common::TestDir::new()), settings).await;
     for n in 0..100 {
         let cell = with(cell_example(), "/name", json!(format!("cell-{n:03}")));
         server.create("/v1/cells", &cell).await;
