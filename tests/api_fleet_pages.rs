@@ -223,9 +223,11 @@ async fn the_session_list_filters_by_cell_name_and_answers_304_while_unchanged()
 }
 
 #[tokio::test]
-async fn a_search_with_a_control_character_is_refused_on_every_list() {
+async fn a_search_with_a_control_character_or_an_overlong_cursor_is_refused() {
     let server = TestServer::start().await;
+    let long_after = format!("/v1/fleet?after={}", "0".repeat(4001));
     for (path, field) in [
+        (long_after.as_str(), "after"),
         ("/v1/fleet?q=press%00", "q"),
         ("/v1/sessions?q=%0Aline", "q"),
         ("/v1/audit?actor=eng%00", "actor"),

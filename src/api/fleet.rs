@@ -234,6 +234,9 @@ enum After {
     Cursor(Cursor),
 }
 
+/// Longest `after` [characters]: the cursor of the longest cell name fits well under it.
+pub const MAX_AFTER_CHARS: usize = 4000;
+
 /// Longest name search `q` [characters].
 pub const MAX_SEARCH_CHARS: usize = 200;
 
@@ -289,7 +292,19 @@ pub(super) async fn fleet(
             continue;
         }
         match name.as_str() {
-            "after" => after = Some(value),
+            "after" => {
+                // The spec's bound: a cursor holds at most a cell name and two numbers.
+                if value.chars().count() > MAX_AFTER_CHARS {
+                    return Err(ApiError::Validation {
+                        field: "after".to_owned(),
+                        detail: format!(
+                            "after: {} characters, at most {MAX_AFTER_CHARS}",
+                            value.chars().count()
+                        ),
+                    });
+                }
+                after = Some(value);
+            }
             "sort" => sort = Some(FleetSort::parse(value)?),
             "cell" => filter.cell_id = Some(parse_cell(value)?),
             "state" => filter.state = Some(parse_state(value)?),
