@@ -23,7 +23,11 @@ async fn fresh_store() -> (Store, TestDir) {
 
 /// A cell, a task and a running session on it: the session's key.
 async fn running_session(store: &Store) -> (i64, i64, i64) {
-    let cell: CellSpec = serde_json::from_value(cell_example()).unwrap();
+    running_session_on(store, serde_json::from_value(cell_example()).unwrap()).await
+}
+
+/// The cell `cell`, a task and a running session on it: their keys.
+async fn running_session_on(store: &Store, cell: CellSpec) -> (i64, i64, i64) {
     let task = task_spec(&task_example());
     let spec = session_spec(&json!({"generator": {"kind": "bang_zero_bang"}}));
     let mut tx = store.write().await.unwrap();
@@ -119,19 +123,7 @@ async fn searches_by_cell_name_fold_ascii_case_only_on_both_engines() {
     let (store, _dir) = fresh_store().await;
     let mut cell: CellSpec = serde_json::from_value(cell_example()).unwrap();
     cell.name = "Zelle Ä-7".to_owned();
-    let task = task_spec(&task_example());
-    let spec = session_spec(&json!({"generator": {"kind": "bang_zero_bang"}}));
-    let mut tx = store.write().await.unwrap();
-    let cell_id = cells::insert(&mut tx, &cell).await.unwrap().cell_id;
-    let task_id = tasks::insert(&mut tx, cell_id, &task)
-        .await
-        .unwrap()
-        .task_id;
-    let session = sessions::insert(&mut tx, cell_id, task_id, &spec, &cell, &task)
-        .await
-        .unwrap()
-        .session_id;
-    tx.commit().await.unwrap();
+    let (_, _, session) = running_session_on(&store, cell).await;
     let mut conn = store.read().await.unwrap();
     for (search, found) in [
         ("zELLE ä", false),

@@ -154,14 +154,7 @@ impl Adaptation {
             return;
         };
         let objective = measured.objective;
-        let better = self.improves_on_center(&measured, feasible);
-        self.observed.push(Observed {
-            tag,
-            point: point.to_vec(),
-            measured,
-            model,
-            feasible,
-        });
+        let better = self.remember(tag, point, measured, model, feasible);
         if !better {
             // A miss the noise explains says nothing against the model: it only shrinks the
             // trust region, so that a noisy session converges instead of handing over.
@@ -221,6 +214,20 @@ impl Adaptation {
         model: Evaluation,
         feasible: bool,
     ) {
+        if self.remember(tag, point, measured, model, feasible) {
+            self.center = Some(self.observed.len() - 1);
+        }
+    }
+
+    /// Keeps a measured point for the modifiers' fits: whether it improves on the centre.
+    fn remember(
+        &mut self,
+        tag: usize,
+        point: &[f64],
+        measured: Evaluation,
+        model: Evaluation,
+        feasible: bool,
+    ) -> bool {
         let better = self.improves_on_center(&measured, feasible);
         self.observed.push(Observed {
             tag,
@@ -229,9 +236,7 @@ impl Adaptation {
             model,
             feasible,
         });
-        if better {
-            self.center = Some(self.observed.len() - 1);
-        }
+        better
     }
 
     /// The same strategy with a trust region `radius` box widths wide at first, for a start

@@ -44,9 +44,10 @@ use std::time::{Duration, Instant};
 use prometheus_client::encoding::EncodeLabelSet;
 use prometheus_client::metrics::family::Family;
 use prometheus_client::metrics::histogram::{Histogram, exponential_buckets};
-use sqlx::postgres::{PgConnectOptions, PgPool, PgPoolOptions};
-use sqlx::sqlite::{SqliteConnectOptions, SqliteJournalMode, SqlitePoolOptions, SqliteSynchronous};
-use sqlx::{Database, Pool, SqlitePool};
+use sqlx::pool::PoolOptions;
+use sqlx::postgres::{PgConnectOptions, PgPool};
+use sqlx::sqlite::{SqliteConnectOptions, SqliteJournalMode, SqliteSynchronous};
+use sqlx::{Database, Pool, Postgres, Sqlite, SqlitePool};
 
 pub use db::{Backend, Conn, Connection, Location, Transaction};
 pub use error::StoreError;
@@ -67,6 +68,23 @@ pub static MIGRATOR: sqlx::migrate::Migrator = sqlx::migrate!("./migrations");
 
 /// The PostgreSQL migrations under `migrations/postgres/`, embedded in the binary.
 pub static POSTGRES_MIGRATOR: sqlx::migrate::Migrator = sqlx::migrate!("./migrations/postgres");
+
+/// The one write connection of a store, on either engine: kept open for the process's life.
+fn writer_options<DB: Database>() -> PoolOptions<DB> {
+    PoolOptions::new()
+        .max_connections(1)
+        .min_connections(1)
+        .idle_timeout(None)
+        .max_lifetime(None)
+        .acquire_timeout(POOL_TIMEOUT)
+}
+
+/// The read connections of a store, on either engine.
+fn reader_options<DB: Database>() -> PoolOptions<DB> {
+    PoolOptions::new()
+        .max_connections(MAX_CONNECTIONS)
+        .acquire_timeout(POOL_TIMEOUT)
+}
 
 /// Names a connection pool of the store in the metrics: `read` or `write`.
 #[derive(Debug, Clone, Hash, PartialEq, Eq, EncodeLabelSet)]
@@ -174,19 +192,12 @@ impl Store {
             }
         };
         // The writer first: it creates the file, and migrates it before any reader opens.
-        let writer = SqlitePoolOptions::new()
-            .max_connections(1)
-            .min_connections(1)
-            .idle_timeout(None)
-            .max_lifetime(None)
-            .acquire_timeout(POOL_TIMEOUT)
+        let writer = writer_options::<Sqlite>()
             .connect_with(options.clone())
             .await
             .map_err(open_error)?;
         MIGRATOR.run(&writer).await?;
-        let pool = SqlitePoolOptions::new()
-            .max_connections(MAX_CONNECTIONS)
-            .acquire_timeout(POOL_TIMEOUT)
+        let pool = reader_options::<Sqlite>()
             .connect_with(options)
             .await
             .map_err(open_error)?;
@@ -209,19 +220,12 @@ impl Store {
         let options = PgConnectOptions::from_str(url)
             .map_err(connect_error)?
             .application_name("cycletune");
-        let writer = PgPoolOptions::new()
-            .max_connections(1)
-            .min_connections(1)
-            .idle_timeout(None)
-            .max_lifetime(None)
-            .acquire_timeout(POOL_TIMEOUT)
+        let writer = writer_options::<Postgres>()
             .connect_with(options.clone())
             .await
             .map_err(connect_error)?;
         POSTGRES_MIGRATOR.run(&writer).await?;
-        let pool = PgPoolOptions::new()
-            .max_connections(MAX_CONNECTIONS)
-            .acquire_timeout(POOL_TIMEOUT)
+        let pool = reader_options::<Postgres>()
             .connect_with(options)
             .await
             .map_err(connect_error)?;
