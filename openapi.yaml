@@ -2156,7 +2156,19 @@ components:
         acceleration:
           type: number
           exclusiveMinimum: 0
-          description: Largest joint acceleration [rad/s²].
+          description: |
+            Largest joint acceleration while the joint speeds up or starts [rad/s²]; it also
+            caps braking when `deceleration` is not given.
+        deceleration:
+          type: number
+          exclusiveMinimum: 0
+          description: |
+            Largest joint deceleration while the joint slows down (q̈·q̇ < 0) [rad/s²], for
+            controllers that brake at another rate than they speed up; absent means
+            `acceleration`. BANG-zero-BANG motions brake at it; the spline and convex generators,
+            whose constraints cannot tell braking from speeding up, hold |q̈| to the smaller of
+            the two; a joint that turns back along a curved path is held to the smaller at
+            every instant.
         torque:
           type: number
           exclusiveMinimum: 0
@@ -2343,7 +2355,14 @@ components:
               description: |
                 Acceleration limit per moving joint, as the controller's data sheet gives them
                 [rad/s²]: one per moving joint, in chain order; it wins over the URDF and
-                `default_acceleration`. The same limit caps the deceleration.
+                `default_acceleration`. It also caps braking unless `deceleration` is given.
+            deceleration:
+              type: array
+              items: {type: number, exclusiveMinimum: 0}
+              description: |
+                Deceleration limit per moving joint [rad/s²]: one per moving joint, in chain
+                order, for controllers that brake at another rate than they speed up (see
+                JointLimits.deceleration). Absent or empty: the acceleration limits cap braking.
             payload:
               $ref: "#/components/schemas/RigidBody"
               description: |
@@ -2762,8 +2781,8 @@ components:
       required: [joint, quantity, peak, limit, time]
       properties:
         joint: {type: integer}
-        quantity: {type: string, enum: [velocity, acceleration, torque]}
-        peak: {type: number, description: "Maximum of |q̇|, |q̈| or |Γ| over the motion [rad/s, rad/s², N·m]."}
+        quantity: {type: string, enum: [velocity, acceleration, deceleration, torque]}
+        peak: {type: number, description: "Maximum over the motion of |q̇|, |q̈| (while the joint speeds up for acceleration, while it slows down for deceleration) or |Γ| [rad/s, rad/s², N·m]."}
         limit: {type: number, description: "The joint's limit [same unit]."}
         time: {type: number, description: "When the peak is reached [s]."}
     Profile:
@@ -2907,7 +2926,7 @@ components:
           type: number
           exclusiveMinimum: 0
           maximum: 100
-          description: Deceleration [% of the joint acceleration limits].
+          description: Deceleration [% of the joint deceleration limits, which are the acceleration limits unless the cell gives its own].
     # Optimization sessions (issue 6).
     SessionStart:
       type: object

@@ -23,6 +23,7 @@ fn one_axis() -> (Axis, ThermalModel, Vec<JointLimits>) {
         position_max: 3.0,
         velocity: 6.0,
         acceleration: 30.0,
+        deceleration: None,
         torque: 300.0,
     };
     let robot = IndependentAxes::new(vec![AxisModel {

@@ -112,6 +112,11 @@ fn invalid_cells() -> Vec<(&'static str, Value, &'static str)> {
             "robot.axes[0].limits.acceleration",
         ),
         (
+            "zero deceleration limit",
+            at("/robot/axes/0/limits/deceleration", json!(0.0)),
+            "robot.axes[0].limits.deceleration",
+        ),
+        (
             "zero torque limit",
             at("/robot/axes/0/limits/torque", json!(0.0)),
             "robot.axes[0].limits.torque",

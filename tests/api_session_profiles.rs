@@ -358,6 +358,7 @@ fn the_last_sample_of_a_motion_is_its_end() {
         position_max: 3.0,
         velocity: 10.0,
         acceleration: 50.0,
+        deceleration: None,
         torque: 1000.0,
     };
     let (inertia, viscous, coulomb) = (3.5, 1.2, 6.0);

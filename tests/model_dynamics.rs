@@ -55,6 +55,7 @@ fn wide_limits() -> JointLimits {
         position_max: 10.0,
         velocity: 10.0,
         acceleration: 100.0,
+        deceleration: None,
         torque: 1000.0,
     }
 }

@@ -288,3 +288,47 @@ fn urdf_per_joint_accelerations_win_and_must_match_the_chain() {
         assert_eq!(err.field(), field, "{err}");
     }
 }
+
+#[test]
+fn urdf_per_joint_decelerations_cap_braking_and_must_match_the_chain() {
+    let two = urdf(
+        &(joint("j1", "revolute", "a", "b") + &joint("j2", "revolute", "b", "c")),
+        &["a", "b", "c"],
+    );
+    let options = UrdfOptions {
+        default_acceleration: Some(5.0),
+        deceleration: vec![2.0, 9.0],
+        ..UrdfOptions::default()
+    };
+    let arm = SerialArm::from_urdf(&two, &options).unwrap();
+    let braking: Vec<f64> = arm.limits().iter().map(|l| l.braking()).collect();
+    assert_eq!(braking, vec![2.0, 9.0]);
+    let either: Vec<f64> = arm.limits().iter().map(|l| l.either_way()).collect();
+    assert_eq!(either, vec![2.0, 5.0]);
+
+    // Without the list the acceleration limit caps braking.
+    let options = UrdfOptions {
+        default_acceleration: Some(5.0),
+        ..UrdfOptions::default()
+    };
+    let arm = SerialArm::from_urdf(&two, &options).unwrap();
+    assert!(
+        arm.limits()
+            .iter()
+            .all(|l| l.deceleration.is_none() && l.braking() == 5.0)
+    );
+
+    for (list, field) in [
+        (vec![3.0], "options.deceleration"),
+        (vec![3.0, -1.0], "options.deceleration[1]"),
+        (vec![f64::INFINITY, 2.0], "options.deceleration[0]"),
+    ] {
+        let options = UrdfOptions {
+            default_acceleration: Some(5.0),
+            deceleration: list,
+            ..UrdfOptions::default()
+        };
+        let err = SerialArm::from_urdf(&two, &options).unwrap_err();
+        assert_eq!(err.field(), field, "{err}");
+    }
+}

@@ -116,6 +116,7 @@ fn nominal(velocity: f64, acceleration: f64) -> JointLimits {
         position_max: 5.0,
         velocity,
         acceleration,
+        deceleration: None,
         torque: 100.0,
     }
 }

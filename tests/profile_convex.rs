@@ -116,6 +116,7 @@ fn torque_and_velocity_limits_come_within_a_tenth_of_a_percent_of_bang_bang() {
             position_max: 10.0,
             velocity: v_max,
             acceleration: 1e6,
+            deceleration: None,
             torque: tau,
         }];
         let exact = bang_bang_time(j, fv, fs, tau, v_max, dq);

@@ -15,6 +15,7 @@ fn limits(velocity: f64, acceleration: f64, torque: f64) -> JointLimits {
         position_max: 5.0,
         velocity,
         acceleration,
+        deceleration: None,
         torque,
     }
 }

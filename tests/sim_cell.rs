@@ -146,31 +146,49 @@ fn unperturbed_measurement_equals_the_model_prediction() {
 #[test]
 fn nominal_durations_follow_the_most_limiting_joint() {
     // Trapezoid along λ with v = min_k pct·v_k/|Δq_k| (same for a, d); t = 1/v + v/(2a) + v/(2d)
-    // when it cruises (§4.1), √(2/a) + √(2/d)·… otherwise.
-    let request = nominal_request();
+    // when it cruises (§4.1), √(2/a) + √(2/d)·… otherwise. The braking phase takes the joints'
+    // deceleration limits: the acceleration limits, or 60 % of them on a cell that gives its own.
     let task = pick_and_place();
-    let axes = axes();
-    for (motion, spec) in request.motions.iter().zip(&task.motions) {
-        let limit = |pct: f64, cap: &dyn Fn(&cycletune::model::AxisModel) -> f64| {
-            axes.iter()
-                .enumerate()
-                .map(|(k, a)| pct / 100.0 * cap(a) / (spec.end[k] - spec.start[k]).abs())
-                .fold(f64::INFINITY, f64::min)
-        };
-        let v = limit(spec.nominal.velocity_pct, &|a| a.limits.velocity);
-        let acc = limit(spec.nominal.acceleration_pct, &|a| a.limits.acceleration);
-        let dec = limit(spec.nominal.deceleration_pct, &|a| a.limits.acceleration);
-        let expected = if v * v * (0.5 / acc + 0.5 / dec) <= 1.0 {
-            1.0 / v + v / (2.0 * acc) + v / (2.0 * dec)
-        } else {
-            let peak = (2.0 * acc * dec / (acc + dec)).sqrt();
-            peak / acc + peak / dec
-        };
-        assert!(
-            (motion.duration_s - expected).abs() < 1e-12 * expected,
-            "{} vs {expected}",
-            motion.duration_s
-        );
+    let braking_at_60 = || {
+        let axes: Vec<_> = axes()
+            .into_iter()
+            .map(|mut a| {
+                a.limits.deceleration = Some(0.6 * a.limits.acceleration);
+                a
+            })
+            .collect();
+        let limits = axes.iter().map(|a| a.limits.clone()).collect();
+        let robot = cycletune::model::IndependentAxes::new(axes.clone()).unwrap();
+        let cell = CellModel::new(Arc::new(robot), limits, cell().thermal().clone()).unwrap();
+        (axes, cell)
+    };
+    for (axes, cell) in [(axes(), cell()), braking_at_60()] {
+        let engine = Engine::new(cell, &task, spec(false)).unwrap();
+        let request = engine.pending().unwrap().clone();
+        for (motion, spec) in request.motions.iter().zip(&task.motions) {
+            let limit = |pct: f64, cap: &dyn Fn(&cycletune::model::AxisModel) -> f64| {
+                axes.iter()
+                    .enumerate()
+                    .map(|(k, a)| pct / 100.0 * cap(a) / (spec.end[k] - spec.start[k]).abs())
+                    .fold(f64::INFINITY, f64::min)
+            };
+            let v = limit(spec.nominal.velocity_pct, &|a| a.limits.velocity);
+            let acc = limit(spec.nominal.acceleration_pct, &|a| a.limits.acceleration);
+            let dec = limit(spec.nominal.deceleration_pct, &|a| {
+                a.limits.deceleration.unwrap_or(a.limits.acceleration)
+            });
+            let expected = if v * v * (0.5 / acc + 0.5 / dec) <= 1.0 {
+                1.0 / v + v / (2.0 * acc) + v / (2.0 * dec)
+            } else {
+                let peak = (2.0 * acc * dec / (acc + dec)).sqrt();
+                peak / acc + peak / dec
+            };
+            assert!(
+                (motion.duration_s - expected).abs() < 1e-12 * expected,
+                "{} vs {expected}",
+                motion.duration_s
+            );
+        }
     }
 }
 
@@ -553,6 +571,7 @@ fn single_axis(inertia: f64, viscous: f64, coulomb: f64) -> CellModel {
         position_max: 1000.0,
         velocity: 1000.0,
         acceleration: 1000.0,
+        deceleration: None,
         torque: 1e6,
     };
     let robot = IndependentAxes::new(vec![AxisModel {
@@ -743,6 +762,7 @@ fn gravity_link(mass: f64, length: f64, viscous: f64, coulomb: f64) -> CellModel
         position_max: 1000.0,
         velocity: 1000.0,
         acceleration: 1000.0,
+        deceleration: None,
         torque: 1e6,
     };
     let spec: cycletune::model::SerialArmSpec = serde_json::from_value(serde_json::json!({

@@ -265,6 +265,7 @@ pub(crate) mod tests {
                 position_max: 2.8,
                 velocity: 4.0,
                 acceleration: 20.0,
+                deceleration: None,
                 torque,
             },
         };

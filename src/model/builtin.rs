@@ -48,6 +48,7 @@ pub fn rx90_axis1() -> IndependentAxes {
             position_max: 160f64.to_radians(),
             velocity: 6.0,
             acceleration: 30.0,
+            deceleration: None,
             torque: 300.0,
         },
     }])
@@ -161,6 +162,7 @@ pub fn puma560_spec() -> SerialArmSpec {
                     position_max: f64::to_radians(position_deg[i].1),
                     velocity: velocity[i],
                     acceleration: acceleration[i],
+                    deceleration: None,
                     torque: torque[i],
                 },
             }

@@ -209,8 +209,12 @@ pub struct JointLimits {
     pub position_max: f64,
     /// Largest joint speed [rad/s].
     pub velocity: f64,
-    /// Largest joint acceleration [rad/s²].
+    /// Largest joint acceleration [rad/s²]; it also caps braking when `deceleration` is unset.
     pub acceleration: f64,
+    /// Largest joint deceleration, while the joint slows down (q̈·q̇ < 0) [rad/s²]; unset means
+    /// `acceleration`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub deceleration: Option<f64>,
     /// Largest joint torque [N·m].
     pub torque: f64,
 }
@@ -231,7 +235,22 @@ impl JointLimits {
         }
         positive(format!("{prefix}.velocity"), self.velocity)?;
         positive(format!("{prefix}.acceleration"), self.acceleration)?;
+        if let Some(deceleration) = self.deceleration {
+            positive(format!("{prefix}.deceleration"), deceleration)?;
+        }
         positive(format!("{prefix}.torque"), self.torque)
+    }
+
+    /// The limit on |q̈| while the joint slows down [rad/s²].
+    pub fn braking(&self) -> f64 {
+        self.deceleration.unwrap_or(self.acceleration)
+    }
+
+    /// The limit on |q̈| that holds whichever way the joint moves: the smaller of the
+    /// acceleration and deceleration limits [rad/s²]. Generators whose constraints cannot tell
+    /// speeding up from slowing down (the splines, the convex grid) enforce it.
+    pub fn either_way(&self) -> f64 {
+        self.acceleration.min(self.braking())
     }
 }
 
@@ -326,6 +345,7 @@ mod tests {
                 position_max: 3.0,
                 velocity: 4.0,
                 acceleration: 20.0,
+                deceleration: None,
                 torque: 300.0,
             },
         }

@@ -41,6 +41,11 @@ pub struct UrdfOptions {
     /// `default_acceleration`. Empty means those.
     #[serde(default)]
     pub acceleration: Vec<f64>,
+    /// Deceleration limit per moving joint, for controllers that brake at another rate than
+    /// they speed up [rad/s²]; when set, one per moving joint. Empty means the acceleration
+    /// limits cap braking too.
+    #[serde(default)]
+    pub deceleration: Vec<f64>,
     /// Payload on the flange, in the frame of the tip link (the last link of the chain, past
     /// any fixed flange or tool links).
     #[serde(default)]
@@ -59,6 +64,7 @@ impl Default for UrdfOptions {
             gear_ratio: Vec::new(),
             default_acceleration: None,
             acceleration: Vec::new(),
+            deceleration: Vec::new(),
             payload: None,
         }
     }
@@ -271,11 +277,22 @@ impl SerialArm {
                             reason: "the URDF gives no acceleration limit and options.default_acceleration is not set".into(),
                         })?
                     };
+                    let deceleration = match options.deceleration.get(k) {
+                        Some(&d) if !(d.is_finite() && d > 0.0) => {
+                            return Err(ModelError::OutOfRange {
+                                field: format!("options.deceleration[{k}]"),
+                                value: d,
+                                requirement: "must be finite and positive",
+                            });
+                        }
+                        other => other.copied(),
+                    };
                     let joint_limits = JointLimits {
                         position_min: lower,
                         position_max: upper,
                         velocity: limit.velocity,
                         acceleration,
+                        deceleration,
                         torque: limit.effort,
                     };
                     joint_limits.validate(&format!("{field}.limit"))?;
@@ -330,6 +347,13 @@ impl SerialArm {
                 field: "options.acceleration".into(),
                 expected: chain.len(),
                 actual: options.acceleration.len(),
+            });
+        }
+        if !options.deceleration.is_empty() && options.deceleration.len() != chain.len() {
+            return Err(ModelError::Shape {
+                field: "options.deceleration".into(),
+                expected: chain.len(),
+                actual: options.deceleration.len(),
             });
         }
         if options.gear_ratio.len() > chain.len() {

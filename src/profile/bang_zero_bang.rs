@@ -329,7 +329,7 @@ fn unchecked(
                     nominal[k].acceleration * acceleration_pct / 100.0
                 }),
                 deceleration: DVector::from_fn(axes, |k, _| {
-                    nominal[k].acceleration * deceleration_pct / 100.0
+                    nominal[k].braking() * deceleration_pct / 100.0
                 }),
             }
         }
@@ -359,7 +359,8 @@ fn from_joint_caps(dynamics: &dyn PathDynamics, caps: &JointCaps) -> Result<Prof
     }
     let checks = LimitSet {
         velocity: Some(caps.velocity.clone()),
-        acceleration: Some(caps.acceleration.zip_map(&caps.deceleration, f64::max)),
+        acceleration: Some(caps.acceleration.clone()),
+        deceleration: Some(caps.deceleration.clone()),
         torque: None,
         position: None,
     };

@@ -708,7 +708,7 @@ pub fn convex_optimum(
         headroom: thermal.headroom().iter().copied().collect(),
         budget,
         velocity: per_axis(settings.enforce_velocity, |l| l.velocity),
-        acceleration: per_axis(settings.enforce_acceleration, |l| l.acceleration),
+        acceleration: per_axis(settings.enforce_acceleration, JointLimits::either_way),
         torque: per_axis(settings.enforce_torque, |l| l.torque),
     };
 
@@ -851,6 +851,7 @@ pub fn convex_optimum(
             .acceleration
             .as_ref()
             .map(|v| nalgebra::DVector::from_vec(v.clone())),
+        deceleration: None,
         torque: problem
             .torque
             .as_ref()
@@ -890,7 +891,9 @@ pub fn convex_optimum(
                 };
                 let enforced = |kind: LimitKind| match kind {
                     LimitKind::Velocity => settings.enforce_velocity,
-                    LimitKind::Acceleration => settings.enforce_acceleration,
+                    LimitKind::Acceleration | LimitKind::Deceleration => {
+                        settings.enforce_acceleration
+                    }
                     LimitKind::Torque => settings.enforce_torque,
                 };
                 return match slowest

@@ -211,7 +211,10 @@ pub struct ProfileEvaluation {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub(crate) struct LimitSet {
     pub velocity: Option<DVector<f64>>,
+    /// |q̈| while speeding up; also while braking when `deceleration` is `None`.
     pub acceleration: Option<DVector<f64>>,
+    /// |q̈| while braking.
+    pub deceleration: Option<DVector<f64>>,
     pub torque: Option<DVector<f64>>,
     pub position: Option<(DVector<f64>, DVector<f64>)>,
 }
@@ -223,6 +226,7 @@ impl LimitSet {
         Self {
             velocity: Some(DVector::from_fn(n, |k, _| limits[k].velocity)),
             acceleration: Some(DVector::from_fn(n, |k, _| limits[k].acceleration)),
+            deceleration: Some(DVector::from_fn(n, |k, _| limits[k].braking())),
             torque: Some(DVector::from_fn(n, |k, _| limits[k].torque)),
             position: Some((
                 DVector::from_fn(n, |k, _| limits[k].position_min),
@@ -560,24 +564,76 @@ fn peak_values(peaks: &JointPeaks) -> [Vec<f64>; 3] {
     ]
 }
 
+/// The acceleration checks of joint `k` under an acceleration and a deceleration limit:
+/// (kind, peak, limit) pairs. A joint that turns back slows down and speeds up at the same
+/// instant, so its every |q̈| is held to the smaller of the two.
+fn acceleration_checks(
+    peaks: &JointPeaks,
+    k: usize,
+    acceleration: Option<f64>,
+    deceleration: Option<f64>,
+) -> Vec<(LimitKind, Peak, f64)> {
+    let deceleration = deceleration.or(acceleration);
+    let (Some(all), Some(up), Some(down)) = (
+        peaks.acceleration.get(k),
+        peaks.speeding_up.get(k),
+        peaks.braking.get(k),
+    ) else {
+        return Vec::new();
+    };
+    if peaks.reverses.get(k) == Some(&true) {
+        return match (acceleration, deceleration) {
+            (Some(a), Some(d)) if d < a => vec![(LimitKind::Deceleration, *all, d)],
+            (Some(a), _) => vec![(LimitKind::Acceleration, *all, a)],
+            (None, Some(d)) => vec![(LimitKind::Deceleration, *all, d)],
+            (None, None) => Vec::new(),
+        };
+    }
+    let mut checks = Vec::new();
+    if let Some(a) = acceleration {
+        checks.push((LimitKind::Acceleration, *up, a));
+    }
+    if let Some(d) = deceleration {
+        checks.push((LimitKind::Deceleration, *down, d));
+    }
+    checks
+}
+
 fn check_peaks(peaks: &JointPeaks, limits: &LimitSet) -> Result<(), ProfileError> {
-    let checks = [
-        ("velocity", &limits.velocity, &peaks.velocity),
-        ("acceleration", &limits.acceleration, &peaks.acceleration),
-        ("torque", &limits.torque, &peaks.torque),
-    ];
-    for (name, bound, peaks) in checks {
-        if let Some(bound) = bound {
-            for (k, peak) in peaks.iter().enumerate() {
-                let limit = bound[k] * (1.0 + LIMIT_TOLERANCE);
-                if !(peak.value <= limit) {
-                    return Err(verification(
-                        &format!("{name} of joint {k} at t = {:.6} s", peak.time),
-                        peak.value,
-                        bound[k],
-                    ));
-                }
-            }
+    let bound = |b: &Option<DVector<f64>>, k: usize| b.as_ref().map(|b| b[k]);
+    let mut checks = Vec::new();
+    for k in 0..peaks.velocity.len() {
+        if let Some(limit) = bound(&limits.velocity, k) {
+            checks.push((k, LimitKind::Velocity, peaks.velocity[k], limit));
+        }
+        let accelerations = acceleration_checks(
+            peaks,
+            k,
+            bound(&limits.acceleration, k),
+            bound(&limits.deceleration, k),
+        );
+        checks.extend(
+            accelerations
+                .into_iter()
+                .map(|(kind, peak, limit)| (k, kind, peak, limit)),
+        );
+        if let Some(limit) = bound(&limits.torque, k) {
+            checks.push((k, LimitKind::Torque, peaks.torque[k], limit));
+        }
+    }
+    // Velocities first, then accelerations, then torques, the order messages have named them.
+    checks.sort_by_key(|(_, kind, _, _)| match kind {
+        LimitKind::Velocity => 0,
+        LimitKind::Acceleration | LimitKind::Deceleration => 1,
+        LimitKind::Torque => 2,
+    });
+    for (k, kind, peak, limit) in checks {
+        if !(peak.value <= limit * (1.0 + LIMIT_TOLERANCE)) {
+            return Err(verification(
+                &format!("{} of joint {k} at t = {:.6} s", kind.name(), peak.time),
+                peak.value,
+                limit,
+            ));
         }
     }
     Ok(())
@@ -587,18 +643,21 @@ fn check_peaks(peaks: &JointPeaks, limits: &LimitSet) -> Result<(), ProfileError
 pub(crate) fn excesses(peaks: &JointPeaks, limits: &[JointLimits]) -> Vec<LimitExcess> {
     let mut out = Vec::new();
     for (k, joint) in limits.iter().enumerate() {
-        for (quantity, peak, limit) in [
-            (LimitKind::Velocity, peaks.velocity.get(k), joint.velocity),
-            (
-                LimitKind::Acceleration,
-                peaks.acceleration.get(k),
-                joint.acceleration,
-            ),
-            (LimitKind::Torque, peaks.torque.get(k), joint.torque),
-        ] {
-            if let Some(peak) = peak
-                && !(peak.value <= limit * (1.0 + LIMIT_TOLERANCE))
-            {
+        let mut checks = Vec::new();
+        if let Some(peak) = peaks.velocity.get(k) {
+            checks.push((LimitKind::Velocity, *peak, joint.velocity));
+        }
+        checks.extend(acceleration_checks(
+            peaks,
+            k,
+            Some(joint.acceleration),
+            Some(joint.braking()),
+        ));
+        if let Some(peak) = peaks.torque.get(k) {
+            checks.push((LimitKind::Torque, *peak, joint.torque));
+        }
+        for (quantity, peak, limit) in checks {
+            if !(peak.value <= limit * (1.0 + LIMIT_TOLERANCE)) {
                 out.push(LimitExcess {
                     joint: k,
                     quantity,

@@ -514,6 +514,7 @@ pub fn optimal_spline(
     let base_law = if settings.enforce_velocity || settings.enforce_acceleration {
         let velocity = per_axis(|l| l.velocity);
         let acceleration = per_axis(|l| l.acceleration);
+        let deceleration = per_axis(JointLimits::braking);
         let big = |enforced: bool, v: &DVector<f64>| -> Vec<f64> {
             v.iter().map(|&x| if enforced { x } else { 1e12 }).collect()
         };
@@ -523,7 +524,7 @@ pub fn optimal_spline(
             &BangZeroBangLimits::Joint {
                 velocity: big(settings.enforce_velocity, &velocity),
                 acceleration: big(settings.enforce_acceleration, &acceleration),
-                deceleration: big(settings.enforce_acceleration, &acceleration),
+                deceleration: big(settings.enforce_acceleration, &deceleration),
             },
         )?;
         match profile.law {
@@ -583,7 +584,7 @@ pub fn optimal_spline(
         thermal_scale: headroom.map(|h| h * base_duration),
         time_scale: base_duration,
         velocity: per_axis(|l| l.velocity),
-        acceleration: per_axis(|l| l.acceleration),
+        acceleration: per_axis(JointLimits::either_way),
         torque: per_axis(|l| l.torque),
         min_interval: 0.0,
     };
@@ -689,6 +690,7 @@ pub fn optimal_spline(
         acceleration: settings
             .enforce_acceleration
             .then(|| problem.acceleration.clone()),
+        deceleration: None,
         torque: settings.enforce_torque.then(|| problem.torque.clone()),
         position: None,
     };
@@ -725,7 +727,9 @@ pub fn optimal_spline(
                 let slowest = build(&stretched(1.0 + 1e-4 * 2f64.powi(19)))?;
                 let enforced = |kind: LimitKind| match kind {
                     LimitKind::Velocity => settings.enforce_velocity,
-                    LimitKind::Acceleration => settings.enforce_acceleration,
+                    LimitKind::Acceleration | LimitKind::Deceleration => {
+                        settings.enforce_acceleration
+                    }
                     LimitKind::Torque => settings.enforce_torque,
                 };
                 let excesses = slowest.limit_excesses(dynamics, limits);
@@ -862,7 +866,7 @@ mod tests {
             thermal_scale: headroom.map(|h| h * 0.8),
             time_scale: 0.8,
             velocity: per_axis(|l| l.velocity),
-            acceleration: per_axis(|l| l.acceleration),
+            acceleration: per_axis(JointLimits::either_way),
             torque: per_axis(|l| l.torque),
             min_interval: 0.0,
         };

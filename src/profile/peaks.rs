@@ -60,8 +60,10 @@ pub enum JointLimitMode {
 pub enum LimitKind {
     /// Joint velocity |q̇| [rad/s].
     Velocity,
-    /// Joint acceleration |q̈| [rad/s²].
+    /// Joint acceleration |q̈| while the joint speeds up [rad/s²].
     Acceleration,
+    /// Joint deceleration |q̈| while the joint slows down [rad/s²].
+    Deceleration,
     /// Joint torque |Γ| [N·m].
     Torque,
 }
@@ -72,6 +74,7 @@ impl LimitKind {
         match self {
             Self::Velocity => "velocity",
             Self::Acceleration => "acceleration",
+            Self::Deceleration => "deceleration",
             Self::Torque => "torque",
         }
     }
@@ -80,7 +83,7 @@ impl LimitKind {
     pub fn unit(self) -> &'static str {
         match self {
             Self::Velocity => "rad/s",
-            Self::Acceleration => "rad/s²",
+            Self::Acceleration | Self::Deceleration => "rad/s²",
             Self::Torque => "N·m",
         }
     }
@@ -106,14 +109,26 @@ pub struct LimitExcess {
 pub struct JointPeaks {
     /// Peak |q̇_k| per axis [rad/s].
     pub velocity: Vec<Peak>,
-    /// Peak |q̈_k| per axis [rad/s²].
+    /// Peak |q̈_k| per axis [rad/s²]: the larger of `speeding_up` and `braking`.
     pub acceleration: Vec<Peak>,
+    /// Peak |q̈_k| per axis while the joint speeds up or starts (q̈_k·q̇_k ≥ 0) [rad/s²].
+    pub speeding_up: Vec<Peak>,
+    /// Peak |q̈_k| per axis while the joint slows down (q̈_k·q̇_k < 0) [rad/s²].
+    pub braking: Vec<Peak>,
+    /// Per axis, whether the joint turns back somewhere along the path (q̇_k changes sign),
+    /// where it slows down and speeds up at the same instant.
+    pub reverses: Vec<bool>,
     /// Peak |Γ_k| per axis, Coulomb friction on while moving [N·m].
     pub torque: Vec<Peak>,
 }
 
-/// q̇, q̈ and the torque of a moving robot (Coulomb friction in the direction of motion).
-pub(crate) fn moving_quantities(dynamics: &dyn PathDynamics, path: PathState) -> [DVector<f64>; 3] {
+/// q̇, q̈ and Γ of a robot at one instant, and the path tangent Q'.
+type Sample = ([DVector<f64>; 3], DVector<f64>);
+
+/// q̇, q̈ and the torque of a moving robot (Coulomb friction in the direction of motion), and
+/// the path tangent Q'(λ), whose sign is the direction of each joint's motion (λ̇ ≥ 0), also
+/// at the ends where λ̇ = 0.
+fn moving_sample(dynamics: &dyn PathDynamics, path: PathState) -> Sample {
     let terms = dynamics.terms(path.position);
     let curvature = dynamics.path().second_derivative(path.position);
     let speed = path.speed.max(0.0);
@@ -124,16 +139,37 @@ pub(crate) fn moving_quantities(dynamics: &dyn PathDynamics, path: PathState) ->
         + &terms.viscous * speed
         + &terms.coulomb
         + &terms.gravity;
-    [velocity, acceleration, torque]
+    ([velocity, acceleration, torque], terms.tangent)
 }
 
-/// Peaks of |q̇|, |q̈| and |Γ| per axis of `law` along `dynamics`' path.
+/// The quantities [`joint_peaks`] maximizes, in the order of its search.
+const VELOCITY: usize = 0;
+const SPEEDING_UP: usize = 1;
+const BRAKING: usize = 2;
+const TORQUE: usize = 3;
+
+/// Quantity `quantity` of axis `k` of a sample: |q̇|, |q̈| while speeding up (0 otherwise),
+/// |q̈| while braking (0 otherwise), |Γ|. q̈·Q' has the sign of q̈·q̇ while moving and tells a
+/// start (q̈ along the motion) from a stop at the ends.
+fn sample_value(sample: &Sample, quantity: usize, k: usize) -> f64 {
+    let ([velocity, acceleration, torque], tangent) = sample;
+    match quantity {
+        VELOCITY => velocity[k].abs(),
+        SPEEDING_UP if acceleration[k] * tangent[k] >= 0.0 => acceleration[k].abs(),
+        BRAKING if acceleration[k] * tangent[k] < 0.0 => acceleration[k].abs(),
+        TORQUE => torque[k].abs(),
+        _ => 0.0,
+    }
+}
+
+/// Peaks of |q̇|, |q̈| (speeding up and braking apart) and |Γ| per axis of `law` along
+/// `dynamics`' path.
 pub fn joint_peaks(law: &TimeLaw, dynamics: &dyn PathDynamics) -> JointPeaks {
     let axes = dynamics.axes();
     let breaks = law.breakpoints();
     let pieces = breaks.len().saturating_sub(1);
-    // grid[piece][i] = (t, [q̇, q̈, Γ]) on DENSE_SAMPLES + 1 points, ends included.
-    let grid: Vec<Vec<(f64, [DVector<f64>; 3])>> = (0..pieces)
+    // grid[piece][i] = (t, ([q̇, q̈, Γ], Q')) on DENSE_SAMPLES + 1 points, ends included.
+    let grid: Vec<Vec<(f64, Sample)>> = (0..pieces)
         .map(|p| {
             let (a, b) = (breaks[p], breaks[p + 1]);
             (0..=DENSE_SAMPLES)
@@ -143,37 +179,24 @@ pub fn joint_peaks(law: &TimeLaw, dynamics: &dyn PathDynamics) -> JointPeaks {
                     } else {
                         a + (b - a) * i as f64 / DENSE_SAMPLES as f64
                     };
-                    (t, moving_quantities(dynamics, law.piece_state(p, t)))
+                    (t, moving_sample(dynamics, law.piece_state(p, t)))
                 })
                 .collect()
         })
         .collect();
+    let zero = Peak {
+        value: 0.0,
+        time: 0.0,
+    };
     let mut out = [
-        vec![
-            Peak {
-                value: 0.0,
-                time: 0.0
-            };
-            axes
-        ],
-        vec![
-            Peak {
-                value: 0.0,
-                time: 0.0
-            };
-            axes
-        ],
-        vec![
-            Peak {
-                value: 0.0,
-                time: 0.0
-            };
-            axes
-        ],
+        vec![zero; axes],
+        vec![zero; axes],
+        vec![zero; axes],
+        vec![zero; axes],
     ];
     for (quantity, peaks) in out.iter_mut().enumerate() {
         for (k, peak) in peaks.iter_mut().enumerate() {
-            let value = |p: usize, i: usize| grid[p][i].1[quantity][k].abs();
+            let value = |p: usize, i: usize| sample_value(&grid[p][i].1, quantity, k);
             for (p, piece) in grid.iter().enumerate() {
                 for (i, (t, _)) in piece.iter().enumerate() {
                     if value(p, i) > peak.value {
@@ -210,7 +233,7 @@ pub fn joint_peaks(law: &TimeLaw, dynamics: &dyn PathDynamics) -> JointPeaks {
                     }
                     let (a, b) = (piece[left].0, piece[right].0);
                     let f = |t: f64| {
-                        moving_quantities(dynamics, law.piece_state(p, t))[quantity][k].abs()
+                        sample_value(&moving_sample(dynamics, law.piece_state(p, t)), quantity, k)
                     };
                     let tolerance = PEAK_TIME_TOLERANCE * (piece[last].0 - piece[0].0);
                     let (t, v) = brent_maximum(&f, a, b, tolerance);
@@ -221,10 +244,29 @@ pub fn joint_peaks(law: &TimeLaw, dynamics: &dyn PathDynamics) -> JointPeaks {
             }
         }
     }
-    let [velocity, acceleration, torque] = out;
+    let reverses = (0..axes)
+        .map(|k| {
+            let signs = grid.iter().flatten().map(|(_, (_, tangent))| tangent[k]);
+            let (mut forward, mut backward) = (false, false);
+            for q in signs {
+                forward |= q > 0.0;
+                backward |= q < 0.0;
+            }
+            forward && backward
+        })
+        .collect();
+    let [velocity, speeding_up, braking, torque] = out;
+    let acceleration = speeding_up
+        .iter()
+        .zip(&braking)
+        .map(|(up, down)| if down.value > up.value { *down } else { *up })
+        .collect();
     JointPeaks {
         velocity,
         acceleration,
+        speeding_up,
+        braking,
+        reverses,
         torque,
     }
 }

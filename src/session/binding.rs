@@ -150,9 +150,14 @@ fn limit_binding(
         for (joint, limit) in cell.limits().iter().enumerate() {
             let (peak, cap) = match quantity {
                 JointQuantity::Velocity => (peaks.velocity[joint].value, limit.velocity),
-                JointQuantity::Acceleration | JointQuantity::Deceleration => {
-                    (peaks.acceleration[joint].value, limit.acceleration)
+                // A joint that turns back brakes and speeds up at once: its |q̈| against both.
+                JointQuantity::Acceleration | JointQuantity::Deceleration
+                    if peaks.reverses[joint] =>
+                {
+                    (peaks.acceleration[joint].value, limit.either_way())
                 }
+                JointQuantity::Acceleration => (peaks.speeding_up[joint].value, limit.acceleration),
+                JointQuantity::Deceleration => (peaks.braking[joint].value, limit.braking()),
                 JointQuantity::Torque => (peaks.torque[joint].value, limit.torque),
             };
             let ratio = peak / cap;
@@ -222,6 +227,7 @@ pub(crate) fn bang_zero_bang_bindings(
                             let limits = cell.limits();
                             let joint = limiting_joint(motion, |k| match quantity {
                                 JointQuantity::Velocity => limits[k].velocity,
+                                JointQuantity::Deceleration => limits[k].braking(),
                                 _ => limits[k].acceleration,
                             });
                             Binding::JointLimit {

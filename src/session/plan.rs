@@ -404,7 +404,7 @@ pub(crate) fn bang_zero_bang_motion(
         deceleration: cell
             .limits()
             .iter()
-            .map(|l| l.acceleration * limits.deceleration_pct / 100.0)
+            .map(|l| l.braking() * limits.deceleration_pct / 100.0)
             .collect(),
     };
     // Along a straight path q̇ = Δq·λ̇: the most limiting joint gives the path limit.

@@ -14,6 +14,7 @@ pub fn wide_limits() -> JointLimits {
         position_max: 10.0,
         velocity: 1e3,
         acceleration: 1e5,
+        deceleration: None,
         torque: 1e6,
     }
 }

@@ -22,6 +22,7 @@ fn axis(inertia: f64, viscous: f64, coulomb: f64, velocity: f64, acceleration: f
             position_max: 3.0,
             velocity,
             acceleration,
+            deceleration: None,
             torque: 1000.0,
         },
     }

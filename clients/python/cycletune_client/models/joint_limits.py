@@ -6,6 +6,8 @@ from typing import Any, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 T = TypeVar("T", bound="JointLimits")
 
 
@@ -16,8 +18,15 @@ class JointLimits:
         position_min (float): Lowest joint position [rad].
         position_max (float): Highest joint position [rad]; greater than position_min.
         velocity (float): Largest joint speed [rad/s].
-        acceleration (float): Largest joint acceleration [rad/s²].
+        acceleration (float): Largest joint acceleration while the joint speeds up or starts [rad/s²]; it also
+            caps braking when `deceleration` is not given.
         torque (float): Largest joint torque [N·m].
+        deceleration (float | Unset): Largest joint deceleration while the joint slows down (q̈·q̇ < 0) [rad/s²], for
+            controllers that brake at another rate than they speed up; absent means
+            `acceleration`. BANG-zero-BANG motions brake at it; the spline and convex generators,
+            whose constraints cannot tell braking from speeding up, hold |q̈| to the smaller of
+            the two; a joint that turns back along a curved path is held to the smaller at
+            every instant.
     """
 
     position_min: float
@@ -25,6 +34,7 @@ class JointLimits:
     velocity: float
     acceleration: float
     torque: float
+    deceleration: float | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -38,6 +48,8 @@ class JointLimits:
 
         torque = self.torque
 
+        deceleration = self.deceleration
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -49,6 +61,8 @@ class JointLimits:
                 "torque": torque,
             }
         )
+        if deceleration is not UNSET:
+            field_dict["deceleration"] = deceleration
 
         return field_dict
 
@@ -65,12 +79,15 @@ class JointLimits:
 
         torque = d.pop("torque")
 
+        deceleration = d.pop("deceleration", UNSET)
+
         joint_limits = cls(
             position_min=position_min,
             position_max=position_max,
             velocity=velocity,
             acceleration=acceleration,
             torque=torque,
+            deceleration=deceleration,
         )
 
         joint_limits.additional_properties = d

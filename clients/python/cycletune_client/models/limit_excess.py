@@ -17,7 +17,8 @@ class LimitExcess:
     Attributes:
         joint (int):
         quantity (LimitExcessQuantity):
-        peak (float): Maximum of |q̇|, |q̈| or |Γ| over the motion [rad/s, rad/s², N·m].
+        peak (float): Maximum over the motion of |q̇|, |q̈| (while the joint speeds up for acceleration, while it slows
+            down for deceleration) or |Γ| [rad/s, rad/s², N·m].
         limit (float): The joint's limit [same unit].
         time (float): When the peak is reached [s].
     """

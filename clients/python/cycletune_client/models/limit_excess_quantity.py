@@ -3,6 +3,7 @@ from enum import StrEnum
 
 class LimitExcessQuantity(StrEnum):
     ACCELERATION = "acceleration"
+    DECELERATION = "deceleration"
     TORQUE = "torque"
     VELOCITY = "velocity"
 

@@ -16,7 +16,8 @@ class Nominal:
         Attributes:
             acceleration_pct (float): Acceleration [% of the joint acceleration limits].
             velocity_pct (float): Cruise velocity [% of the joint velocity limits].
-            deceleration_pct (float): Deceleration [% of the joint acceleration limits].
+            deceleration_pct (float): Deceleration [% of the joint deceleration limits, which are the acceleration limits
+                unless the cell gives its own].
     """
 
     acceleration_pct: float

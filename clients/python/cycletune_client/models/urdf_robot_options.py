@@ -25,7 +25,10 @@ class UrdfRobotOptions:
         acceleration (list[float] | Unset): Acceleration limit per moving joint, as the controller's data sheet gives
             them
             [rad/s²]: one per moving joint, in chain order; it wins over the URDF and
-            `default_acceleration`. The same limit caps the deceleration.
+            `default_acceleration`. It also caps braking unless `deceleration` is given.
+        deceleration (list[float] | Unset): Deceleration limit per moving joint [rad/s²]: one per moving joint, in chain
+            order, for controllers that brake at another rate than they speed up (see
+            JointLimits.deceleration). Absent or empty: the acceleration limits cap braking.
         payload (None | RigidBody | Unset):
     """
 
@@ -34,6 +37,7 @@ class UrdfRobotOptions:
     gear_ratio: list[float] | Unset = UNSET
     default_acceleration: float | None | Unset = UNSET
     acceleration: list[float] | Unset = UNSET
+    deceleration: list[float] | Unset = UNSET
     payload: None | RigidBody | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
@@ -61,6 +65,10 @@ class UrdfRobotOptions:
         if not isinstance(self.acceleration, Unset):
             acceleration = self.acceleration
 
+        deceleration: list[float] | Unset = UNSET
+        if not isinstance(self.deceleration, Unset):
+            deceleration = self.deceleration
+
         payload: dict[str, Any] | None | Unset
         if isinstance(self.payload, Unset):
             payload = UNSET
@@ -82,6 +90,8 @@ class UrdfRobotOptions:
             field_dict["default_acceleration"] = default_acceleration
         if acceleration is not UNSET:
             field_dict["acceleration"] = acceleration
+        if deceleration is not UNSET:
+            field_dict["deceleration"] = deceleration
         if payload is not UNSET:
             field_dict["payload"] = payload
 
@@ -109,6 +119,8 @@ class UrdfRobotOptions:
 
         acceleration = cast(list[float], d.pop("acceleration", UNSET))
 
+        deceleration = cast(list[float], d.pop("deceleration", UNSET))
+
         def _parse_payload(data: object) -> None | RigidBody | Unset:
             if data is None:
                 return data
@@ -132,6 +144,7 @@ class UrdfRobotOptions:
             gear_ratio=gear_ratio,
             default_acceleration=default_acceleration,
             acceleration=acceleration,
+            deceleration=deceleration,
             payload=payload,
         )
 
