@@ -52,6 +52,9 @@ const RIDGE: f64 = 1e-8;
 /// and of the scaled constraints [-]: noisy points tilt the corrected model only where their
 /// spread beats the noise at that scale.
 const MISMATCH_SCALE: f64 = 0.3;
+/// Measured points farther from the centre than this many trust-region radii (box units) stay
+/// out of the modifiers' fits [-].
+const FIT_REACH: f64 = 2.0;
 
 /// One measured point: parameters, the measured and the predicted evaluation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -368,6 +371,11 @@ impl Adaptation {
             da.total_cmp(&db).then(a.cmp(b))
         });
         order.truncate(2 * n);
+        // A mismatch is affine only near the centre: farther points (the nominal, a retreat, the
+        // first long steps) would tilt the fitted gradients and stall the corrected model short
+        // of the cell's optimum.
+        let reach = FIT_REACH * self.radius;
+        order.retain(|i| self.distance(&self.observed[*i].point, &c.point) <= reach);
         order.insert(0, center);
         let displacements: Vec<Vec<f64>> = order
             .iter()
@@ -624,6 +632,26 @@ mod tests {
         assert!(plant(&x).constraints[0] <= 1e-6, "{x:?}");
         let distance = ((x[0] + 1.0).powi(2) + (x[1] + 1.0).powi(2)).sqrt();
         assert!(distance < 2e-2, "{x:?} after {measured} points");
+    }
+
+    #[test]
+    fn a_curved_mismatch_is_fitted_near_the_centre_only() {
+        // The model's constraint misses a curved term: affine fits over the start and the first
+        // long steps tilt the corrected gradient (fitted over every point, it ends 4e-4 from
+        // x*). Fitted near the centre, the strategy reaches x* to 1e-5.
+        let mut curved = |x: &[f64]| {
+            let p = plant(x);
+            Some(Evaluation {
+                objective: p.objective,
+                constraints: vec![
+                    p.constraints[0] - 0.4 + 0.2 * (x[0] - x[1]).powi(2) - 0.15 * x[0] * x[0],
+                ],
+            })
+        };
+        let (x, measured) = run(&mut curved, &[0.0, 0.0]);
+        assert!(plant(&x).constraints[0] <= 1e-6, "{x:?}");
+        let distance = ((x[0] + 1.0).powi(2) + (x[1] + 1.0).powi(2)).sqrt();
+        assert!(distance < 1e-4, "{x:?} after {measured} points");
     }
 
     #[test]
