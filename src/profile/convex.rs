@@ -30,7 +30,9 @@
 //!
 //! So each subproblem's solution satisfies the grid model (up to the viscous heating, checked
 //! and backtracked), the iterate stays feasible and the duration decreases monotonically;
-//! iterations stop when it decreases by less than [`CONVERGENCE_TOLERANCE`]. The start is the
+//! iterations stop when it decreases by less than [`CONVERGENCE_TOLERANCE`], when the decreases
+//! shrink geometrically to a negligible predicted sum, or after one subproblem without any
+//! linearized term (limits only, thermal rows far under the budget: the grid model itself). The start is the
 //! one-third trapezoid stretched by dichotomy until the grid model holds (§4.2.2); when no
 //! stretch meets the budget, the same iterations minimize the largest thermal row instead and
 //! give the smallest feasible budget. The returned law is verified densely like every other.
@@ -55,6 +57,10 @@ pub const MIN_GRID_POINTS: usize = 8;
 pub const MAX_GRID_POINTS: usize = 8192;
 /// Relative decrease of the duration under which the iterations stop [-].
 pub const CONVERGENCE_TOLERANCE: f64 = 1e-11;
+/// The iterations also stop when the decreases shrink geometrically (each under half the one
+/// before) and their predicted sum, gain·r/(1 − r) with r the last ratio, is under this
+/// fraction of the objective [-].
+const REMAINING_TOLERANCE: f64 = 1e-9;
 /// Slack of the grid model's rows when an iterate is accepted, relative to each row's scale [-].
 const MODEL_TOLERANCE: f64 = 1e-8;
 /// A row within this fraction of its scale from its bound is reported active [-].
@@ -62,9 +68,19 @@ const ACTIVE_TOLERANCE: f64 = 1e-5;
 /// Each subproblem keeps b_i within this factor of the iterate's (a trust region that only
 /// bounds the first steps from a slow start) [-].
 const TRUST_FACTOR: f64 = 16.0;
+/// A subproblem's solution this fraction inside its trust region is not held by it [-].
+const TRUST_MARGIN: f64 = 1e-3;
 /// Acceleration and torque rows under this fraction of their limit at the iterate are left out
-/// of a first solve of each subproblem (a second one keeps them all if the step breaks one) [-].
+/// of a first solve of each subproblem (later solves add the rows near the limit at a
+/// candidate that broke one, and the last keeps them all) [-].
 const ROW_SCREEN: f64 = 0.5;
+/// Thermal rows this fraction of headroom·duration or more under the budget at the iterate are
+/// left out of a first solve of each subproblem, with their heat cones; the candidate is then
+/// checked against the whole grid model [-].
+const THERMAL_SCREEN: f64 = 0.25;
+/// Solves of one subproblem with screened rows, each adding the rows the previous candidate
+/// came near or broke, before one with every row.
+const SCREEN_ROUNDS: usize = 3;
 /// Halvings of a step whose viscous heating model was too optimistic.
 const MAX_BACKTRACKS: usize = 12;
 /// Bisection steps of the feasible-start dichotomy.
@@ -172,6 +188,17 @@ enum Goal {
     Duration,
     /// The largest thermal row (the smallest feasible budget).
     Budget,
+}
+
+/// Which rows a screened subproblem keeps.
+struct Screen {
+    /// Acceleration and torque rows under this fraction of their limit at the iterate and at
+    /// every speeds² of `near` are left out [-].
+    fraction: f64,
+    /// Candidates of earlier solves of the same subproblem that broke a limit.
+    near: Vec<Vec<f64>>,
+    /// Whether the thermal rows and their heat cones are kept.
+    thermal: bool,
 }
 
 /// The grid model of one request.
@@ -284,16 +311,18 @@ impl<'a> GridProblem<'a> {
         thermal && value.limits_hold() && value.duration.is_finite()
     }
 
-    /// Solves the convex subproblem linearized at `b_bar` (speeds², 0 at both ends), with the
-    /// acceleration and torque rows under `screen` of their limit at `b_bar` left out; returns
-    /// the new speeds², or `None` when clarabel finds no solution.
+    /// Solves the convex subproblem linearized at `b_bar` (speeds², 0 at both ends); with a
+    /// `screen`, the acceleration and torque rows under its fraction of their limit at `b_bar`
+    /// and at each of its speeds² are left out, and the thermal rows too unless it keeps them;
+    /// returns the new speeds² and whether they solve the grid model exactly (no linearized term
+    /// and no trust-region row involved), or `None` when clarabel finds no solution.
     fn step(
         &self,
         b_bar: &[f64],
         goal: Goal,
         heat_scale: &[f64],
-        screen: Option<f64>,
-    ) -> Option<Vec<f64>> {
+        screen: Option<&Screen>,
+    ) -> Option<(Vec<f64>, bool)> {
         let n = self.intervals();
         let axes = self.axes;
         let inner = n - 1;
@@ -303,8 +332,19 @@ impl<'a> GridProblem<'a> {
         let root_bar: Vec<f64> = beta_bar.iter().map(|b| b.sqrt()).collect();
         let a_plus = self.thermal.torque_resistance().map(|x| x.max(0.0));
         let b_plus = self.thermal.velocity_resistance().map(|x| x.max(0.0));
+        let thermal = goal == Goal::Budget || screen.is_none_or(|s| s.thermal);
         let heat_axes: Vec<usize> = (0..axes)
-            .filter(|&k| (0..a_plus.nrows()).any(|j| a_plus[(j, k)] > 0.0))
+            .filter(|&k| thermal && (0..a_plus.nrows()).any(|j| a_plus[(j, k)] > 0.0))
+            .collect();
+        // The points at which a row's value decides whether a screened solve keeps it.
+        let probes: Vec<(&[f64], Vec<f64>)> = std::iter::once(b_bar)
+            .chain(screen.iter().flat_map(|s| s.near.iter().map(Vec::as_slice)))
+            .map(|b| {
+                let accel = (0..n)
+                    .map(|i| (b[i + 1] - b[i]) / (2.0 * self.steps[i]))
+                    .collect();
+                (b, accel)
+            })
             .collect();
         // Variables: β (inner), γ (inner), δ (n), η (n × heat axes), π (budget goal).
         let beta_index = |p: usize| p - 1;
@@ -352,6 +392,7 @@ impl<'a> GridProblem<'a> {
         };
 
         let mut linear: Vec<Affine> = Vec::new();
+        let mut torque_rows = 0usize;
         let mut cones: Vec<Vec<Affine>> = Vec::new();
 
         // Trust region.
@@ -379,19 +420,25 @@ impl<'a> GridProblem<'a> {
             }
         }
         for i in 0..n {
-            let accel_bar = (b_bar[i + 1] - b_bar[i]) / (2.0 * self.steps[i]);
             for p in [i, i + 1] {
                 let t = &self.points[p];
                 for k in 0..axes {
-                    // Rows far from their limit at the iterate are left out when screening;
-                    // the caller solves again with all rows if the step breaks one.
-                    let kept = |value: f64, limit: f64| {
-                        screen.is_none_or(|fraction| value.abs() >= fraction * limit)
+                    // Rows far from their limit at the iterate (and at the candidates that
+                    // broke a screened solve) are left out when screening; the caller solves
+                    // again with more rows if the step breaks one.
+                    let kept = |value: &dyn Fn(&[f64], f64) -> f64, limit: f64| {
+                        screen.is_none_or(|s| {
+                            probes
+                                .iter()
+                                .any(|(b, accel)| value(b, accel[i]).abs() >= s.fraction * limit)
+                        })
                     };
-                    let qdd_bar = t.curvature[k] * b_bar[p] + t.tangent[k] * accel_bar;
                     if let Some(limit) = &self.acceleration
                         && (t.tangent[k] != 0.0 || t.curvature[k] != 0.0)
-                        && kept(qdd_bar, limit[k])
+                        && kept(
+                            &|b, accel| t.curvature[k] * b[p] + t.tangent[k] * accel,
+                            limit[k],
+                        )
                     {
                         let qdd = Affine::default()
                             .add(t.curvature[k] * unit2, &beta(p))
@@ -400,8 +447,9 @@ impl<'a> GridProblem<'a> {
                         linear.push(Affine::constant(1.0).add(1.0 / limit[k], &qdd));
                     }
                     if let Some(limit) = &self.torque
-                        && kept(self.torque(p, k, b_bar[p], accel_bar), limit[k])
+                        && kept(&|b, accel| self.torque(p, k, b[p], accel), limit[k])
                     {
+                        torque_rows += 1;
                         // Viscous friction raises Γ where F_v q' > 0: the tangent bounds it
                         // from above there, γ ≤ √β from below.
                         let (up, down) = if t.viscous[k] >= 0.0 {
@@ -420,7 +468,7 @@ impl<'a> GridProblem<'a> {
             }
         }
         // Thermal rows, each divided by h_j t0.
-        for (j, &h) in self.headroom.iter().enumerate() {
+        for (j, &h) in self.headroom.iter().enumerate().filter(|_| thermal) {
             let mut row = Affine::default();
             for i in 0..n {
                 for (kk, &k) in heat_axes.iter().enumerate() {
@@ -526,24 +574,37 @@ impl<'a> GridProblem<'a> {
         }
         let a = CscMatrix::new_from_triplets(row, vars, ai, aj, av);
         let p = CscMatrix::zeros((vars, vars));
-        let settings = DefaultSettings {
-            verbose: false,
-            max_iter: 200,
-            ..DefaultSettings::default()
-        };
-        let mut solver =
-            DefaultSolver::new(&p, &objective, &a, &rhs, &cone_types, settings).ok()?;
-        solver.solve();
-        match solver.solution.status {
-            SolverStatus::Solved | SolverStatus::AlmostSolved => {}
-            _ => return None,
-        }
-        let x = &solver.solution.x;
+        // Iterative refinement of the KKT solves costs about a third of clarabel's time here and
+        // the candidate is checked against the grid model anyway: it is only turned on to
+        // retry a solve that failed without it.
+        let x = [false, true].into_iter().find_map(|refine| {
+            let settings = DefaultSettings {
+                verbose: false,
+                max_iter: 200,
+                iterative_refinement_enable: refine,
+                ..DefaultSettings::default()
+            };
+            let mut solver =
+                DefaultSolver::new(&p, &objective, &a, &rhs, &cone_types, settings).ok()?;
+            solver.solve();
+            matches!(
+                solver.solution.status,
+                SolverStatus::Solved | SolverStatus::AlmostSolved
+            )
+            .then(|| std::mem::take(&mut solver.solution.x))
+        })?;
         let mut b = vec![0.0; n + 1];
         for p in 1..n {
             b[p] = x[beta_index(p)].max(0.0) * unit2;
         }
-        Some(b)
+        // Without thermal rows and torque rows the subproblem is the grid model itself (the
+        // velocity and acceleration rows are linear in b, the duration is convex): away from
+        // the trust region's rows its solution is the grid model's optimum.
+        let inside = (1..n).all(|p| {
+            let ratio = x[beta_index(p)] / beta_bar[p];
+            ratio < TRUST_FACTOR * (1.0 - TRUST_MARGIN) && ratio * TRUST_FACTOR > 1.0 + TRUST_MARGIN
+        });
+        Some((b, !thermal && torque_rows == 0 && inside))
     }
 
     /// Sequential convex programming from the model-feasible `start`: (speeds², iterations,
@@ -568,12 +629,40 @@ impl<'a> GridProblem<'a> {
         let mut value = self.evaluate(&current);
         let mut iterations = 0;
         let mut status = SqpStatus::MaxIterations;
+        let mut previous_gain = f64::INFINITY;
         while iterations < max_iterations {
             iterations += 1;
-            let screened = self
-                .step(&current, goal, heat_scale, Some(ROW_SCREEN))
-                .filter(|b| self.evaluate(b).limits_hold());
-            let Some(candidate) = screened.or_else(|| self.step(&current, goal, heat_scale, None))
+            // Thermal rows far under the budget are left out of the screened solves (the
+            // limits alone shape the motion); a candidate that breaks one brings them back.
+            let mut screen = Screen {
+                fraction: ROW_SCREEN,
+                near: Vec::new(),
+                thermal: goal == Goal::Budget
+                    || value
+                        .rows
+                        .iter()
+                        .zip(&self.headroom)
+                        .any(|(r, h)| *r > self.budget - THERMAL_SCREEN * h * value.duration),
+            };
+            let mut screened = None;
+            for _ in 0..SCREEN_ROUNDS {
+                let Some((b, exact)) = self.step(&current, goal, heat_scale, Some(&screen)) else {
+                    break;
+                };
+                let trial = self.evaluate(&b);
+                // With the thermal rows kept, the viscous heating is left to the backtracking.
+                let thermal_holds = screen.thermal || self.feasible(&trial, allowed);
+                if trial.limits_hold() && thermal_holds {
+                    screened = Some((b, exact));
+                    break;
+                }
+                screen.thermal |= !thermal_holds;
+                if !trial.limits_hold() {
+                    screen.near.push(b);
+                }
+            }
+            let Some((candidate, exact)) =
+                screened.or_else(|| self.step(&current, goal, heat_scale, None))
             else {
                 status = SqpStatus::NoProgress;
                 break;
@@ -608,11 +697,20 @@ impl<'a> GridProblem<'a> {
                 break;
             };
             let gain = objective(&value) - objective(&next_value);
+            // The whole step of an exact subproblem is the grid model's optimum.
+            let optimal = exact && theta == 1.0 && self.feasible(&next_value, allowed);
             if gain > 0.0 {
                 current = next;
                 value = next_value;
             }
-            if gain <= CONVERGENCE_TOLERANCE * scale {
+            let ratio = gain / previous_gain;
+            let remaining = (gain > 0.0 && previous_gain.is_finite() && ratio < 0.5)
+                .then(|| gain * ratio / (1.0 - ratio));
+            previous_gain = gain;
+            if optimal
+                || gain <= CONVERGENCE_TOLERANCE * scale
+                || remaining.is_some_and(|r| r <= REMAINING_TOLERANCE * scale)
+            {
                 status = SqpStatus::Converged;
                 break;
             }
