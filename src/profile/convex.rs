@@ -32,8 +32,9 @@
 //! and backtracked), the iterate stays feasible and the duration decreases monotonically;
 //! iterations stop when it decreases by less than [`CONVERGENCE_TOLERANCE`], when the decreases
 //! shrink geometrically to a negligible predicted sum, or after one subproblem without any
-//! linearized term (limits only, thermal rows far under the budget: the grid model itself). The start is the
-//! one-third trapezoid stretched by dichotomy until the grid model holds (§4.2.2); when no
+//! linearized term (limits only, thermal rows far under the budget: the grid model itself).
+//! The start is the one-third trapezoid stretched by dichotomy until the grid model holds
+//! (§4.2.2); when no
 //! stretch meets the budget, the same iterations minimize the largest thermal row instead and
 //! give the smallest feasible budget. The returned law is verified densely like every other.
 
