@@ -58,10 +58,12 @@ pub const MIN_GRID_POINTS: usize = 8;
 pub const MAX_GRID_POINTS: usize = 8192;
 /// Relative decrease of the duration under which the iterations stop [-].
 pub const CONVERGENCE_TOLERANCE: f64 = 1e-11;
-/// The iterations also stop when the decreases shrink geometrically (each under half the one
-/// before) and their predicted sum, gain·r/(1 − r) with r the last ratio, is under this
-/// fraction of the objective [-].
+/// The iterations also stop when the decreases shrink geometrically (each under
+/// [`GEOMETRIC_RATIO`] of the one before) and their predicted sum, gain·r/(1 − r) with r the
+/// last ratio, is under this fraction of the objective [-].
 const REMAINING_TOLERANCE: f64 = 1e-9;
+/// Largest ratio of two successive decreases trusted to predict the rest [-].
+const GEOMETRIC_RATIO: f64 = 0.8;
 /// Slack of the grid model's rows when an iterate is accepted, relative to each row's scale [-].
 const MODEL_TOLERANCE: f64 = 1e-8;
 /// A row within this fraction of its scale from its bound is reported active [-].
@@ -705,7 +707,7 @@ impl<'a> GridProblem<'a> {
                 value = next_value;
             }
             let ratio = gain / previous_gain;
-            let remaining = (gain > 0.0 && previous_gain.is_finite() && ratio < 0.5)
+            let remaining = (gain > 0.0 && previous_gain.is_finite() && ratio < GEOMETRIC_RATIO)
                 .then(|| gain * ratio / (1.0 - ratio));
             previous_gain = gain;
             if optimal
