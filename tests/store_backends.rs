@@ -378,3 +378,69 @@ async fn the_audit_trail_filters_times_given_with_any_offset() {
     drop(conn);
     store.close().await;
 }
+
+#[tokio::test]
+async fn the_fleet_reads_latest_keys_and_ended_rows_alike_on_both_engines() {
+    let (store, _dir) = fresh_store().await;
+    let (ended_cell, _, ended) = running_session(&store).await;
+    let (running_cell, _, running) = running_session(&store).await;
+    let mut idle: CellSpec = serde_json::from_value(cell_example()).unwrap();
+    idle.name = "Idle cell".to_owned();
+    let mut tx = store.write().await.unwrap();
+    let idle_cell = cells::insert(&mut tx, &idle).await.unwrap().cell_id;
+    let view = json!({"status": {"cycles_used": 3, "message": "done"}, "history": [1, 2]});
+    let progress = SessionProgress {
+        state: SessionLifecycle::Converged,
+        stop_reason: None,
+        cycles_used: 3,
+        nominal_cycle_time_s: Some(2.0),
+        best_cycle_time_s: Some(1.5),
+        final_view: Some(view.to_string()),
+    };
+    sessions::update(&mut tx, ended, &progress).await.unwrap();
+    tx.commit().await.unwrap();
+
+    let mut conn = store.read().await.unwrap();
+    let rows = sessions::fleet(&mut conn, &sessions::FleetFilter::default())
+        .await
+        .unwrap();
+    let keys: Vec<(i64, Option<i64>)> = rows.iter().map(|r| (r.cell_id, r.session_id)).collect();
+    assert_eq!(
+        keys,
+        [
+            (ended_cell, Some(ended)),
+            (running_cell, Some(running)),
+            (idle_cell, None)
+        ]
+    );
+    let searched = sessions::FleetFilter {
+        name_contains: Some("IDLE".to_owned()),
+        ..Default::default()
+    };
+    let rows = sessions::fleet(&mut conn, &searched).await.unwrap();
+    assert_eq!(
+        rows.iter().map(|r| r.cell_id).collect::<Vec<_>>(),
+        [idle_cell]
+    );
+
+    // Only ended sessions come back, unknown keys are left out, with the status alone.
+    let read = sessions::ended_in_fleet(&mut conn, &[running, ended, 9_999])
+        .await
+        .unwrap();
+    assert_eq!(read.len(), 1, "{read:?}");
+    let (record, status) = &read[0];
+    assert_eq!(
+        (record.session_id, record.cell_id, record.state),
+        (ended, ended_cell, SessionLifecycle::Converged)
+    );
+    let status: serde_json::Value = serde_json::from_str(status.as_deref().unwrap()).unwrap();
+    assert_eq!(status, view["status"]);
+    assert!(
+        sessions::ended_in_fleet(&mut conn, &[])
+            .await
+            .unwrap()
+            .is_empty()
+    );
+    drop(conn);
+    store.close().await;
+}

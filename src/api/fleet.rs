@@ -11,8 +11,12 @@
 //! that last cell is deleted meanwhile). Every answer carries the alert counts of the whole
 //! filtered fleet ([`FleetSummary`]), not only of its page.
 //!
-//! The fleet is read in one query (the status of an ended session from its stored final
-//! view, cut out by the database), the active sessions from memory.
+//! The fleet is read in one query that touches no session's row (the cells, and the keys of
+//! their latest and active sessions from the indexes); the active sessions come from memory,
+//! the ended ones from [`EndedSessions`], which reads each ended session's row (the status of
+//! its final view cut out by the database) once. Every cell is sorted and counted from a few
+//! numbers of its session; only the cells of the page are written out, from where their
+//! sessions are kept, without copying them.
 //!
 //! The answer carries an `ETag` (a digest of its bytes); a request whose `If-None-Match` names
 //! it is answered `304 Not Modified` without a body, so that a dashboard that polls an unchanged
@@ -23,6 +27,8 @@
 use std::cmp::Ordering;
 use std::collections::HashMap;
 use std::future::Future;
+use std::sync::atomic::{AtomicU64, Ordering as AtomicOrdering};
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use axum::extract::{Query, State};
@@ -30,12 +36,12 @@ use axum::http::{HeaderMap, HeaderValue, StatusCode, Uri, header};
 use axum::response::{IntoResponse, Response};
 use serde::{Deserialize, Serialize};
 
-use super::sessions::{SessionBody, parse_state, unknown_parameter};
+use super::sessions::{SessionBody, SessionBodyRef, parse_state, unknown_parameter};
 use super::{ApiError, AppState};
-use crate::jobs::JobError;
+use crate::jobs::{JobError, SessionView};
 use crate::session::SessionStatus;
 use crate::store::audit::utc_millis;
-use crate::store::sessions::{self, FleetFilter, FleetRow, SessionLifecycle};
+use crate::store::sessions::{self, FleetFilter, FleetRow, SessionLifecycle, SessionRecord};
 
 /// One cell of the fleet.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -45,7 +51,163 @@ pub struct FleetCell {
     /// Its name.
     pub name: String,
     /// Its latest session (the active one if it has one), `None` before any.
-    pub session: Option<SessionBody>,
+    pub session: Option<FleetSession>,
+}
+
+/// A cell's latest session as the fleet shows it ([`SessionBody`]'s JSON), shared with where
+/// it is kept instead of copied for each answer.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FleetSession {
+    /// The view of a session as its actor published it (an active one, or one that ended
+    /// while the fleet was read).
+    View(Arc<SessionView>),
+    /// An ended session, from its row and the status of its final view.
+    Ended(Arc<SessionBody>),
+}
+
+impl FleetSession {
+    fn body(&self) -> SessionBodyRef<'_> {
+        match self {
+            Self::View(view) => SessionBodyRef::from(&**view),
+            Self::Ended(body) => SessionBodyRef::from(&**body),
+        }
+    }
+
+    /// Where the session is.
+    pub fn state(&self) -> SessionLifecycle {
+        match self {
+            Self::View(view) => view.record.state,
+            Self::Ended(body) => body.state,
+        }
+    }
+
+    /// The optimizer's status.
+    pub fn status(&self) -> &SessionStatus {
+        match self {
+            Self::View(view) => &view.progress.status,
+            Self::Ended(body) => &body.progress,
+        }
+    }
+
+    /// Time of its last measurement or change of state, UTC, RFC 3339.
+    pub fn updated_at(&self) -> &str {
+        match self {
+            Self::View(view) => &view.record.updated_at,
+            Self::Ended(body) => &body.updated_at,
+        }
+    }
+}
+
+impl Serialize for FleetSession {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        self.body().serialize(serializer)
+    }
+}
+
+/// Filters of the fleet whose rows are kept, at most; past it all are forgotten.
+const MAX_KEPT_FILTERS: usize = 64;
+
+/// The rows of the fleet (cells, their names, the keys of their latest sessions) as last read
+/// for each filter, with the count of the writes that may have changed them. A session's
+/// measurements and commands cannot (the fleet reads the sessions themselves from memory), so
+/// that while gateways post, a page reads nothing from the database.
+#[derive(Debug, Default)]
+pub struct FleetRows {
+    changes: AtomicU64,
+    kept: Mutex<HashMap<RowsFilter, KeptRows>>,
+}
+
+/// Rows of the fleet and the count of changes read before they were.
+type KeptRows = (u64, Arc<Vec<FleetRow>>);
+
+/// The parts of a [`FleetFilter`] the fleet's rows depend on: the cell and the name search.
+type RowsFilter = (Option<i64>, Option<String>);
+
+impl FleetRows {
+    /// Counts a write that may have changed a cell or created a session; call it after the
+    /// write committed, never before.
+    pub(super) fn note_change(&self) {
+        self.changes.fetch_add(1, AtomicOrdering::Release);
+    }
+
+    /// The rows of the fleet that pass `filter`'s cell and name, read again only if a write
+    /// may have changed them since they were last read.
+    async fn read(
+        &self,
+        state: &AppState,
+        filter: &FleetFilter,
+    ) -> Result<(Arc<Vec<FleetRow>>, bool), ApiError> {
+        let key = (filter.cell_id, filter.name_contains.clone());
+        // Read before the rows: a write counted after this read makes the next page read again.
+        let changes = self.changes.load(AtomicOrdering::Acquire);
+        if let Ok(kept) = self.kept.lock()
+            && let Some((read_at, rows)) = kept.get(&key)
+            && *read_at == changes
+        {
+            return Ok((rows.clone(), false));
+        }
+        let rows = {
+            let mut conn = state.store.read().await?;
+            Arc::new(sessions::fleet(&mut conn, filter).await?)
+        };
+        if let Ok(mut kept) = self.kept.lock() {
+            if kept.len() >= MAX_KEPT_FILTERS {
+                kept.clear();
+            }
+            kept.insert(key, (changes, rows.clone()));
+        }
+        Ok((rows, true))
+    }
+}
+
+/// Whether the write `method` `path` leaves every cell's name and latest session as they
+/// are: a measurement, a pause, a resume or a cancel of a session change only that session.
+pub(super) fn keeps_fleet_rows(method: &axum::http::Method, path: &str) -> bool {
+    *method == axum::http::Method::POST
+        && path
+            .strip_prefix("/v1/sessions/")
+            .and_then(|rest| rest.split_once('/'))
+            .is_some_and(|(id, action)| {
+                !id.is_empty()
+                    && id.bytes().all(|b| b.is_ascii_digit())
+                    && matches!(action, "cycles" | "pause" | "resume" | "cancel")
+            })
+}
+
+/// The ended sessions the fleet has shown, by cell. An ended session's row never changes
+/// again (only its actor writes it, and the actor stops at the end), so that it is read and
+/// decoded once instead of on every page; a cell's entry is replaced when the cell has a newer
+/// session.
+#[derive(Debug, Default)]
+pub struct EndedSessions {
+    by_cell: Mutex<HashMap<i64, Arc<SessionBody>>>,
+}
+
+impl EndedSessions {
+    /// The ended session `session_id` of the cell `cell_id`, if it is kept.
+    fn get(&self, cell_id: i64, session_id: i64) -> Option<Arc<SessionBody>> {
+        let kept = self.by_cell.lock().ok()?;
+        kept.get(&cell_id)
+            .filter(|body| body.session_id == session_id)
+            .cloned()
+    }
+
+    /// Keeps `body`, an ended session, as its cell's latest.
+    fn keep(&self, body: Arc<SessionBody>) {
+        if let Ok(mut kept) = self.by_cell.lock() {
+            kept.insert(body.cell_id, body);
+        }
+    }
+
+    /// Forgets the cells that are not in `cells` (the whole fleet): they were deleted.
+    fn retain(&self, cells: &[i64]) {
+        if let Ok(mut kept) = self.by_cell.lock()
+            && kept.len() > cells.len()
+        {
+            let cells: std::collections::HashSet<i64> = cells.iter().copied().collect();
+            kept.retain(|cell_id, _| cells.contains(cell_id));
+        }
+    }
 }
 
 /// A page of cells, with the counts of the whole filtered fleet.
@@ -161,7 +323,14 @@ enum SortKey {
 }
 
 fn compare_text(a: &str, b: &str) -> Ordering {
-    a.encode_utf16().cmp(b.encode_utf16())
+    // Both encodings agree on a common prefix: compare in UTF-16 from the first character
+    // that differs, which settles it (names mostly differ only in their last digits).
+    let same = a.bytes().zip(b.bytes()).take_while(|(x, y)| x == y).count();
+    let mut at = same;
+    while !a.is_char_boundary(at) {
+        at -= 1;
+    }
+    a[at..].encode_utf16().cmp(b[at..].encode_utf16())
 }
 
 impl SortKey {
@@ -330,16 +499,46 @@ pub(super) async fn fleet(
     conditional_list_until(&state, key, &headers, build).await
 }
 
+/// The alerts of a cell, as a set.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+struct Alerts(u8);
+
+impl Alerts {
+    /// The alerts' names, most urgent first.
+    const NAMES: [&'static str; 3] = ["over_limit", "failed", "stalled"];
+    const OVER_LIMIT: u8 = 1;
+    const FAILED: u8 = 2;
+    const STALLED: u8 = 4;
+
+    fn has(self, alert: u8) -> bool {
+        self.0 & alert != 0
+    }
+
+    fn count(self) -> u8 {
+        // Three flags at most.
+        u8::try_from(self.0.count_ones()).unwrap_or(u8::MAX)
+    }
+
+    fn names(self) -> Vec<&'static str> {
+        Self::NAMES
+            .into_iter()
+            .enumerate()
+            .filter(|(bit, _)| self.0 & (1 << bit) != 0)
+            .map(|(_, name)| name)
+            .collect()
+    }
+}
+
 /// A cell of the fleet with what its order and its alerts need.
 struct Entry {
     cell: FleetCell,
-    alerts: Vec<&'static str>,
+    alerts: Alerts,
     safety: u8,
 }
 
 impl Entry {
     fn key(&self, sort: FleetSort) -> SortKey {
-        let status = self.cell.session.as_ref().map(|s| &s.progress);
+        let status = self.cell.session.as_ref().map(FleetSession::status);
         let margins = || {
             status
                 .into_iter()
@@ -348,17 +547,15 @@ impl Entry {
                 .map(|c| -c)
         };
         match sort {
-            FleetSort::Alerts => SortKey::Alerts(
-                u8::try_from(self.alerts.len()).unwrap_or(u8::MAX),
-                self.safety,
-                self.cell.name.clone(),
-            ),
+            FleetSort::Alerts => {
+                SortKey::Alerts(self.alerts.count(), self.safety, self.cell.name.clone())
+            }
             FleetSort::Name => SortKey::Text(self.cell.name.to_lowercase()),
             FleetSort::State => SortKey::Text(
                 self.cell
                     .session
                     .as_ref()
-                    .map_or("~", |s| s.state.as_str())
+                    .map_or("~", |s| s.state().as_str())
                     .to_owned(),
             ),
             FleetSort::Gain => SortKey::Number(
@@ -374,9 +571,9 @@ impl Entry {
 
 /// The alerts of a session at `now_ms` (most urgent first), its thermal state (2 over its
 /// limit, 1 near it, 0 otherwise), and when it would stall if nothing comes [ms since 1970].
-fn alerts_of(session: &SessionBody, now_ms: i64) -> (Vec<&'static str>, u8, Option<i64>) {
+fn alerts_of(session: &FleetSession, now_ms: i64) -> (Alerts, u8, Option<i64>) {
     let margins = session
-        .progress
+        .status()
         .constraints
         .iter()
         .filter(|c| c.is_finite())
@@ -390,20 +587,20 @@ fn alerts_of(session: &SessionBody, now_ms: i64) -> (Vec<&'static str>, u8, Opti
             0
         })
     });
-    let mut alerts = Vec::new();
+    let mut alerts = Alerts::default();
     if safety == 2 {
-        alerts.push("over_limit");
+        alerts.0 |= Alerts::OVER_LIMIT;
     }
-    if session.state == SessionLifecycle::Failed {
-        alerts.push("failed");
+    if session.state() == SessionLifecycle::Failed {
+        alerts.0 |= Alerts::FAILED;
     }
     let mut stalls_at = None;
-    if session.state == SessionLifecycle::Running
-        && let Some(updated) = utc_millis(&session.updated_at)
+    if session.state() == SessionLifecycle::Running
+        && let Some(updated) = utc_millis(session.updated_at())
     {
         let stall_ms = i64::try_from(STALLED_AFTER.as_millis()).unwrap_or(i64::MAX);
         if now_ms - updated > stall_ms {
-            alerts.push("stalled");
+            alerts.0 |= Alerts::STALLED;
         } else {
             stalls_at = Some(updated + stall_ms + 1);
         }
@@ -411,16 +608,25 @@ fn alerts_of(session: &SessionBody, now_ms: i64) -> (Vec<&'static str>, u8, Opti
     (alerts, safety, stalls_at)
 }
 
-/// The latest session of a fleet row as `GET /v1/sessions/{id}` answers it: an active one from
-/// memory, an ended one from the status of its final view; `None` if it was deleted since.
-async fn session_of(state: &AppState, row: FleetRow) -> Result<Option<SessionBody>, ApiError> {
-    let Some(session_id) = row.session_id else {
-        return Ok(None);
-    };
-    if let Some((record, Some(text))) = row.ended
-        && let Ok(status) = serde_json::from_str::<SessionStatus>(&text)
-    {
-        return Ok(Some(SessionBody {
+/// The session `session_id` as `GET /v1/sessions/{id}` answers it, from its view (loaded if
+/// need be); `None` if there is no such session.
+async fn view_of(state: &AppState, session_id: i64) -> Result<Option<FleetSession>, ApiError> {
+    match state.sessions.view(session_id).await {
+        Ok(view) => Ok(Some(FleetSession::View(view))),
+        Err(JobError::SessionNotFound(_)) => Ok(None),
+        Err(err) => Err(err.into()),
+    }
+}
+
+/// The ended session `record` with the status part of its final view (JSON), if stored and
+/// readable; else its view (replayed if need be). Kept in [`EndedSessions`].
+async fn ended_of(
+    state: &AppState,
+    record: SessionRecord,
+    status: Option<String>,
+) -> Result<Option<Arc<SessionBody>>, ApiError> {
+    let body = match status.and_then(|text| serde_json::from_str::<SessionStatus>(&text).ok()) {
+        Some(status) => SessionBody {
             session_id: record.session_id,
             cell_id: record.cell_id,
             task_id: record.task_id,
@@ -430,13 +636,16 @@ async fn session_of(state: &AppState, row: FleetRow) -> Result<Option<SessionBod
             progress: status,
             created_at: record.created_at,
             updated_at: record.updated_at,
-        }));
-    }
-    match state.sessions.view(session_id).await {
-        Ok(view) => Ok(Some(SessionBody::from(&*view))),
-        Err(JobError::SessionNotFound(_)) => Ok(None),
-        Err(err) => Err(err.into()),
-    }
+        },
+        None => match state.sessions.view(record.session_id).await {
+            Ok(view) => SessionBody::from(&*view),
+            Err(JobError::SessionNotFound(_)) => return Ok(None),
+            Err(err) => return Err(err.into()),
+        },
+    };
+    let body = Arc::new(body);
+    state.ended.keep(body.clone());
+    Ok(Some(body))
 }
 
 /// One page of the fleet, and until when its answer holds if nothing is written (the moment
@@ -448,21 +657,65 @@ async fn fleet_page(
     after: After,
     limit: u32,
 ) -> Result<(FleetBody, Option<Instant>), ApiError> {
-    let rows = {
+    let (rows, fresh) = state.fleet_rows.read(state, &filter).await?;
+    if fresh && filter.cell_id.is_none() && filter.name_contains.is_none() {
+        let cells: Vec<i64> = rows.iter().map(|row| row.cell_id).collect();
+        state.ended.retain(&cells);
+    }
+    // The latest session of each cell: the view of an active one from memory (a running or
+    // paused session always has an actor once recovered), an ended one kept from an earlier
+    // page; the others are read in one query, ended ones kept for the next pages.
+    let ids: Vec<Option<i64>> = rows.iter().map(|row| row.session_id).collect();
+    let mut latest: Vec<Option<FleetSession>> = state
+        .sessions
+        .loaded_views(&ids)
+        .into_iter()
+        .zip(rows.iter())
+        .map(|(view, row)| match (view, row.session_id) {
+            (Some(view), _) => Some(FleetSession::View(view)),
+            (None, Some(id)) => state.ended.get(row.cell_id, id).map(FleetSession::Ended),
+            (None, None) => None,
+        })
+        .collect();
+    let unread: Vec<(usize, i64)> = latest
+        .iter()
+        .zip(&ids)
+        .enumerate()
+        .filter_map(|(at, (session, id))| match (session, id) {
+            (None, Some(id)) => Some((at, *id)),
+            _ => None,
+        })
+        .collect();
+    let mut ended: HashMap<i64, (SessionRecord, Option<String>)> = if unread.is_empty() {
+        HashMap::new()
+    } else {
+        let unread_ids: Vec<i64> = unread.iter().map(|(_, id)| *id).collect();
         let mut conn = state.store.read().await?;
-        sessions::fleet(&mut conn, &filter).await?
+        sessions::ended_in_fleet(&mut conn, &unread_ids)
+            .await?
+            .into_iter()
+            .map(|(record, status)| (record.session_id, (record, status)))
+            .collect()
     };
+    for (at, id) in unread {
+        latest[at] = match ended.remove(&id) {
+            Some((record, status)) => ended_of(state, record, status)
+                .await?
+                .map(FleetSession::Ended),
+            // An active session without a loaded actor, or one that changed meanwhile.
+            None => view_of(state, id).await?,
+        };
+    }
     let now_ms = SystemTime::now()
         .duration_since(UNIX_EPOCH)
         .map_or(0, |d| i64::try_from(d.as_millis()).unwrap_or(i64::MAX));
     let mut stalls_at: Option<i64> = None;
     let mut entries = Vec::with_capacity(rows.len());
-    for row in rows {
+    for (row, session) in rows.iter().zip(latest) {
         let (cell_id, name) = (row.cell_id, row.name.clone());
-        let session = session_of(state, row).await?;
-        // The state may have changed since the fleet was read: the filter holds for the answer.
+        // The state is that of the session shown: the filter holds for the answer.
         if let Some(wanted) = filter.state
-            && session.as_ref().map(|s| s.state) != Some(wanted)
+            && session.as_ref().map(FleetSession::state) != Some(wanted)
         {
             continue;
         }
@@ -474,7 +727,7 @@ async fn fleet_page(
                 }
                 (alerts, safety)
             }
-            None => (Vec::new(), 0),
+            None => (Alerts::default(), 0),
         };
         entries.push(Entry {
             cell: FleetCell {
@@ -550,26 +803,43 @@ fn summarize(entries: &[Entry]) -> FleetSummary {
         cells: entries.len(),
         ..FleetSummary::default()
     };
-    let mut attention: Vec<(SortKey, &Entry)> = Vec::new();
+    // The first few cells of `sort=alerts` among those with an alert, without sorting them
+    // all: most of a fleet may be alerted (stalled) at once.
+    let order = |x: &Entry, y: &Entry| {
+        y.alerts
+            .count()
+            .cmp(&x.alerts.count())
+            .then_with(|| y.safety.cmp(&x.safety))
+            .then_with(|| compare_text(&x.cell.name, &y.cell.name))
+            .then(x.cell.cell_id.cmp(&y.cell.cell_id))
+    };
+    let mut first: Vec<&Entry> = Vec::with_capacity(FIRST_ATTENTION + 1);
     for entry in entries {
-        let state = entry.cell.session.as_ref().map(|s| s.state);
+        let state = entry.cell.session.as_ref().map(FleetSession::state);
         summary.running += usize::from(state == Some(SessionLifecycle::Running));
-        summary.over_limit += usize::from(entry.alerts.contains(&"over_limit"));
-        summary.failed += usize::from(entry.alerts.contains(&"failed"));
-        summary.stalled += usize::from(entry.alerts.contains(&"stalled"));
-        if !entry.alerts.is_empty() {
-            attention.push((entry.key(FleetSort::Alerts), entry));
+        summary.over_limit += usize::from(entry.alerts.has(Alerts::OVER_LIMIT));
+        summary.failed += usize::from(entry.alerts.has(Alerts::FAILED));
+        summary.stalled += usize::from(entry.alerts.has(Alerts::STALLED));
+        if entry.alerts.count() == 0 {
+            continue;
+        }
+        summary.attention += 1;
+        if first.len() < FIRST_ATTENTION
+            || first
+                .last()
+                .is_some_and(|last| order(entry, last) == Ordering::Less)
+        {
+            let at = first.partition_point(|kept| order(kept, entry) == Ordering::Less);
+            first.insert(at, entry);
+            first.truncate(FIRST_ATTENTION);
         }
     }
-    summary.attention = attention.len();
-    attention.sort_by(|(a, x), (b, y)| a.compare(b).then(x.cell.cell_id.cmp(&y.cell.cell_id)));
-    summary.first_attention = attention
+    summary.first_attention = first
         .into_iter()
-        .take(FIRST_ATTENTION)
-        .map(|(_, e)| AttentionCell {
+        .map(|e| AttentionCell {
             cell_id: e.cell.cell_id,
             name: e.cell.name.clone(),
-            alerts: e.alerts.clone(),
+            alerts: e.alerts.names(),
         })
         .collect();
     summary
@@ -689,13 +959,28 @@ pub(super) fn conditional_json(
     Ok((response, tag))
 }
 
-/// A strong entity tag of `body`: its length and a 64-bit FNV-1a digest, quoted.
+/// A strong entity tag of `body`: its length and a 64-bit digest, quoted. The digest is
+/// FNV-1a over eight interleaved lanes of bytes (lane `i` takes the bytes at `i` modulo 8),
+/// the lanes then folded by FNV-1a: eight independent chains instead of one, so that a fleet
+/// of megabytes is digested several times faster, with each byte still mixed as FNV-1a mixes.
 pub(crate) fn entity_tag(body: &[u8]) -> String {
     const OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
     const PRIME: u64 = 0x0000_0100_0000_01b3;
-    let digest = body
+    let mut lanes = [OFFSET; 8];
+    let chunks = body.chunks_exact(8);
+    let tail = chunks.remainder();
+    for chunk in chunks {
+        for (lane, byte) in lanes.iter_mut().zip(chunk) {
+            *lane = (*lane ^ u64::from(*byte)).wrapping_mul(PRIME);
+        }
+    }
+    for (lane, byte) in lanes.iter_mut().zip(tail) {
+        *lane = (*lane ^ u64::from(*byte)).wrapping_mul(PRIME);
+    }
+    let digest = lanes
         .iter()
-        .fold(OFFSET, |h, b| (h ^ u64::from(*b)).wrapping_mul(PRIME));
+        .flat_map(|lane| lane.to_le_bytes())
+        .fold(OFFSET, |h, b| (h ^ u64::from(b)).wrapping_mul(PRIME));
     format!("\"{:x}-{digest:016x}\"", body.len())
 }
 
@@ -732,6 +1017,70 @@ mod tests {
     }
 
     #[test]
+    fn names_compare_in_utf16_order() {
+        // U+FF21 is above the surrogates in code points and below them in UTF-16.
+        let names = [
+            "",
+            "a",
+            "ab",
+            "b",
+            "press-10",
+            "press-9",
+            "\u{e9}",
+            "\u{ff21}",
+            "\u{1f600}",
+            "x\u{ff21}",
+            "x\u{1f600}",
+            "x\u{1f600}a",
+            "\u{e9}t\u{e9}",
+        ];
+        for a in names {
+            for b in names {
+                assert_eq!(
+                    compare_text(a, b),
+                    a.encode_utf16().cmp(b.encode_utf16()),
+                    "{a:?} {b:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn only_a_session_s_own_writes_keep_the_fleet_rows() {
+        use axum::http::Method;
+        for path in [
+            "/v1/sessions/12/cycles",
+            "/v1/sessions/12/pause",
+            "/v1/sessions/3/resume",
+            "/v1/sessions/3/cancel",
+        ] {
+            assert!(keeps_fleet_rows(&Method::POST, path), "{path}");
+        }
+        for (method, path) in [
+            (Method::POST, "/v1/cells"),
+            (Method::PUT, "/v1/cells/3"),
+            (Method::DELETE, "/v1/cells/3"),
+            (Method::POST, "/v1/cells/3/sessions"),
+            (Method::POST, "/v1/sessions//cycles"),
+            (Method::POST, "/v1/sessions/x/cycles"),
+            (Method::POST, "/v1/sessions/12/cycles/"),
+            (Method::PUT, "/v1/sessions/12/cycles"),
+            (Method::POST, "/v1/tokens"),
+        ] {
+            assert!(!keeps_fleet_rows(&method, path), "{method} {path}");
+        }
+    }
+
+    #[test]
+    fn alerts_are_named_most_urgent_first() {
+        let all = Alerts(Alerts::OVER_LIMIT | Alerts::FAILED | Alerts::STALLED);
+        assert_eq!(all.names(), ["over_limit", "failed", "stalled"]);
+        assert_eq!(all.count(), 3);
+        assert_eq!(Alerts(Alerts::STALLED).names(), ["stalled"]);
+        assert!(Alerts::default().names().is_empty());
+    }
+
+    #[test]
     fn a_cursor_names_its_sort() {
         let cursor = Cursor("name".into(), SortKey::Text("press-1".into()), 12);
         let text = cursor.encode();
@@ -757,5 +1106,13 @@ mod tests {
         headers.insert(header::IF_NONE_MATCH, HeaderValue::from_static("\"x\""));
         assert!(!matches_if_none_match(&headers, &tag));
         assert_ne!(entity_tag(b"{}"), entity_tag(b"[]"));
+        // A byte moved to another lane, or changed in a long body, changes the tag.
+        assert_ne!(entity_tag(b"ab"), entity_tag(b"ba"));
+        let mut long = vec![b'x'; 100_003];
+        let before = entity_tag(&long);
+        long[50_001] = b'y';
+        assert_ne!(entity_tag(&long), before);
+        long[50_001] = b'x';
+        assert_eq!(entity_tag(&long), before);
     }
 }

@@ -48,7 +48,7 @@ use crate::store::Store;
 pub use auth::{Access, AuthMode, AuthSettings, Caller};
 pub use cells::{CellBody, CellList};
 pub use error::{ApiError, PROBLEM_JSON, Problem};
-pub use fleet::{FleetBody, FleetCell};
+pub use fleet::{FleetBody, FleetCell, FleetSession};
 pub use json::{Json, parse};
 pub use listen::{
     ConnectionSettings, DEFAULT_BODY_TIMEOUT, DEFAULT_HEADER_TIMEOUT, DEFAULT_MAX_CONNECTIONS,
@@ -115,6 +115,10 @@ pub struct AppState {
     shutdown: Arc<tokio::sync::watch::Sender<bool>>,
     /// The entity tags of the lists answered lately, to answer 304 without building a list.
     lists: Arc<fleet::ListTags>,
+    /// The ended sessions the fleet has shown, read once.
+    ended: Arc<fleet::EndedSessions>,
+    /// The rows of the fleet, read again only after a write that may change them.
+    fleet_rows: Arc<fleet::FleetRows>,
 }
 
 impl AppState {
@@ -132,6 +136,8 @@ impl AppState {
             metrics,
             shutdown: Arc::new(tokio::sync::watch::Sender::new(false)),
             lists: Arc::new(fleet::ListTags::default()),
+            ended: Arc::new(fleet::EndedSessions::default()),
+            fleet_rows: Arc::new(fleet::FleetRows::default()),
         }
     }
 
@@ -385,19 +391,31 @@ fn guarded(endpoint: Endpoint, state: &AppState) -> MethodRouter<AppState> {
 
 /// Counts every request that may write once it is over, after its transaction committed (or
 /// when it is dropped: a timeout, a client gone), so that a list read afterwards is never
-/// answered 304 with what was there before.
-async fn note_writes(store: Store, request: Request, next: axum::middleware::Next) -> Response {
-    struct NoteOnDrop(Store);
+/// answered 304 with what was there before, nor built from the fleet's rows as they were
+/// (unless the write was one that leaves them as they are).
+async fn note_writes(
+    store: Store,
+    fleet_rows: Arc<fleet::FleetRows>,
+    request: Request,
+    next: axum::middleware::Next,
+) -> Response {
+    struct NoteOnDrop(Store, Option<Arc<fleet::FleetRows>>);
     impl Drop for NoteOnDrop {
         fn drop(&mut self) {
             self.0.note_change();
+            if let Some(fleet_rows) = &self.1 {
+                fleet_rows.note_change();
+            }
         }
     }
     let writes = !matches!(
         *request.method(),
         Method::GET | Method::HEAD | Method::OPTIONS
     );
-    let _note = writes.then(|| NoteOnDrop(store));
+    let _note = writes.then(|| {
+        let keeps = fleet::keeps_fleet_rows(request.method(), request.uri().path());
+        NoteOnDrop(store, (!keeps).then_some(fleet_rows))
+    });
     next.run(request).await
 }
 
@@ -408,6 +426,7 @@ pub fn router(state: AppState) -> Router {
     let body_timeout = state.settings.connections.body_timeout;
     let cors = auth::cors_layer(&state.settings.auth);
     let store = state.store.clone();
+    let fleet_rows = state.fleet_rows.clone();
     let metrics = state.metrics.clone();
     let routes = endpoints()
         .into_iter()
@@ -418,7 +437,7 @@ pub fn router(state: AppState) -> Router {
         .fallback(no_route)
         .with_state(state)
         .layer(axum::middleware::from_fn(move |request, next| {
-            note_writes(store.clone(), request, next)
+            note_writes(store.clone(), fleet_rows.clone(), request, next)
         }));
     // Layers run outside in: the last one added sees the request first. CORS answers its
     // preflights before anything else looks at them; without allowed origins there is none.

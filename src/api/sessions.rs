@@ -35,7 +35,7 @@ use crate::store::sessions::{self, MeasurementOrigin, SessionLifecycle, SessionR
 pub const LONG_POLL_MARGIN: Duration = Duration::from_secs(2);
 
 /// A session as the API returns it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SessionBody {
     /// Key of the session.
     pub session_id: i64,
@@ -56,6 +56,60 @@ pub struct SessionBody {
     pub created_at: String,
     /// Time of the last measurement or change of state, UTC, RFC 3339.
     pub updated_at: String,
+}
+
+/// A [`SessionBody`] borrowed from where its parts are kept, to be written as JSON without
+/// copying them: the one definition of a session's JSON, that of [`SessionBody`] too.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub(crate) struct SessionBodyRef<'a> {
+    session_id: i64,
+    cell_id: i64,
+    task_id: i64,
+    state: SessionLifecycle,
+    stop_reason: Option<StopReason>,
+    spec: &'a SessionSpec,
+    progress: &'a SessionStatus,
+    created_at: &'a str,
+    updated_at: &'a str,
+}
+
+impl<'a> From<&'a SessionView> for SessionBodyRef<'a> {
+    fn from(view: &'a SessionView) -> Self {
+        let record = &view.record;
+        Self {
+            session_id: record.session_id,
+            cell_id: record.cell_id,
+            task_id: record.task_id,
+            state: record.state,
+            stop_reason: record.stop_reason,
+            spec: &record.spec,
+            progress: &view.progress.status,
+            created_at: &record.created_at,
+            updated_at: &record.updated_at,
+        }
+    }
+}
+
+impl<'a> From<&'a SessionBody> for SessionBodyRef<'a> {
+    fn from(body: &'a SessionBody) -> Self {
+        Self {
+            session_id: body.session_id,
+            cell_id: body.cell_id,
+            task_id: body.task_id,
+            state: body.state,
+            stop_reason: body.stop_reason,
+            spec: &body.spec,
+            progress: &body.progress,
+            created_at: &body.created_at,
+            updated_at: &body.updated_at,
+        }
+    }
+}
+
+impl Serialize for SessionBody {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        SessionBodyRef::from(self).serialize(serializer)
+    }
 }
 
 impl From<&SessionView> for SessionBody {

@@ -394,6 +394,20 @@ impl Sessions {
         }
     }
 
+    /// The views of the sessions `session_ids` whose actors are loaded, without touching the
+    /// database: the latest each published; `None` for a session without an actor (ended, or
+    /// not loaded yet), for [`Self::view`] to find.
+    pub fn loaded_views(&self, session_ids: &[Option<i64>]) -> Vec<Option<Arc<SessionView>>> {
+        let slots = self.inner.slots.lock().expect("session registry lock");
+        session_ids
+            .iter()
+            .map(|id| {
+                let handle = slots.get(id.as_ref()?)?.get()?;
+                Some(handle.view.borrow().clone())
+            })
+            .collect()
+    }
+
     /// The session `session_id` as it is now and, while it is active, every later change of it.
     pub async fn feed(&self, session_id: i64) -> Result<SessionFeed, JobError> {
         match self.find(session_id).await? {

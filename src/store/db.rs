@@ -15,7 +15,9 @@
 //! - `{lower X}`: `X` with its ASCII letters, and only those, in lower case, as SQLite's
 //!   `lower` does (PostgreSQL's folds whatever its locale knows);
 //! - `{status_json X}`: the member `status` of the JSON object in the text `X`, as JSON text
-//!   (`null` when `X` is).
+//!   (`null` when `X` is);
+//! - `{keys X}`: the integers of the JSON array in the text `X`, as a subquery for `in`, so
+//!   that one statement takes any number of keys.
 
 use std::fmt;
 use std::path::PathBuf;
@@ -69,6 +71,10 @@ impl Backend {
             ),
             (Self::Sqlite, "status_json") => format!("json_extract({arg}, '$.status')"),
             (Self::Postgres, "status_json") => format!("(({arg})::json -> 'status')::text"),
+            (Self::Sqlite, "keys") => format!("(select value from json_each({arg}))"),
+            (Self::Postgres, "keys") => {
+                format!("(select value::bigint from json_array_elements_text(({arg})::json))")
+            }
             (Self::Sqlite, "instr") => "instr".to_owned(),
             (Self::Postgres, "instr") => "strpos".to_owned(),
             _ => panic!("no SQL fragment {{{name}}}"),
@@ -409,6 +415,10 @@ mod tests {
             "translate(name, 'ABCDEFGHIJKLMNOPQRSTUVWXYZ', 'abcdefghijklmnopqrstuvwxyz')"
         );
         assert_eq!(expand("{lower $3}", Backend::Sqlite), "lower($3)");
+        assert_eq!(
+            expand("id in {keys $1}", Backend::Sqlite),
+            "id in (select value from json_each($1))"
+        );
         let sqlite = expand(template, Backend::Sqlite);
         assert_eq!(
             sqlite,

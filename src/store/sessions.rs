@@ -290,8 +290,8 @@ pub struct FleetFilter {
     pub name_contains: Option<String>,
 }
 
-/// A cell of the fleet and its latest session, if any.
-#[derive(Debug, Clone, PartialEq)]
+/// A cell of the fleet and the key of its latest session, if any.
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct FleetRow {
     /// Key of the cell.
     pub cell_id: i64,
@@ -299,59 +299,62 @@ pub struct FleetRow {
     pub name: String,
     /// Its latest session (its active one, when it has one).
     pub session_id: Option<i64>,
-    /// That session once it has ended, with the status part of its final view (JSON) if
-    /// stored: the fleet needs no more of the view, and its history can be long. `None` for
-    /// an active session, whose row its view in memory holds fresher.
-    pub ended: Option<(SessionRecord, Option<String>)>,
 }
 
-/// Every cell that passes `filter`, in key order, each with its latest session: one query,
-/// however many cells, so that the fleet can be sorted and counted as a whole.
+/// Every cell that passes `filter`'s cell and name, in key order, each with the key of its
+/// latest session: one query, however many cells, so that the fleet can be sorted and counted
+/// as a whole. The state of `filter` is the caller's to apply, to the sessions it shows.
+///
+/// Only the cell table and an index of the session table are read: an active session's row
+/// is fresher in its view in memory, and an ended one never changes, so that its row is read
+/// once ([`ended_in_fleet`]) and kept by the caller.
 pub async fn fleet(
     conn: &mut impl Conn,
     filter: &FleetFilter,
 ) -> Result<Vec<FleetRow>, StoreError> {
-    // The status alone is taken out of the final view by the database: the history, most of
-    // the view, is neither sent nor parsed.
     static FLEET: Sql = Sql::new(
-        "select cell.cell_id as fleet_cell_id, cell.name as fleet_cell_name, \
-         latest.session_id, latest.cell_id, latest.task_id, latest.spec, latest.state, \
-         latest.stop_reason, latest.cycles_used, latest.nominal_cycle_time_s, \
-         latest.best_cycle_time_s, latest.created_at, latest.updated_at, \
-         case when latest.state in ('running', 'paused') then null \
-             else {status_json latest.final_view} end as final_status from cell \
-         left join session as latest on latest.session_id = \
-             (select max(session_id) from session where session.cell_id = cell.cell_id) \
-         where ($1 is null or cell.cell_id = $1) and ($2 is null or latest.state = $2) \
-         and ($3 is null or {instr}({lower cell.name}, {lower $3}) > 0) \
+        "select cell.cell_id, cell.name, \
+         (select max(session_id) from session where session.cell_id = cell.cell_id) \
+             as latest_id \
+         from cell where ($1 is null or cell.cell_id = $1) \
+         and ($2 is null or {instr}({lower cell.name}, {lower $2}) > 0) \
          order by cell.cell_id",
     );
     let sql = FLEET.on(conn.backend());
     on!(conn, c => {
         let query = sqlx::query(sql)
             .bind(filter.cell_id)
-            .bind(filter.state.map(SessionLifecycle::as_str))
             .bind(filter.name_contains.as_deref());
         rows::all(c, query, |row| {
-            let session_id: Option<i64> = row.try_get("session_id")?;
-            let state: Option<String> = row.try_get("state")?;
-            let active = state
-                .as_deref()
-                .and_then(SessionLifecycle::parse)
-                .is_some_and(SessionLifecycle::is_active);
-            // The columns of an active session are not decoded: its view has them.
-            let ended = match session_id {
-                Some(_) if !active => Some((record(row)?, row.try_get("final_status")?)),
-                _ => None,
-            };
             Ok(FleetRow {
-                cell_id: row.try_get("fleet_cell_id")?,
-                name: row.try_get("fleet_cell_name")?,
-                session_id,
-                ended,
+                cell_id: row.try_get("cell_id")?,
+                name: row.try_get("name")?,
+                session_id: row.try_get("latest_id")?,
             })
         })
         .await
+    })
+}
+
+/// The sessions `session_ids` that have ended, each with the status part of its final view
+/// (JSON) if stored: the fleet needs no more of the view, and its history can be long. Active
+/// ones and unknown keys are left out.
+pub async fn ended_in_fleet(
+    conn: &mut impl Conn,
+    session_ids: &[i64],
+) -> Result<Vec<(SessionRecord, Option<String>)>, StoreError> {
+    static ENDED: Sql = Sql::new(concat!(
+        "select ",
+        columns!(),
+        ", {status_json final_view} as final_status from session \
+         where session_id in {keys $1} and state not in ('running', 'paused')"
+    ));
+    let keys = serde_json::to_string(session_ids)
+        .map_err(|err| StoreError::Encode(format!("session keys: {err}")))?;
+    let sql = ENDED.on(conn.backend());
+    on!(conn, c => {
+        let query = sqlx::query(sql).bind(keys.as_str());
+        rows::all(c, query, |row| Ok((record(row)?, row.try_get("final_status")?))).await
     })
 }
 
