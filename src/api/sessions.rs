@@ -112,20 +112,25 @@ impl Serialize for SessionBody {
     }
 }
 
+impl From<SessionBodyRef<'_>> for SessionBody {
+    fn from(body: SessionBodyRef<'_>) -> Self {
+        Self {
+            session_id: body.session_id,
+            cell_id: body.cell_id,
+            task_id: body.task_id,
+            state: body.state,
+            stop_reason: body.stop_reason,
+            spec: body.spec.clone(),
+            progress: body.progress.clone(),
+            created_at: body.created_at.to_owned(),
+            updated_at: body.updated_at.to_owned(),
+        }
+    }
+}
+
 impl From<&SessionView> for SessionBody {
     fn from(view: &SessionView) -> Self {
-        let record = &view.record;
-        Self {
-            session_id: record.session_id,
-            cell_id: record.cell_id,
-            task_id: record.task_id,
-            state: record.state,
-            stop_reason: record.stop_reason,
-            spec: record.spec.clone(),
-            progress: view.progress.status.clone(),
-            created_at: record.created_at.clone(),
-            updated_at: record.updated_at.clone(),
-        }
+        SessionBodyRef::from(view).into()
     }
 }
 

@@ -573,6 +573,20 @@ mod tests {
         })
     }
 
+    /// The plant with `mismatch(x)` added to its constraint: a model with a wrong constraint.
+    fn mismatched(x: &[f64], mismatch: f64) -> Option<Evaluation> {
+        let p = plant(x);
+        Some(Evaluation {
+            objective: p.objective,
+            constraints: vec![p.constraints[0] + mismatch],
+        })
+    }
+
+    /// Euclidean distance of `x` from x* = (−1, −1).
+    fn from_optimum(x: &[f64]) -> f64 {
+        ((x[0] + 1.0).powi(2) + (x[1] + 1.0).powi(2)).sqrt()
+    }
+
     fn run(model: &mut dyn FnMut(&[f64]) -> Option<Evaluation>, x0: &[f64]) -> (Vec<f64>, usize) {
         let mut a = Adaptation::new(vec![-2.0; 2], vec![2.0; 2], 1e-6, 1e-9);
         let p = plant(x0);
@@ -621,16 +635,10 @@ mod tests {
     fn first_order_modifiers_correct_a_model_with_a_wrong_gradient() {
         // The model's constraint is tilted: its optimum is off x*; the measured points' fit of
         // the mismatch gradient moves the corrected optimum onto x*.
-        let mut tilted = |x: &[f64]| {
-            let p = plant(x);
-            Some(Evaluation {
-                objective: p.objective,
-                constraints: vec![p.constraints[0] + 0.3 * (x[0] - x[1])],
-            })
-        };
+        let mut tilted = |x: &[f64]| mismatched(x, 0.3 * (x[0] - x[1]));
         let (x, measured) = run(&mut tilted, &[0.0, 0.0]);
         assert!(plant(&x).constraints[0] <= 1e-6, "{x:?}");
-        let distance = ((x[0] + 1.0).powi(2) + (x[1] + 1.0).powi(2)).sqrt();
+        let distance = from_optimum(&x);
         assert!(distance < 2e-2, "{x:?} after {measured} points");
     }
 
@@ -650,7 +658,7 @@ mod tests {
         };
         let (x, measured) = run(&mut curved, &[0.0, 0.0]);
         assert!(plant(&x).constraints[0] <= 1e-6, "{x:?}");
-        let distance = ((x[0] + 1.0).powi(2) + (x[1] + 1.0).powi(2)).sqrt();
+        let distance = from_optimum(&x);
         assert!(distance < 1e-4, "{x:?} after {measured} points");
     }
 
@@ -695,7 +703,7 @@ mod tests {
             }
         };
         assert!(plant(&x).constraints[0] <= 1e-6, "{x:?}");
-        let distance = ((x[0] + 1.0).powi(2) + (x[1] + 1.0).powi(2)).sqrt();
+        let distance = from_optimum(&x);
         assert!(
             distance < 1e-2,
             "{x:?} after {} proposals",
