@@ -1849,7 +1849,9 @@ components:
     Timeout:
       description: |
         The request took longer than the request timeout (`--request-timeout`, default 30 s)
-        and was cut off; a write that had not committed by then is rolled back.
+        and was cut off; a write that had not committed by then is rolled back. With several
+        replicas on one PostgreSQL database, also a write that other replicas kept writing the
+        same session under (three tries from their state): nothing was stored; send it again.
       content:
         application/problem+json:
           schema:

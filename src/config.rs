@@ -78,7 +78,8 @@ pub struct HealthcheckArgs {
 /// Options of `cycletune loadtest`.
 #[derive(Debug, Args)]
 pub struct LoadtestArgs {
-    /// Base URL of the server, on a loopback address.
+    /// Base URL of the server, on a loopback address; several separated by commas (replicas of
+    /// one PostgreSQL database), which the requests take in turn.
     #[arg(long, default_value = "http://127.0.0.1:8080")]
     pub server: String,
     /// Token to send as `Authorization: Bearer` (an engineer token; none needed on loopback).

@@ -63,7 +63,8 @@ impl DutyForm {
 /// Settings of one load test.
 #[derive(Debug, Clone)]
 pub struct LoadOptions {
-    /// Base URL of the server, on a loopback address.
+    /// Base URL of the server, on a loopback address; several, separated by commas, for
+    /// replicas of one database, which the gateways' requests then take in turn.
     pub server: String,
     /// Token sent as `Authorization: Bearer`, if any.
     pub token: Option<String>,
@@ -205,23 +206,31 @@ impl LoadOptions {
         if self.fleet_requests > 10_000 {
             return invalid("--fleet-requests must be at most 10000".to_owned());
         }
-        let url = reqwest::Url::parse(&self.server)
-            .map_err(|err| LoadError::Invalid(format!("--server {}: {err}", self.server)))?;
-        let host = url.host_str().unwrap_or_default();
-        let loopback = host == "localhost"
-            || host
-                .trim_start_matches('[')
-                .trim_end_matches(']')
-                .parse::<std::net::IpAddr>()
-                .is_ok_and(|ip| ip.is_loopback());
-        if !loopback || url.scheme() != "http" {
-            return invalid(format!(
-                "--server {}: the load test runs against a server on this machine only \
-                 (http://127.0.0.1:PORT)",
-                self.server
-            ));
+        for server in self.servers() {
+            let url = reqwest::Url::parse(server)
+                .map_err(|err| LoadError::Invalid(format!("--server {server}: {err}")))?;
+            let host = url.host_str().unwrap_or_default();
+            let loopback = host == "localhost"
+                || host
+                    .trim_start_matches('[')
+                    .trim_end_matches(']')
+                    .parse::<std::net::IpAddr>()
+                    .is_ok_and(|ip| ip.is_loopback());
+            if !loopback || url.scheme() != "http" {
+                return invalid(format!(
+                    "--server {server}: the load test runs against a server on this machine \
+                     only (http://127.0.0.1:PORT)"
+                ));
+            }
         }
         Ok(())
+    }
+
+    /// The servers' base URLs, without a trailing slash.
+    fn servers(&self) -> impl Iterator<Item = &str> {
+        self.server
+            .split(',')
+            .map(|server| server.trim().trim_end_matches('/'))
     }
 }
 
@@ -294,15 +303,19 @@ struct Tally {
 #[derive(Clone)]
 struct Client {
     http: reqwest::Client,
-    base: String,
+    /// The replicas' base URLs, taken in turn.
+    bases: Arc<[String]>,
+    turn: Arc<std::sync::atomic::AtomicUsize>,
     token: Option<String>,
 }
 
 impl Client {
     fn request(&self, method: reqwest::Method, path: &str) -> reqwest::RequestBuilder {
+        let turn = self.turn.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let base = &self.bases[turn % self.bases.len()];
         let builder = self
             .http
-            .request(method, format!("{}{path}", self.base))
+            .request(method, format!("{base}{path}"))
             .timeout(REQUEST_TIMEOUT);
         match &self.token {
             Some(token) => builder.bearer_auth(token),
@@ -644,7 +657,8 @@ pub async fn run(options: &LoadOptions) -> Result<LoadReport, LoadError> {
             .pool_max_idle_per_host(options.gateways + SETUP_CONCURRENCY)
             .build()
             .map_err(|err| LoadError::Invalid(err.to_string()))?,
-        base: options.server.trim_end_matches('/').to_owned(),
+        bases: options.servers().map(str::to_owned).collect(),
+        turn: Arc::default(),
         token: options.token.clone(),
     };
     let pid = options.server_pid;

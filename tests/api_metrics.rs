@@ -14,7 +14,7 @@ use reqwest::Method;
 use serde_json::json;
 
 /// Every family `/metrics` must have, by the name the Prometheus text format gives it.
-const FAMILIES: [&str; 10] = [
+const FAMILIES: [&str; 11] = [
     "cycletune_http_requests_total",
     "cycletune_http_request_duration_seconds",
     "cycletune_measurements_accepted_total",
@@ -25,6 +25,7 @@ const FAMILIES: [&str; 10] = [
     "cycletune_db_pool_max_connections",
     "cycletune_db_pool_acquire_duration_seconds",
     "cycletune_db_errors_total",
+    "cycletune_lease_takeovers_total",
 ];
 
 type Exposition = MetricsExposition<PrometheusType, PrometheusValue>;
@@ -296,8 +297,9 @@ async fn every_metric_is_exposed_and_counters_follow_the_requests() {
         (1.0..=f64::from(cycletune::store::MAX_CONNECTIONS)).contains(&open),
         "{open} read connections"
     );
-    // Nothing failed on the database yet.
+    // Nothing failed on the database yet; one replica takes no lease from another.
     assert_eq!(counter(&after, "cycletune_db_errors_total", &[]), 0.0);
+    assert_eq!(counter(&after, "cycletune_lease_takeovers_total", &[]), 0.0);
     server.stop().await;
 }
 

@@ -6,12 +6,11 @@
 
 mod common;
 
-use std::io::{BufRead, BufReader};
-use std::process::{Child, Command, Stdio};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
 
+use common::process::ServerProcess;
 use common::*;
 use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
 use serde_json::{Value, json};
@@ -20,56 +19,6 @@ use serde_json::{Value, json};
 const SESSIONS: usize = 24;
 /// Acknowledged measurements, over all sessions, before the kill.
 const ACKNOWLEDGED_BEFORE_KILL: usize = 150;
-/// How long a child server may take to say where it listens before the test gives up.
-const START_WAIT: Duration = Duration::from_secs(120);
-
-struct ServerProcess {
-    child: Child,
-    base: String,
-}
-
-impl ServerProcess {
-    fn start(database: &str) -> Self {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_cycletune"))
-            .args(["serve", "--listen", "127.0.0.1:0", "--log-format", "json"])
-            .args(["--write-rate", "0"])
-            .arg("--database")
-            .arg(database)
-            .env("RUST_LOG", "cycletune=info")
-            .stdout(Stdio::piped())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("the cycletune binary starts");
-        let stdout = child.stdout.take().expect("piped stdout");
-        let (address_tx, address_rx) = std::sync::mpsc::channel();
-        std::thread::spawn(move || {
-            for line in BufReader::new(stdout).lines() {
-                let Ok(line) = line else { break };
-                let Ok(entry) = serde_json::from_str::<Value>(&line) else {
-                    continue;
-                };
-                if entry["fields"]["message"] == "cycletune listening" {
-                    let address = entry["fields"]["address"].as_str().unwrap_or_default();
-                    let _ = address_tx.send(address.to_owned());
-                }
-            }
-        });
-        let address = address_rx
-            .recv_timeout(START_WAIT)
-            .expect("the server logs its address");
-        Self {
-            child,
-            base: format!("http://{address}"),
-        }
-    }
-}
-
-impl Drop for ServerProcess {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
 
 fn cell(i: usize) -> Value {
     let cell = cell_example();

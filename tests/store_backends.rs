@@ -30,13 +30,14 @@ async fn running_session(store: &Store) -> (i64, i64, i64) {
 async fn running_session_on(store: &Store, cell: CellSpec) -> (i64, i64, i64) {
     let task = task_spec(&task_example());
     let spec = session_spec(&json!({"generator": {"kind": "bang_zero_bang"}}));
+    let replica = store.replica_id().await.unwrap();
     let mut tx = store.write().await.unwrap();
     let cell_id = cells::insert(&mut tx, &cell).await.unwrap().cell_id;
     let task_id = tasks::insert(&mut tx, cell_id, &task)
         .await
         .unwrap()
         .task_id;
-    let session = sessions::insert(&mut tx, cell_id, task_id, &spec, &cell, &task)
+    let session = sessions::insert(&mut tx, replica, cell_id, task_id, &spec, (&cell, &task))
         .await
         .unwrap();
     tx.commit().await.unwrap();
@@ -95,8 +96,9 @@ async fn a_second_active_session_on_a_cell_is_a_unique_violation() {
     let cell: CellSpec = serde_json::from_value(cell_example()).unwrap();
     let task = task_spec(&task_example());
     let spec = session_spec(&json!({"generator": {"kind": "bang_zero_bang"}}));
+    let replica = store.replica_id().await.unwrap();
     let mut tx = store.write().await.unwrap();
-    let refused = sessions::insert(&mut tx, cell_id, task_id, &spec, &cell, &task)
+    let refused = sessions::insert(&mut tx, replica, cell_id, task_id, &spec, (&cell, &task))
         .await
         .expect_err("the unique index refuses a second active session");
     assert!(refused.is_unique_violation(), "{refused}");
@@ -172,7 +174,8 @@ async fn measurements_round_trip_bit_for_bit_and_a_refused_one_is_rolled_back_al
         best_cycle_time_s: None,
         final_view: None,
     };
-    let write = |cycle: u64, torque: f64| ProgressWrite {
+    let replica = store.replica_id().await.unwrap();
+    let write = |cycle: u64, torque: f64, revision: i64| ProgressWrite {
         session_id,
         measurement: Some((
             cycle,
@@ -180,20 +183,33 @@ async fn measurements_round_trip_bit_for_bit_and_a_refused_one_is_rolled_back_al
             "plc-1".to_owned(),
         )),
         progress: progress(cycle),
+        revision,
+        replica,
+        held_token: 1,
     };
-    // Submitted together, so that they may share a transaction; the third repeats cycle 2.
-    let (one, two, repeat, three) = tokio::join!(
-        store.commit_progress(write(1, torques[0])),
-        store.commit_progress(write(2, torques[1])),
-        store.commit_progress(write(2, torques[2])),
-        store.commit_progress(write(3, torques[3])),
+    // Submitted together, so that they may share a transaction; the third repeats cycle 2
+    // from the revision that follows it, the fourth comes from a revision long gone.
+    let (one, two, repeat, three, stale) = tokio::join!(
+        store.commit_progress(write(1, torques[0], 0)),
+        store.commit_progress(write(2, torques[1], 1)),
+        store.commit_progress(write(2, torques[2], 2)),
+        store.commit_progress(write(3, torques[3], 2)),
+        store.commit_progress(write(4, torques[3], 1)),
     );
-    let updated_at = one.unwrap().expect("the session exists");
-    assert!(is_stored_time(&updated_at), "{updated_at}");
+    let first = one.unwrap().expect("the session exists");
+    assert!(is_stored_time(&first.updated_at), "{}", first.updated_at);
+    assert_eq!((first.revision, first.lease_token), (1, 1));
     two.unwrap().unwrap();
     let refused = repeat.expect_err("cycle 2 is stored already");
-    three.unwrap().unwrap();
+    assert_eq!(three.unwrap().unwrap().revision, 3);
     assert!(refused.is_unique_violation(), "{refused}");
+    assert!(
+        matches!(
+            stale,
+            Err(cycletune::store::StoreError::Stale { revision: 3, .. })
+        ),
+        "{stale:?}"
+    );
 
     let mut conn = store.read().await.unwrap();
     let stored = sessions::measurements(&mut conn, session_id).await.unwrap();
@@ -230,6 +246,102 @@ async fn measurements_round_trip_bit_for_bit_and_a_refused_one_is_rolled_back_al
     );
     drop(conn);
     store.close().await;
+}
+
+/// A write of the session `session_id` by `store` from `revision`: its cycle `cycle`, with
+/// the lease token `held` (0: none).
+async fn write_from(
+    store: &Store,
+    session_id: i64,
+    cycle: u64,
+    revision: i64,
+    held: i64,
+) -> Result<Option<sessions::Advanced>, cycletune::store::StoreError> {
+    let measurement = cycletune::session::Measurement::from_json(
+        json!({"status": "completed", "cycle": cycle, "cycle_time_s": 2.5,
+               "duty": {"kind": "mean_squares", "mean_sq_torque": [100.0],
+                        "mean_sq_velocity": [1.0]}})
+        .to_string()
+        .as_bytes(),
+    )
+    .expect("a measurement");
+    store
+        .commit_progress(ProgressWrite {
+            session_id,
+            measurement: Some((
+                cycle,
+                EncodedMeasurement::of(&measurement),
+                "plc-1".to_owned(),
+            )),
+            progress: SessionProgress {
+                state: SessionLifecycle::Running,
+                stop_reason: None,
+                cycles_used: cycle,
+                nominal_cycle_time_s: Some(2.5),
+                best_cycle_time_s: None,
+                final_view: None,
+            },
+            revision,
+            replica: store.replica_id().await.unwrap(),
+            held_token: held,
+        })
+        .await
+}
+
+#[tokio::test]
+async fn a_session_lease_moves_to_the_replica_that_writes_and_fences_the_one_before() {
+    let (a, dir) = fresh_store().await;
+    let (_, _, session_id) = running_session(&a).await;
+    // A second replica on the same database.
+    let b = Store::connect(dir.database()).await.unwrap();
+    let (a_id, b_id) = (a.replica_id().await.unwrap(), b.replica_id().await.unwrap());
+    assert_ne!(a_id, b_id);
+
+    // The replica that started the session holds token 1; the other takes the lease by
+    // writing from the revision it read.
+    let taken = write_from(&b, session_id, 1, 0, 0).await.unwrap().unwrap();
+    assert_eq!((taken.revision, taken.lease_token), (1, 2));
+    // The first replica, still at revision 0 with token 1, is fenced off...
+    let fenced = write_from(&a, session_id, 1, 0, 1).await;
+    assert!(
+        matches!(
+            fenced,
+            Err(cycletune::store::StoreError::Stale { revision: 1, .. })
+        ),
+        "{fenced:?}"
+    );
+    // ...until it writes from the revision it catches up to, which takes the lease back.
+    let back = write_from(&a, session_id, 2, 1, 1).await.unwrap().unwrap();
+    assert_eq!((back.revision, back.lease_token), (2, 3));
+    // The holder writing again keeps its token.
+    let again = write_from(&a, session_id, 3, 2, 3).await.unwrap().unwrap();
+    assert_eq!((again.revision, again.lease_token), (3, 3));
+
+    let mut conn = a.read().await.unwrap();
+    let grants: Vec<(i64, i64)> = sessions::lease_log(&mut conn, session_id)
+        .await
+        .unwrap()
+        .into_iter()
+        .map(|g| (g.token, g.replica_id))
+        .collect();
+    assert_eq!(grants, [(1, a_id), (2, b_id), (3, a_id)]);
+    let tokens = sessions::measurement_leases(&mut conn, session_id)
+        .await
+        .unwrap();
+    assert_eq!(tokens, [(1, Some(2)), (2, Some(3)), (3, Some(3))]);
+    let record = sessions::get(&mut conn, session_id).await.unwrap().unwrap();
+    assert_eq!(
+        (record.revision, record.lease_replica, record.lease_token),
+        (3, Some(a_id), 3)
+    );
+    // Each replica counts the leases it took from another.
+    assert_eq!(
+        (a.lease_takeovers().get(), b.lease_takeovers().get()),
+        (1, 1)
+    );
+    drop(conn);
+    b.close().await;
+    a.close().await;
 }
 
 #[tokio::test]
@@ -397,7 +509,11 @@ async fn the_fleet_reads_latest_keys_and_ended_rows_alike_on_both_engines() {
         best_cycle_time_s: Some(1.5),
         final_view: Some(view.to_string()),
     };
-    sessions::update(&mut tx, ended, &progress).await.unwrap();
+    let replica = store.replica_id().await.unwrap();
+    sessions::advance(&mut tx, ended, &progress, 0, replica)
+        .await
+        .unwrap()
+        .expect("the session at revision 0");
     tx.commit().await.unwrap();
 
     let mut conn = store.read().await.unwrap();

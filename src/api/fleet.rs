@@ -139,7 +139,11 @@ impl FleetRows {
     ) -> Result<(Arc<Vec<FleetRow>>, bool), ApiError> {
         let key = (filter.cell_id, filter.name_contains.clone());
         // Read before the rows: a write counted after this read makes the next page read again.
-        let changes = self.changes.load(AtomicOrdering::Acquire);
+        // Other replicas' writes count too (PostgreSQL); both counts only grow.
+        let changes = self
+            .changes
+            .load(AtomicOrdering::Acquire)
+            .wrapping_add(state.store.foreign_changes());
         if let Ok(kept) = self.kept.lock()
             && let Some((read_at, rows)) = kept.get(&key)
             && *read_at == changes

@@ -17,6 +17,7 @@
 //! | `cycletune_db_pool_max_connections` | gauge | `pool` | Most connections a pool opens |
 //! | `cycletune_db_pool_acquire_duration_seconds` | histogram | `pool` | Waits for a connection |
 //! | `cycletune_db_errors_total` | counter | | Requests failed by the database |
+//! | `cycletune_lease_takeovers_total` | counter | | Session leases this replica took from another |
 //!
 //! `route` is the route's template (`/v1/sessions/{session_id}/cycles`), never the path a
 //! client sent, so that the series stay few whatever clients send; a path that matches no route
@@ -182,6 +183,12 @@ impl Metrics {
             "Waits for a database connection per pool; the write pool's include waiting for \
              the write lock",
             store.pool_waits().clone(),
+        );
+        registry.register(
+            "lease_takeovers",
+            "Sessions whose lease (the right to run their engine) this replica took from \
+             another replica, or from none, because it was asked to write them",
+            store.lease_takeovers().clone(),
         );
         let database_errors = Counter::default();
         registry.register(

@@ -494,6 +494,7 @@ pub async fn serve(
         .await
         .map_err(std::io::Error::other)?;
     state.sessions.recover_in_background();
+    state.sessions.follow_replicas();
     let flag = state.shutdown.clone();
     let connections = state.settings.connections;
     listen::serve_connections(listener, router(state), connections, shutdown, move || {

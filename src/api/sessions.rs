@@ -28,6 +28,7 @@ use crate::session::{
     MIN_TRACE_SAMPLES, Measurement, PenaltySpec, RecordOutcome, SafetySpec, SessionKind,
     SessionResult, SessionSpec, SessionStatus, StopReason, StopRule, Strategy,
 };
+use crate::store::StoreError;
 use crate::store::sessions::{self, MeasurementOrigin, SessionLifecycle, SessionRecord};
 
 /// The long-poll of `next` ends this long before the request timeout, so that its answer
@@ -273,6 +274,13 @@ impl From<JobError> for ApiError {
             }
             JobError::NoResult(_) => ApiError::NotFound {
                 detail: err.to_string(),
+            },
+            JobError::Store(StoreError::Stale { session_id, .. }) => ApiError::Status {
+                status: StatusCode::SERVICE_UNAVAILABLE,
+                detail: format!(
+                    "session {session_id} was written by other replicas at the same time, \
+                     again and again; nothing was stored: send the request again"
+                ),
             },
             JobError::Store(err) => err.into(),
             other => ApiError::internal(other.to_string()),

@@ -11,13 +11,19 @@ use tokio::sync::{mpsc, oneshot, watch};
 
 use super::error::JobError;
 use super::view::{Progress, SessionView, lifecycle};
-use super::{Control, GeneratorLabel, Inner, load_parts, replay};
+use super::{Control, GeneratorLabel, Inner, load_parts, record_log, replay};
 use crate::session::{Engine, HistoryRow, Measurement, RecordOutcome};
-use crate::store::sessions::{self, EncodedMeasurement, SessionLifecycle, SessionProgress};
-use crate::store::{ProgressWrite, Store};
+use crate::store::sessions::{
+    self, Advanced, EncodedMeasurement, SessionLifecycle, SessionProgress, SessionRecord,
+};
+use crate::store::{ProgressWrite, Store, StoreError};
 
 /// Commands waiting for an actor beyond this number make their senders wait.
 const COMMAND_QUEUE: usize = 16;
+
+/// Times a measurement or command is tried again when another replica wrote the session at the
+/// same moment (each time from the session as that replica left it).
+const STALE_RETRIES: usize = 3;
 
 /// What the actor of a session is asked to do.
 pub(crate) enum Command {
@@ -35,6 +41,10 @@ pub(crate) enum Command {
     Control {
         action: Control,
         reply: oneshot::Sender<Result<Arc<SessionView>, JobError>>,
+    },
+    /// Catch up with what other replicas wrote of the session; `reply`, if any, once done.
+    Refresh {
+        reply: Option<oneshot::Sender<Result<(), JobError>>>,
     },
 }
 
@@ -57,6 +67,9 @@ pub(crate) struct Actor {
     registry: Weak<Inner>,
     /// Where the engine's time on each measurement goes [s].
     engine_time: Histogram,
+    /// Whether other replicas may write the session too (PostgreSQL): the engine then catches
+    /// up with the database before each measurement and command.
+    shared: bool,
 }
 
 impl Actor {
@@ -65,7 +78,7 @@ impl Actor {
         registry: &Arc<Inner>,
         actor: u64,
         engine: Engine,
-        record: sessions::SessionRecord,
+        record: SessionRecord,
     ) -> Handle {
         let session_id = record.session_id;
         let engine_time = registry
@@ -86,6 +99,7 @@ impl Actor {
             view: view_tx,
             registry: Arc::downgrade(registry),
             engine_time,
+            shared: registry.store.backend() == crate::store::Backend::Postgres,
         };
         tokio::spawn(actor_state.run(command_rx));
         Handle {
@@ -140,6 +154,15 @@ impl Actor {
                 let outcome = self.control(action).await;
                 let _ = reply.send(outcome);
             }
+            Command::Refresh { reply } => {
+                let outcome = self.refresh().await;
+                if let Err(err) = &outcome {
+                    tracing::warn!(session_id = self.session_id, %err, "session not caught up");
+                }
+                if let Some(reply) = reply {
+                    let _ = reply.send(outcome);
+                }
+            }
         }
     }
 
@@ -147,10 +170,32 @@ impl Actor {
         self.view.borrow().record.state
     }
 
+    /// Records `measurement`, caught up with the other replicas' writes first, and again from
+    /// their state when one of them wrote the session meanwhile.
     async fn record(
         &mut self,
         measurement: Measurement,
         posted_by: String,
+    ) -> Result<RecordOutcome, JobError> {
+        let measurement = Arc::new(measurement);
+        let mut attempt = 0;
+        loop {
+            if self.shared {
+                self.refresh().await?;
+            }
+            match self.record_once(measurement.clone(), &posted_by).await {
+                Err(JobError::Store(StoreError::Stale { .. })) if attempt < STALE_RETRIES => {
+                    attempt += 1;
+                }
+                outcome => return outcome,
+            }
+        }
+    }
+
+    async fn record_once(
+        &mut self,
+        measurement: Arc<Measurement>,
+        posted_by: &str,
     ) -> Result<RecordOutcome, JobError> {
         let state = self.state();
         let Some(mut engine) = self.engine.take() else {
@@ -197,11 +242,14 @@ impl Actor {
         let pending = engine.pending().cloned().map(Arc::new);
         let row = progress.row(next_state).map_err(JobError::Internal)?;
         match self
-            .persist(Some((outcome.cycle, encoded, posted_by)), row.clone())
+            .persist(
+                Some((outcome.cycle, encoded, posted_by.to_owned())),
+                row.clone(),
+            )
             .await
         {
-            Ok(updated_at) => {
-                self.publish(&row, updated_at, progress, pending);
+            Ok(advanced) => {
+                self.publish(&row, advanced, progress, pending);
                 Ok(outcome)
             }
             Err(err) => {
@@ -213,7 +261,23 @@ impl Actor {
         }
     }
 
+    /// Pauses, resumes or cancels, as [`Self::record`] caught up with the other replicas.
     async fn control(&mut self, action: Control) -> Result<Arc<SessionView>, JobError> {
+        let mut attempt = 0;
+        loop {
+            if self.shared {
+                self.refresh().await?;
+            }
+            match self.control_once(action).await {
+                Err(JobError::Store(StoreError::Stale { .. })) if attempt < STALE_RETRIES => {
+                    attempt += 1;
+                }
+                outcome => return outcome,
+            }
+        }
+    }
+
+    async fn control_once(&mut self, action: Control) -> Result<Arc<SessionView>, JobError> {
         let current = self.view.borrow().clone();
         let state = current.record.state;
         let target = match control_target(self.session_id, action, state)? {
@@ -229,22 +293,33 @@ impl Actor {
             (current.progress.clone(), current.pending.clone())
         };
         let row = progress.row(target).map_err(JobError::Internal)?;
-        let updated_at = self.persist(None, row.clone()).await?;
-        self.publish(&row, updated_at, progress, pending);
+        let advanced = self.persist(None, row.clone()).await?;
+        self.publish(&row, advanced, progress, pending);
         Ok(self.view.borrow().clone())
     }
 
     /// Stores the measurement `cycle` with its body and poster (if any) and the row, in one
-    /// transaction (grouped with other sessions' writes); returns once it has committed.
+    /// transaction (grouped with other sessions' writes), if no other replica wrote the session
+    /// since this engine's revision; returns once it has committed.
     async fn persist(
         &self,
         measurement: Option<(u64, EncodedMeasurement, String)>,
         row: SessionProgress,
-    ) -> Result<String, JobError> {
+    ) -> Result<Advanced, JobError> {
+        let replica = self.store.replica_id().await?;
+        let (revision, held_token) = {
+            let view = self.view.borrow();
+            let record = &view.record;
+            let held = record.lease_replica == Some(replica);
+            (record.revision, if held { record.lease_token } else { 0 })
+        };
         let write = ProgressWrite {
             session_id: self.session_id,
             measurement,
             progress: row,
+            revision,
+            replica,
+            held_token,
         };
         self.store
             .commit_progress(write)
@@ -255,7 +330,7 @@ impl Actor {
     fn publish(
         &self,
         row: &SessionProgress,
-        updated_at: String,
+        advanced: Advanced,
         progress: Arc<Progress>,
         pending: Option<Arc<crate::session::CycleRequest>>,
     ) {
@@ -265,13 +340,76 @@ impl Actor {
         record.cycles_used = row.cycles_used;
         record.nominal_cycle_time_s = row.nominal_cycle_time_s;
         record.best_cycle_time_s = row.best_cycle_time_s;
-        record.updated_at = updated_at;
+        record.updated_at = advanced.updated_at;
+        record.revision = advanced.revision;
+        record.lease_replica = self.store.known_replica_id();
+        record.lease_token = advanced.lease_token;
         self.view.send_replace(Arc::new(SessionView {
             record,
             progress,
             pending,
         }));
         self.store.note_change();
+    }
+
+    /// Brings the engine up to the session as stored, if another replica wrote it since this
+    /// engine's revision: records the measurements it added, takes the state it set.
+    async fn refresh(&mut self) -> Result<(), JobError> {
+        let (revision, after) = {
+            let view = self.view.borrow();
+            let after = self.engine.as_ref().map_or(0, Engine::cycles_used);
+            (view.record.revision, after)
+        };
+        let session_id = self.session_id;
+        let (record, log) = {
+            let mut conn = self.store.read().await?;
+            let record = sessions::get(&mut conn, session_id)
+                .await?
+                .ok_or(JobError::SessionNotFound(session_id))?;
+            if record.revision == revision {
+                return Ok(());
+            }
+            // Up to the row's own count: a measurement committed after the row was read
+            // belongs to a later revision.
+            let log =
+                sessions::measurements_after(&mut conn, session_id, after, record.cycles_used)
+                    .await?;
+            (record, log)
+        };
+        let Some(mut engine) = self.engine.take() else {
+            return Err(JobError::Internal(format!(
+                "session {session_id} has no engine"
+            )));
+        };
+        let joined = tokio::task::spawn_blocking(move || {
+            let recorded = record_log(session_id, &mut engine, &log);
+            (engine, recorded)
+        })
+        .await;
+        match joined {
+            Ok((engine, Ok(()))) if engine.cycles_used() == record.cycles_used => {
+                self.engine = Some(engine);
+            }
+            _ => {
+                // The engine is beyond repair: back to what the log says, from the start.
+                self.reload().await;
+                return match &self.engine {
+                    Some(_) => Ok(()),
+                    None => Err(JobError::Internal(format!(
+                        "session {session_id} cannot be caught up"
+                    ))),
+                };
+            }
+        }
+        let engine = self.engine.as_ref().expect("just put back");
+        let view = SessionView {
+            progress: Arc::new(Progress::of(engine, record.state)),
+            pending: engine.pending().cloned().map(Arc::new),
+            record,
+        };
+        self.view.send_replace(Arc::new(view));
+        self.store.note_change();
+        Ok(())
     }
 
     /// Rebuilds the engine from the stored log; on failure the actor stops, and the next

@@ -43,10 +43,13 @@ use crate::session::{
     RecordOutcome, SessionSpec, trace_motions,
 };
 use crate::store::sessions::{self, SessionLifecycle, SessionRecord, StoredMeasurement};
-use crate::store::{Store, StoreError, cells, tasks};
+use crate::store::{Backend, Store, StoreError, cells, tasks};
 
 /// Times a request looks a session up again when its actor stopped under it (it just ended).
 const LOOKUP_ATTEMPTS: usize = 3;
+
+/// Wait before listening again to the other replicas after the connection failed.
+const FOLLOW_RETRY: Duration = Duration::from_secs(1);
 
 /// An operator's command on an active session.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -195,7 +198,9 @@ pub(crate) async fn load_parts(store: &Store, session_id: i64) -> Result<StoredS
     let (cell, task) = sessions::frozen(&mut conn, session_id)
         .await?
         .ok_or(JobError::SessionNotFound(session_id))?;
-    let log = sessions::measurements(&mut conn, session_id).await?;
+    // Up to the row's own count: a measurement committed after the row was read (by another
+    // replica) belongs to a later revision.
+    let log = sessions::measurements_after(&mut conn, session_id, 0, record.cycles_used).await?;
     Ok(StoredSession {
         record,
         cell,
@@ -212,12 +217,24 @@ pub(crate) fn replay(stored: &StoredSession) -> Result<Engine, JobError> {
         .map_err(|err| broken(format!("frozen cell refused: {err}")))?;
     let mut engine = Engine::new(cell, &stored.task, stored.record.spec.clone())
         .map_err(|err| broken(format!("engine refused its own start: {err}")))?;
-    for (index, entry) in stored.log.iter().enumerate() {
-        if entry.cycle != index as u64 + 1 {
+    record_log(session_id, &mut engine, &stored.log)?;
+    Ok(engine)
+}
+
+/// Records the stored measurements `log` of the session `session_id`, which must follow the
+/// engine's last recorded cycle, in cycle order.
+pub(crate) fn record_log(
+    session_id: i64,
+    engine: &mut Engine,
+    log: &[StoredMeasurement],
+) -> Result<(), JobError> {
+    let broken = |what: String| JobError::Internal(format!("session {session_id}: {what}"));
+    for entry in log {
+        let position = engine.cycles_used() + 1;
+        if entry.cycle != position {
             return Err(broken(format!(
-                "the log holds cycle {} at position {}",
-                entry.cycle,
-                index + 1
+                "the log holds cycle {} at position {position}",
+                entry.cycle
             )));
         }
         let measurement = entry
@@ -231,7 +248,7 @@ pub(crate) fn replay(stored: &StoredSession) -> Result<Engine, JobError> {
             ))
         })?;
     }
-    Ok(engine)
+    Ok(())
 }
 
 /// What a lookup found.
@@ -316,6 +333,8 @@ impl Sessions {
             .map_err(|err| JobError::Internal(format!("engine start failed: {err}")))?
             .map_err(|err| JobError::from_start(err, task_id))?
         };
+        // Registered (if it was not yet) before the write lock is taken: it writes too.
+        let replica = self.inner.store.replica_id().await?;
         let mut tx = self.inner.store.write().await?;
         // Under the lock, what the engine was set up from must still be what is stored.
         let (cell_now, task_now) = self.cell_and_task(&mut tx, cell_id, task_id).await?;
@@ -330,8 +349,15 @@ impl Sessions {
             });
         }
         self.no_active_session(&mut tx, cell_id).await?;
-        let record =
-            sessions::insert(&mut tx, cell_id, task_id, &spec, &cell_spec, &task_spec).await?;
+        let record = sessions::insert(
+            &mut tx,
+            replica,
+            cell_id,
+            task_id,
+            &spec,
+            (&cell_spec, &task_spec),
+        )
+        .await?;
         let session_id = record.session_id;
         let handle = Actor::spawn(&self.inner, self.inner.actor_number(), engine, record);
         // Registered before the commit, so that no request can load a second actor from the
@@ -388,7 +414,7 @@ impl Sessions {
 
     /// The session `session_id` as it is now.
     pub async fn view(&self, session_id: i64) -> Result<Arc<SessionView>, JobError> {
-        match self.find(session_id).await? {
+        match self.find_current(session_id).await? {
             Found::Active(handle) => Ok(handle.view.borrow().clone()),
             Found::Ended(record) => self.ended_view(*record).await,
         }
@@ -410,7 +436,7 @@ impl Sessions {
 
     /// The session `session_id` as it is now and, while it is active, every later change of it.
     pub async fn feed(&self, session_id: i64) -> Result<SessionFeed, JobError> {
-        match self.find(session_id).await? {
+        match self.find_current(session_id).await? {
             Found::Active(handle) => Ok(SessionFeed::Live(handle.view)),
             Found::Ended(record) => Ok(SessionFeed::Ended(self.ended_view(*record).await?)),
         }
@@ -471,7 +497,7 @@ impl Sessions {
     /// The cycle the cell must run next. While the session is paused, waits up to `wait` for it
     /// to be resumed or cancelled.
     pub async fn next(&self, session_id: i64, wait: Duration) -> Result<NextCycle, JobError> {
-        let mut view = match self.find(session_id).await? {
+        let mut view = match self.find_current(session_id).await? {
             Found::Active(handle) => handle.view,
             Found::Ended(record) => return Ok(NextCycle::Ended(record.state)),
         };
@@ -539,7 +565,7 @@ impl Sessions {
     /// is active, as stored at its end otherwise.
     pub async fn history(&self, session_id: i64) -> Result<Vec<HistoryRow>, JobError> {
         for _ in 0..LOOKUP_ATTEMPTS {
-            match self.find(session_id).await? {
+            match self.find_current(session_id).await? {
                 Found::Active(handle) => {
                     let (reply, answer) = tokio::sync::oneshot::channel();
                     if handle
@@ -646,6 +672,117 @@ impl Sessions {
                 Err(err) => tracing::error!(%err, "recovery of the active sessions failed"),
             }
         })
+    }
+
+    /// As [`Self::find`], with the actor caught up with what other replicas wrote of the
+    /// session (on PostgreSQL; on SQLite this process is the only writer).
+    async fn find_current(&self, session_id: i64) -> Result<Found, JobError> {
+        let found = self.find(session_id).await?;
+        let Found::Active(handle) = &found else {
+            return Ok(found);
+        };
+        if self.inner.store.backend() != Backend::Postgres {
+            return Ok(found);
+        }
+        let stored = {
+            let mut conn = self.inner.store.read().await?;
+            sessions::revision_of(&mut conn, session_id).await?
+        };
+        if stored == Some(handle.view.borrow().record.revision) {
+            return Ok(found);
+        }
+        let (reply, answer) = tokio::sync::oneshot::channel();
+        let refresh = Command::Refresh { reply: Some(reply) };
+        // An actor that stopped meanwhile left its last view, which a reload answers anew.
+        if handle.commands.send(refresh).await.is_ok()
+            && let Ok(outcome) = answer.await
+        {
+            outcome?;
+        }
+        Ok(found)
+    }
+
+    /// Tells this replica's actor of the session `session_id`, if it has one, that another
+    /// replica wrote the session: it catches up, which wakes its followers.
+    pub fn poke(&self, session_id: i64) {
+        let handle = {
+            let slots = self.inner.slots.lock().expect("session registry lock");
+            slots.get(&session_id).and_then(|slot| slot.get().cloned())
+        };
+        if let Some(handle) = handle {
+            tokio::spawn(async move {
+                let _ = handle.commands.send(Command::Refresh { reply: None }).await;
+            });
+        }
+    }
+
+    /// [`Self::poke`] for every session this replica has an actor of.
+    fn poke_all(&self) {
+        let ids: Vec<i64> = {
+            let slots = self.inner.slots.lock().expect("session registry lock");
+            slots.keys().copied().collect()
+        };
+        for session_id in ids {
+            self.poke(session_id);
+        }
+    }
+
+    /// Follows the other replicas' writes on PostgreSQL (LISTEN/NOTIFY): a session's actor here
+    /// catches up when another replica writes the session, and listings are read anew after
+    /// any write. Nothing to follow on SQLite.
+    pub fn follow_replicas(&self) -> tokio::task::JoinHandle<()> {
+        let sessions = self.clone();
+        tokio::spawn(async move {
+            if sessions.inner.store.backend() != Backend::Postgres {
+                return;
+            }
+            loop {
+                match sessions.inner.store.listener().await {
+                    Ok(Some(mut listener)) => loop {
+                        match listener.try_recv().await {
+                            Ok(Some(notice)) => {
+                                sessions.announced(notice.channel(), notice.payload())
+                            }
+                            // Reconnected: what was announced meanwhile is lost, so everything
+                            // may have changed.
+                            Ok(None) => {
+                                sessions.inner.store.note_foreign_change();
+                                sessions.poke_all();
+                            }
+                            Err(err) => {
+                                tracing::warn!(%err, "the replicas' announcements are not heard");
+                                break;
+                            }
+                        }
+                    },
+                    Ok(None) => return,
+                    Err(err) => tracing::warn!(%err, "cannot listen to the other replicas"),
+                }
+                tokio::time::sleep(FOLLOW_RETRY).await;
+                sessions.inner.store.note_foreign_change();
+                sessions.poke_all();
+            }
+        })
+    }
+
+    /// Takes another replica's announcement `payload` on `channel` (`REPLICA:SESSION` or
+    /// `REPLICA`); this replica's own are ignored.
+    fn announced(&self, channel: &str, payload: &str) {
+        let (replica, session) = match payload.split_once(':') {
+            Some((replica, session)) => (replica, session.parse::<i64>().ok()),
+            None => (payload, None),
+        };
+        let own = self.inner.store.known_replica_id();
+        if own.is_some() && replica.parse::<i64>().ok() == own {
+            return;
+        }
+        match (channel, session) {
+            (crate::store::SESSION_CHANNEL, Some(session_id)) => {
+                self.inner.store.note_change();
+                self.poke(session_id);
+            }
+            _ => self.inner.store.note_foreign_change(),
+        }
     }
 
     /// The actor of an active session (loading it by replay if needed), or the row of an

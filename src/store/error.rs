@@ -55,6 +55,15 @@ pub enum StoreError {
     /// The group commit of session progress failed, or its writer has stopped.
     #[error("database write failed: {0}")]
     Writer(String),
+    /// A write of a session's progress started from a revision the session no longer has:
+    /// another replica wrote it in between.
+    #[error("session {session_id} moved on to revision {revision} meanwhile")]
+    Stale {
+        /// Key of the session.
+        session_id: i64,
+        /// Its revision now.
+        revision: i64,
+    },
     /// A value could not be serialized for storage.
     #[error("cannot encode a value for storage: {0}")]
     Encode(String),

@@ -17,8 +17,10 @@
 //! commit), and answers each request only once its transaction has committed.
 //!
 //! PostgreSQL keeps the same design: one write connection, so that the writes of a process are
-//! as serial as on SQLite and what a write transaction reads stays current until it commits,
-//! and a pool for reads, which see committed data only.
+//! as serial as on SQLite, and a pool for reads, which see committed data only. Several
+//! replicas may share one PostgreSQL database: every write transaction holds the advisory lock
+//! [`WRITE_LOCK`], so that what it reads stays current until it commits whichever replica
+//! writes, and announces itself to the other replicas (LISTEN/NOTIFY, [`Store::listener`]).
 //!
 //! Adding a resource (sessions, measurements): a new migration file `migrations/NNNN_<name>.sql`
 //! and its PostgreSQL twin `migrations/postgres/NNNN_<name>.sql`, a module here with its record
@@ -42,6 +44,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
 use prometheus_client::encoding::EncodeLabelSet;
+use prometheus_client::metrics::counter::Counter;
 use prometheus_client::metrics::family::Family;
 use prometheus_client::metrics::histogram::{Histogram, exponential_buckets};
 use sqlx::pool::PoolOptions;
@@ -121,16 +124,38 @@ enum Pools {
     Postgres { read: PgPool, write: PgPool },
 }
 
+/// The PostgreSQL advisory lock every write transaction of every replica holds until it ends
+/// ("cycletun" in ASCII): the writes of all replicas on one database are as serial as those of
+/// one process on SQLite.
+pub const WRITE_LOCK: i64 = 0x6379_636c_6574_756e;
+
+/// The PostgreSQL channel on which a replica announces a write of a session's progress
+/// (payload `REPLICA:SESSION`).
+pub const SESSION_CHANNEL: &str = "cycletune_session";
+
+/// The PostgreSQL channel on which a replica announces any other write (payload `REPLICA`).
+pub const CHANGE_CHANNEL: &str = "cycletune_change";
+
 impl Pools {
     /// A transaction on the write connection, once the writes before it are done. On SQLite it
-    /// takes the write lock at once (`begin immediate`); on PostgreSQL the one connection alone
-    /// makes the writes of this process serial.
+    /// takes the write lock at once (`begin immediate`); on PostgreSQL the one connection makes
+    /// the writes of this process serial, and the advisory lock [`WRITE_LOCK`] those of all
+    /// replicas of the database.
     async fn begin_write(&self) -> Result<Transaction, sqlx::Error> {
         Ok(match self {
             Self::Sqlite { write, .. } => {
                 Transaction::Sqlite(write.begin_with("begin immediate").await?)
             }
-            Self::Postgres { write, .. } => Transaction::Postgres(write.begin().await?),
+            Self::Postgres { write, .. } => {
+                let mut tx = write.begin().await?;
+                // Held to the commit or rollback: what this transaction reads stays what every
+                // replica sees until then.
+                sqlx::query("select pg_advisory_xact_lock($1)")
+                    .bind(WRITE_LOCK)
+                    .execute(&mut *tx)
+                    .await?;
+                Transaction::Postgres(tx)
+            }
         })
     }
 }
@@ -146,6 +171,12 @@ pub struct Store {
     location: Location,
     /// Changes made through this process, counted to answer unchanged lists cheaply.
     changes: Arc<AtomicU64>,
+    /// Writes other replicas announced, other than of a session's progress.
+    foreign: Arc<AtomicU64>,
+    /// This process's key in the `replica` table, once it has registered.
+    replica: Arc<tokio::sync::OnceCell<i64>>,
+    /// Leases of sessions this replica took from another replica, or from none.
+    takeovers: Counter,
 }
 
 const READ: PoolLabel = PoolLabel { pool: "read" };
@@ -241,13 +272,74 @@ impl Store {
     /// The store on `pools`, with its group-commit writer started.
     fn with(pools: Pools, location: Location) -> Self {
         let waits = PoolWaits::new_with_constructor(pool_wait_histogram as fn() -> Histogram);
+        let takeovers = Counter::default();
         Self {
-            progress: writer::Queue::spawn(pools.clone(), waits.get_or_create_owned(&WRITE)),
+            progress: writer::Queue::spawn(
+                pools.clone(),
+                waits.get_or_create_owned(&WRITE),
+                takeovers.clone(),
+            ),
             pools,
             waits,
             location,
             changes: Arc::new(AtomicU64::new(0)),
+            foreign: Arc::new(AtomicU64::new(0)),
+            replica: Arc::new(tokio::sync::OnceCell::new()),
+            takeovers,
         }
+    }
+
+    /// Counts a write another replica announced (a cell, a task, a session started...), other
+    /// than of a session's progress; also a change, as [`Self::note_change`].
+    pub fn note_foreign_change(&self) {
+        self.foreign.fetch_add(1, Ordering::Release);
+        self.note_change();
+    }
+
+    /// Writes other replicas announced so far, other than of a session's progress.
+    pub fn foreign_changes(&self) -> u64 {
+        self.foreign.load(Ordering::Acquire)
+    }
+
+    /// This process's key among the replicas of the database, registering it on first use.
+    pub async fn replica_id(&self) -> Result<i64, StoreError> {
+        self.replica
+            .get_or_try_init(|| async {
+                let host = std::fs::read_to_string("/proc/sys/kernel/hostname")
+                    .map(|name| name.trim().to_owned())
+                    .unwrap_or_else(|_| "unknown".to_owned());
+                let mut tx = self.pools.begin_write().await?;
+                let id = sessions::register_replica(&mut tx, &host, std::process::id()).await?;
+                tx.commit().await?;
+                tracing::info!(replica_id = id, host, "replica registered");
+                Ok(id)
+            })
+            .await
+            .copied()
+    }
+
+    /// This process's replica key if it has registered (it has written a session), else `None`.
+    pub fn known_replica_id(&self) -> Option<i64> {
+        self.replica.get().copied()
+    }
+
+    /// Leases of sessions this replica took from another replica (or from none, for sessions
+    /// stored before replicas), as `/metrics` shows them.
+    pub fn lease_takeovers(&self) -> &Counter {
+        &self.takeovers
+    }
+
+    /// A connection that receives the other replicas' announcements of their writes, on
+    /// PostgreSQL; `None` on SQLite, where this process is the only one.
+    pub async fn listener(&self) -> Result<Option<sqlx::postgres::PgListener>, StoreError> {
+        let Pools::Postgres { read, .. } = &self.pools else {
+            return Ok(None);
+        };
+        let mut listener = sqlx::postgres::PgListener::connect_with(read).await?;
+        listener
+            .listen_all([SESSION_CHANNEL, CHANGE_CHANNEL])
+            .await?;
+        Ok(Some(listener))
     }
 
     /// Counts a change that is now visible to readers (a committed write, a session's new
@@ -296,13 +388,26 @@ impl Store {
     /// A write transaction on the one write connection, once the writes before it are done,
     /// so that what it reads stays current until it commits. Dropped without `commit`, it
     /// rolls back.
+    ///
+    /// On PostgreSQL its commit also tells the other replicas that something changed (their
+    /// fleet views and listings are then read anew).
     pub async fn write(&self) -> Result<Transaction, StoreError> {
         let start = Instant::now();
         let tx = self.pools.begin_write().await;
         self.waits
             .get_or_create(&WRITE)
             .observe(start.elapsed().as_secs_f64());
-        Ok(tx?)
+        let mut tx = tx?;
+        if let Transaction::Postgres(tx) = &mut tx {
+            // Delivered at the commit only, and not at all on a rollback.
+            let replica = self.known_replica_id().unwrap_or(0).to_string();
+            sqlx::query("select pg_notify($1, $2)")
+                .bind(CHANGE_CHANNEL)
+                .bind(replica)
+                .execute(&mut **tx)
+                .await?;
+        }
+        Ok(tx)
     }
 
     /// Whether the database answers a query.
@@ -399,12 +504,14 @@ impl Store {
 
     /// Stores what a measurement or an operator's command made of a session (the measurement,
     /// if any, and the session's row), grouped with the other sessions' writes queued meanwhile
-    /// in one transaction; returns the row's new `updated_at` once that transaction has
-    /// committed, `None` if there is no such session. Nothing of it is stored on an error.
+    /// in one transaction; returns the row's new `updated_at`, revision and lease token once
+    /// that transaction has committed, `None` if there is no such session, and
+    /// [`StoreError::Stale`] if another replica wrote the session since `write.revision`.
+    /// Nothing of it is stored on an error.
     pub async fn commit_progress(
         &self,
         write: ProgressWrite,
-    ) -> Result<Option<String>, StoreError> {
+    ) -> Result<Option<sessions::Advanced>, StoreError> {
         self.progress.submit(write).await
     }
 

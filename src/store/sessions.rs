@@ -90,6 +90,12 @@ pub struct SessionRecord {
     pub created_at: String,
     /// Time of the last measurement or change of state, UTC, RFC 3339.
     pub updated_at: String,
+    /// Writes of its progress so far; a write commits only from the revision it started from.
+    pub revision: i64,
+    /// The replica holding its lease, if any replica has written it since replicas came.
+    pub lease_replica: Option<i64>,
+    /// Fencing token of that lease (0 before any).
+    pub lease_token: i64,
 }
 
 /// What a measurement changed in a session's row, all from the replay.
@@ -145,7 +151,8 @@ pub struct StoredMeasurement {
 macro_rules! columns {
     () => {
         "session_id, cell_id, task_id, spec, state, stop_reason, cycles_used, \
-         nominal_cycle_time_s, best_cycle_time_s, created_at, updated_at"
+         nominal_cycle_time_s, best_cycle_time_s, created_at, updated_at, revision, \
+         lease_replica, lease_token"
     };
 }
 
@@ -180,6 +187,9 @@ fn record(row: &impl StoreRow) -> Result<SessionRecord, StoreError> {
         best_cycle_time_s: row.try_get("best_cycle_time_s")?,
         created_at: row.try_get("created_at")?,
         updated_at: row.try_get("updated_at")?,
+        revision: row.try_get("revision")?,
+        lease_replica: row.try_get("lease_replica")?,
+        lease_token: row.try_get("lease_token")?,
     })
 }
 
@@ -200,29 +210,125 @@ fn stop_reason_column(reason: Option<StopReason>) -> Result<Option<String>, Stor
 }
 
 /// Stores a new running session of `task_id` on `cell_id`, with the cell and task as they are
-/// now; fails if the cell already has an active session (unique index).
+/// now, its lease granted to `replica` (token 1); fails if the cell already has an active
+/// session (unique index).
 pub async fn insert(
     conn: &mut impl Conn,
+    replica: i64,
     cell_id: i64,
     task_id: i64,
     spec: &SessionSpec,
-    cell: &CellSpec,
-    task: &TaskSpec,
+    frozen: (&CellSpec, &TaskSpec),
 ) -> Result<SessionRecord, StoreError> {
-    let (spec, cell, task) = (to_column(spec)?, to_column(cell)?, to_column(task)?);
-    on!(conn, c => {
+    let (spec, cell, task) = (to_column(spec)?, to_column(frozen.0)?, to_column(frozen.1)?);
+    let record = on!(conn, c => {
         let query = sqlx::query(concat!(
-            "insert into session (cell_id, task_id, spec, cell_snapshot, task_snapshot) \
-             values ($1, $2, $3, $4, $5) returning ",
+            "insert into session (cell_id, task_id, spec, cell_snapshot, task_snapshot, \
+             lease_replica, lease_token) values ($1, $2, $3, $4, $5, $6, 1) returning ",
             columns!()
         ))
         .bind(cell_id)
         .bind(task_id)
         .bind(&spec)
         .bind(&cell)
-        .bind(&task);
-        rows::one(c, query, record).await
+        .bind(&task)
+        .bind(replica);
+        rows::one(c, query, record).await?
+    });
+    grant(conn, record.session_id, 1, replica).await?;
+    Ok(record)
+}
+
+/// Logs that the lease token `token` of the session `session_id` went to `replica`.
+pub async fn grant(
+    conn: &mut impl Conn,
+    session_id: i64,
+    token: i64,
+    replica: i64,
+) -> Result<(), StoreError> {
+    on!(conn, c => {
+        sqlx::query("insert into session_lease (session_id, token, replica_id) values ($1, $2, $3)")
+            .bind(session_id)
+            .bind(token)
+            .bind(replica)
+            .execute(c)
+            .await?;
+    });
+    Ok(())
+}
+
+/// A lease of a session granted to a replica.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct LeaseGrant {
+    /// Fencing token, from 1, one more for each grant.
+    pub token: i64,
+    /// The replica it went to.
+    pub replica_id: i64,
+    /// When, UTC, RFC 3339.
+    pub granted_at: String,
+}
+
+/// Every lease of the session `session_id` granted so far, in token order.
+pub async fn lease_log(
+    conn: &mut impl Conn,
+    session_id: i64,
+) -> Result<Vec<LeaseGrant>, StoreError> {
+    on!(conn, c => {
+        let query = sqlx::query(
+            "select token, replica_id, granted_at from session_lease where session_id = $1 \
+             order by token",
+        )
+        .bind(session_id);
+        rows::all(c, query, |row| {
+            Ok(LeaseGrant {
+                token: row.try_get("token")?,
+                replica_id: row.try_get("replica_id")?,
+                granted_at: row.try_get("granted_at")?,
+            })
+        })
+        .await
     })
+}
+
+/// The lease token each measurement of the session `session_id` was stored under, in cycle
+/// order (`None` for measurements stored before replicas).
+pub async fn measurement_leases(
+    conn: &mut impl Conn,
+    session_id: i64,
+) -> Result<Vec<(u64, Option<i64>)>, StoreError> {
+    on!(conn, c => {
+        let query = sqlx::query(
+            "select cycle, lease_token from measurement where session_id = $1 order by cycle",
+        )
+        .bind(session_id);
+        rows::all(c, query, |row| Ok((cycle_of(row, session_id)?, row.try_get("lease_token")?)))
+            .await
+    })
+}
+
+/// Registers a replica of the service, running on `host` as process `pid`; returns its key.
+pub async fn register_replica(
+    conn: &mut impl Conn,
+    host: &str,
+    pid: u32,
+) -> Result<i64, StoreError> {
+    Ok(on!(conn, c => {
+        sqlx::query_scalar("insert into replica (host, pid) values ($1, $2) returning replica_id")
+            .bind(host)
+            .bind(i64::from(pid))
+            .fetch_one(c)
+            .await?
+    }))
+}
+
+/// The revision of the session `session_id`, or `None` if there is no such session.
+pub async fn revision_of(conn: &mut impl Conn, session_id: i64) -> Result<Option<i64>, StoreError> {
+    Ok(on!(conn, c => {
+        sqlx::query_scalar("select revision from session where session_id = $1")
+            .bind(session_id)
+            .fetch_optional(c)
+            .await?
+    }))
 }
 
 /// The session `session_id`, if it exists.
@@ -485,12 +591,27 @@ pub async fn measurements(
     conn: &mut impl Conn,
     session_id: i64,
 ) -> Result<Vec<StoredMeasurement>, StoreError> {
+    measurements_after(conn, session_id, 0, u64::MAX).await
+}
+
+/// The measurements of the session `session_id` after its cycle `after`, up to its cycle
+/// `through`, in cycle order.
+pub async fn measurements_after(
+    conn: &mut impl Conn,
+    session_id: i64,
+    after: u64,
+    through: u64,
+) -> Result<Vec<StoredMeasurement>, StoreError> {
+    let after = i64::try_from(after).unwrap_or(i64::MAX);
+    let through = i64::try_from(through).unwrap_or(i64::MAX);
     on!(conn, c => {
         let query = sqlx::query(
             "select cycle, body, data, created_at from measurement where session_id = $1 \
-             order by cycle",
+             and cycle > $2 and cycle <= $3 order by cycle",
         )
-        .bind(session_id);
+        .bind(session_id)
+        .bind(after)
+        .bind(through);
         rows::all(c, query, |row| measurement(row, session_id)).await
     })
 }
@@ -527,21 +648,22 @@ fn cycle_of(row: &impl StoreRow, session_id: i64) -> Result<u64, StoreError> {
 }
 
 /// Stores the measurement of cycle `cycle` of the session `session_id`: its values as
-/// [`super::encoding::encode`] wrote them, their fingerprint, and the name of the token that
-/// posted it.
+/// [`super::encoding::encode`] wrote them, their fingerprint, the name of the token that
+/// posted it and the lease token it was written under.
 pub async fn insert_measurement(
     conn: &mut impl Conn,
     session_id: i64,
     cycle: u64,
     values: &EncodedMeasurement,
     posted_by: &str,
+    lease_token: i64,
 ) -> Result<(), StoreError> {
     let cycle = i64::try_from(cycle)
         .map_err(|_| StoreError::Encode(format!("cycle {cycle} exceeds the storable range")))?;
     on!(conn, c => {
         sqlx::query(
-            "insert into measurement (session_id, cycle, data, digest, posted_by) \
-             values ($1, $2, $3, $4, $5)",
+            "insert into measurement (session_id, cycle, data, digest, posted_by, lease_token) \
+             values ($1, $2, $3, $4, $5, $6)",
         )
         .bind(session_id)
         .bind(cycle)
@@ -549,6 +671,7 @@ pub async fn insert_measurement(
         // The fingerprint's bits, as both engines' integers are signed.
         .bind(values.digest as i64)
         .bind(posted_by)
+        .bind(lease_token)
         .execute(c)
         .await?;
     });
@@ -618,23 +741,41 @@ pub async fn cell_of(conn: &mut impl Conn, session_id: i64) -> Result<Option<i64
     }))
 }
 
-/// Writes what the last measurement or change of state made of the session; returns the new
-/// `updated_at`, or `None` if there is no such session.
-pub async fn update(
+/// A committed write of a session's progress.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Advanced {
+    /// The session's new `updated_at`.
+    pub updated_at: String,
+    /// Its revision after the write.
+    pub revision: i64,
+    /// The fencing token of the lease the writing replica now holds.
+    pub lease_token: i64,
+}
+
+/// Writes what the last measurement or change of state made of the session, if it is still at
+/// revision `revision`, and gives its lease to `replica` (with a new token if another replica,
+/// or none, held it). `None` if there is no such session at that revision.
+pub async fn advance(
     conn: &mut impl Conn,
     session_id: i64,
     progress: &SessionProgress,
-) -> Result<Option<String>, StoreError> {
+    revision: i64,
+    replica: i64,
+) -> Result<Option<Advanced>, StoreError> {
     let cycles_used = i64::try_from(progress.cycles_used).map_err(|_| {
         StoreError::Encode(format!(
             "{} cycles exceed the storable range",
             progress.cycles_used
         ))
     })?;
+    // Both engines evaluate every expression of `set` on the row as it was before the update.
     static UPDATE: Sql = Sql::new(
         "update session set state = $1, stop_reason = $2, cycles_used = $3, \
          nominal_cycle_time_s = $4, best_cycle_time_s = $5, final_view = $6, \
-         updated_at = {now} where session_id = $7 returning updated_at",
+         updated_at = {now}, revision = revision + 1, \
+         lease_token = case when lease_replica = $8 then lease_token else lease_token + 1 end, \
+         lease_replica = $8 \
+         where session_id = $7 and revision = $9 returning updated_at, revision, lease_token",
     );
     let stop_reason = stop_reason_column(progress.stop_reason)?;
     let sql = UPDATE.on(conn.backend());
@@ -646,7 +787,16 @@ pub async fn update(
             .bind(progress.nominal_cycle_time_s)
             .bind(progress.best_cycle_time_s)
             .bind(progress.final_view.as_deref())
-            .bind(session_id);
-        rows::optional(c, query, |row| Ok(row.try_get("updated_at")?)).await
+            .bind(session_id)
+            .bind(replica)
+            .bind(revision);
+        rows::optional(c, query, |row| {
+            Ok(Advanced {
+                updated_at: row.try_get("updated_at")?,
+                revision: row.try_get("revision")?,
+                lease_token: row.try_get("lease_token")?,
+            })
+        })
+        .await
     })
 }

@@ -9,13 +9,14 @@
 
 use std::time::Instant;
 
+use prometheus_client::metrics::counter::Counter;
 use prometheus_client::metrics::histogram::Histogram;
 use tokio::sync::{mpsc, oneshot};
 
 use super::Pools;
 use super::StoreError;
 use super::db::{Transaction, on};
-use super::sessions::{self, EncodedMeasurement, SessionProgress};
+use super::sessions::{self, Advanced, EncodedMeasurement, SessionProgress};
 
 /// Most writes committed in one transaction.
 pub const MAX_GROUP: usize = 256;
@@ -33,9 +34,17 @@ pub struct ProgressWrite {
     pub measurement: Option<(u64, EncodedMeasurement, String)>,
     /// The session's row after it.
     pub progress: SessionProgress,
+    /// The session's revision the write starts from: it commits only if the row still has it.
+    pub revision: i64,
+    /// The replica writing, which holds the session's lease afterwards.
+    pub replica: i64,
+    /// The lease token the writing replica holds now, 0 if none: a different token after the
+    /// write is a lease granted, and logged.
+    pub held_token: i64,
 }
 
-type Reply = oneshot::Sender<Result<Option<String>, StoreError>>;
+type Outcome = Result<Option<Advanced>, StoreError>;
+type Reply = oneshot::Sender<Outcome>;
 
 /// The sending side of the writer task's queue.
 #[derive(Debug, Clone)]
@@ -45,15 +54,16 @@ pub(super) struct Queue {
 
 impl Queue {
     /// Starts the writer task on the write connection of `writer`; `waits` gets its waits for
-    /// that connection [s].
-    pub(super) fn spawn(writer: Pools, waits: Histogram) -> Self {
+    /// that connection [s], `takeovers` the leases it takes from other replicas.
+    pub(super) fn spawn(writer: Pools, waits: Histogram, takeovers: Counter) -> Self {
         let (sender, receiver) = mpsc::channel(QUEUE);
-        tokio::spawn(run(writer, receiver, waits));
+        tokio::spawn(run(writer, receiver, waits, takeovers));
         Self { sender }
     }
 
-    /// Queues `write` and waits for its transaction to commit.
-    pub(super) async fn submit(&self, write: ProgressWrite) -> Result<Option<String>, StoreError> {
+    /// Queues `write` and waits for its transaction to commit: the session's new state, `None`
+    /// if it vanished, [`StoreError::Stale`] if another replica wrote it since its revision.
+    pub(super) async fn submit(&self, write: ProgressWrite) -> Outcome {
         let (reply, answer) = oneshot::channel();
         let closed = || StoreError::Writer("the database writer has stopped".to_owned());
         self.sender
@@ -68,11 +78,18 @@ async fn run(
     writer: Pools,
     mut receiver: mpsc::Receiver<(ProgressWrite, Reply)>,
     waits: Histogram,
+    takeovers: Counter,
 ) {
     let mut group = Vec::with_capacity(MAX_GROUP);
     while receiver.recv_many(&mut group, MAX_GROUP).await > 0 {
         let outcomes = commit_group(&writer, &group, &waits).await;
-        for ((_, reply), outcome) in group.drain(..).zip(outcomes) {
+        for ((write, reply), outcome) in group.drain(..).zip(outcomes) {
+            if let Ok(Some(advanced)) = &outcome
+                && advanced.lease_token != write.held_token
+                && advanced.lease_token > 1
+            {
+                takeovers.inc();
+            }
             let _ = reply.send(outcome);
         }
     }
@@ -84,7 +101,7 @@ async fn commit_group(
     writer: &Pools,
     group: &[(ProgressWrite, Reply)],
     waits: &Histogram,
-) -> Vec<Result<Option<String>, StoreError>> {
+) -> Vec<Outcome> {
     let start = Instant::now();
     let begun = writer.begin_write().await;
     waits.observe(start.elapsed().as_secs_f64());
@@ -117,26 +134,56 @@ async fn commit_group(
 
 /// One write inside its savepoint, rolled back alone when it fails: its outcome, or the error
 /// of the savepoint's own statements, which dooms the whole group.
-async fn one(
-    tx: &mut Transaction,
-    write: &ProgressWrite,
-) -> Result<Result<Option<String>, StoreError>, sqlx::Error> {
+async fn one(tx: &mut Transaction, write: &ProgressWrite) -> Result<Outcome, sqlx::Error> {
     // The same statements on both engines; on PostgreSQL a failed statement aborts the
     // transaction until the rollback to the savepoint, which this does before anything else.
     on!(tx, c => sqlx::query("savepoint progress").execute(c).await.map(drop))?;
     let outcome = async {
+        let session_id = write.session_id;
+        let advanced = sessions::advance(
+            tx,
+            session_id,
+            &write.progress,
+            write.revision,
+            write.replica,
+        )
+        .await?;
+        let Some(advanced) = advanced else {
+            return match sessions::revision_of(tx, session_id).await? {
+                Some(revision) => Err(StoreError::Stale {
+                    session_id,
+                    revision,
+                }),
+                // No row to update: the measurement goes too.
+                None if write.measurement.is_some() => {
+                    Err(StoreError::Writer(format!("session {session_id} vanished")))
+                }
+                None => Ok(None),
+            };
+        };
+        if advanced.lease_token != write.held_token {
+            sessions::grant(tx, session_id, advanced.lease_token, write.replica).await?;
+        }
         if let Some((cycle, body, posted_by)) = &write.measurement {
-            sessions::insert_measurement(tx, write.session_id, *cycle, body, posted_by).await?;
+            sessions::insert_measurement(
+                tx,
+                session_id,
+                *cycle,
+                body,
+                posted_by,
+                advanced.lease_token,
+            )
+            .await?;
         }
-        let updated_at = sessions::update(tx, write.session_id, &write.progress).await?;
-        if updated_at.is_none() && write.measurement.is_some() {
-            // No row to update: the measurement goes too.
-            return Err(StoreError::Writer(format!(
-                "session {} vanished",
-                write.session_id
-            )));
+        if let Transaction::Postgres(tx) = tx {
+            // Wakes the other replicas' followers of the session, at the commit.
+            sqlx::query("select pg_notify($1, $2)")
+                .bind(super::SESSION_CHANNEL)
+                .bind(format!("{}:{session_id}", write.replica))
+                .execute(&mut **tx)
+                .await?;
         }
-        Ok(updated_at)
+        Ok(Some(advanced))
     }
     .await;
     let end = match outcome {

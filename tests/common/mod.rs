@@ -11,6 +11,9 @@
 //! access control use `send_as` with any token, or none.
 #![allow(dead_code)]
 
+pub mod events;
+pub mod process;
+
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -79,8 +82,13 @@ pub struct TestDir {
 impl TestDir {
     /// A fresh directory and database on the tests' engine.
     pub fn new() -> Self {
+        Self::on(backend())
+    }
+
+    /// A fresh directory and database on `engine`, whatever the tests' engine.
+    pub fn on(engine: Backend) -> Self {
         let dir = tempfile::tempdir().expect("temporary directory");
-        match backend() {
+        match engine {
             Backend::Sqlite => Self {
                 database: Location::Sqlite(dir.path().join("cycletune.db")),
                 dir,
