@@ -442,6 +442,59 @@ async fn a_resume_on_one_replica_wakes_the_followers_on_another() {
     assert_eq!(cycle["cycle"], 1);
 }
 
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn one_measurement_posted_to_two_replicas_at_once_is_stored_once() {
+    let dir = TestDir::on(Backend::Postgres);
+    let database = dir.database_arg();
+    let (a, b) = (
+        ServerProcess::start(&database),
+        ServerProcess::start(&database),
+    );
+    let client = reqwest::Client::new();
+    let session_id = create_session(&client, &a.base, 0).await;
+    let mut sim = sim(&cell(0), 7);
+    let cycles = 12;
+    for k in 1..=cycles {
+        let next = client
+            .get(format!("{}/v1/sessions/{session_id}/next", b.base))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(next.status(), 200);
+        let request: cycletune::session::CycleRequest = next.json().await.unwrap();
+        assert_eq!(request.cycle, k);
+        let measurement = sim.run(&request).unwrap();
+        // A gateway's retry racing its first post: both replicas compute the cycle, one of them
+        // stores it, the other finds it stored and answers the same.
+        let post = |base: &str| {
+            client
+                .post(format!("{base}/v1/sessions/{session_id}/cycles"))
+                .json(&measurement)
+                .send()
+        };
+        let (first, second) = tokio::join!(post(&a.base), post(&b.base));
+        let (first, second) = (first.unwrap(), second.unwrap());
+        let statuses = (first.status().as_u16(), second.status().as_u16());
+        assert_eq!(statuses, (200, 200), "cycle {k}");
+        let (first, second) = (first.text().await.unwrap(), second.text().await.unwrap());
+        assert_eq!(first, second, "cycle {k}: one outcome");
+    }
+    let store = Store::connect(dir.database()).await.unwrap();
+    let mut conn = store.read().await.unwrap();
+    let stored = sessions::measurement_leases(&mut conn, session_id)
+        .await
+        .unwrap();
+    assert_eq!(stored.len() as u64, cycles);
+    let grants = sessions::lease_log(&mut conn, session_id).await.unwrap();
+    let tokens: Vec<i64> = grants.iter().map(|g| g.token).collect();
+    assert_eq!(tokens, (1..=grants.len() as i64).collect::<Vec<_>>());
+    // The lease went back and forth: the next cycle was asked from the replica that had not
+    // started the session.
+    assert!(grants.len() > 2, "{grants:?}");
+    drop(conn);
+    store.close().await;
+}
+
 /// The next event of `events`, within [`EVENT_WAIT`] however many keep-alive comments come.
 async fn next_event(events: &mut Events) -> Option<(String, String, Value)> {
     tokio::time::timeout(EVENT_WAIT, events.next())
