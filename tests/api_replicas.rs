@@ -19,7 +19,7 @@ use common::events::{EVENT_WAIT, Events};
 use common::process::ServerProcess;
 use common::*;
 use cycletune::api::Settings;
-use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
+use cycletune::sim::SimulatedCell;
 use cycletune::store::{Backend, Store, sessions};
 use serde_json::{Value, json};
 
@@ -43,23 +43,6 @@ fn start(task_id: i64) -> Value {
     let start = example("/v1/cells/{cell_id}/sessions", "post");
     let start = with(start, "/stop/max_cycles", json!(MAX_CYCLES));
     with(start, "/task_id", json!(task_id))
-}
-
-fn sim(cell: &Value, seed: u64) -> SimulatedCell {
-    SimulatedCell::new(
-        &cell_model(cell),
-        Perturbation {
-            plc_wait_s: 0.05,
-            cycle_time_jitter_s: 0.002,
-            torque_noise_std: 0.3,
-            ..Perturbation::default()
-        },
-        SimOutput::MeanSquares {
-            sample_period_s: 0.004,
-        },
-        seed,
-    )
-    .unwrap()
 }
 
 /// Posts `body` to `url`; the key `key` of what it created.
@@ -195,15 +178,14 @@ async fn gateway(
             break;
         }
     }
-    let base = picks.pick(&pool);
-    let result = client
-        .get(format!("{base}/v1/sessions/{session_id}/result"))
-        .send()
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
+    let result = loop {
+        let base = picks.pick(&pool);
+        let url = format!("{base}/v1/sessions/{session_id}/result");
+        match client.get(url).send().await {
+            Ok(reply) if reply.status().as_u16() < 500 => break reply.text().await.unwrap(),
+            _ => tokio::time::sleep(RETRY).await,
+        }
+    };
     Run { requests, result }
 }
 
@@ -214,7 +196,7 @@ async fn reference() -> Vec<Run> {
     let ids = create_sessions(&server.client, &server.base).await;
     let mut runs = Vec::new();
     for (i, session_id) in ids.into_iter().enumerate() {
-        let mut sim = sim(&cell(i), i as u64);
+        let mut sim = gateway_sim(&cell(i), i as u64);
         let turns = drive_gateway(&server.client, &server.base, session_id, &mut sim, 10_000).await;
         let result = server
             .get(&format!("/v1/sessions/{session_id}/result"))
@@ -264,7 +246,7 @@ async fn three_replicas_with_one_killed_hand_out_what_one_sqlite_server_does() {
             tokio::spawn(gateway(
                 pool.clone(),
                 session_id,
-                sim(&cell(i), i as u64),
+                gateway_sim(&cell(i), i as u64),
                 i as u64 + 1,
                 acknowledged.clone(),
             ))
@@ -379,20 +361,10 @@ async fn sqlx_ids(dir: &TestDir, pid: u32) -> Vec<i64> {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_resume_on_one_replica_wakes_the_followers_on_another() {
-    let dir = TestDir::on(Backend::Postgres);
-    let database = dir.database_arg();
-    let (a, b) = (
-        ServerProcess::start(&database),
-        ServerProcess::start(&database),
-    );
+    let (_dir, a, b) = two_replicas().await;
     let client = reqwest::Client::new();
     let session_id = create_session(&client, &a.base, 0).await;
-    let paused = client
-        .post(format!("{}/v1/sessions/{session_id}/pause", a.base))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(paused.status(), 200);
+    command(&client, &a.base, session_id, "pause").await;
 
     // The other replica follows the session as it is now: paused...
     let url = format!("{}/v1/sessions/{session_id}/events", b.base);
@@ -400,24 +372,14 @@ async fn a_resume_on_one_replica_wakes_the_followers_on_another() {
     let (_, _, first) = next_event(&mut events).await.expect("the current state");
     assert_eq!(first["state"], "paused");
     // ...and hears of the resume on the first one.
-    let resumed = client
-        .post(format!("{}/v1/sessions/{session_id}/resume", a.base))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(resumed.status(), 200);
+    command(&client, &a.base, session_id, "resume").await;
     let (_, _, then) = next_event(&mut events)
         .await
         .expect("an event for the resume");
     assert_eq!(then["state"], "running");
 
     // A pause there, and a long poll here that is answered by the resume there.
-    let paused = client
-        .post(format!("{}/v1/sessions/{session_id}/pause", a.base))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(paused.status(), 200);
+    command(&client, &a.base, session_id, "pause").await;
     let (_, _, then) = next_event(&mut events)
         .await
         .expect("an event for the pause");
@@ -430,12 +392,7 @@ async fn a_resume_on_one_replica_wakes_the_followers_on_another() {
             (reply.status().as_u16(), reply.text().await.unwrap())
         }
     });
-    let resumed = client
-        .post(format!("{}/v1/sessions/{session_id}/resume", a.base))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(resumed.status(), 200);
+    command(&client, &a.base, session_id, "resume").await;
     let (status, text) = poll.await.unwrap();
     assert_eq!(status, 200, "{text}");
     let cycle: Value = serde_json::from_str(&text).unwrap();
@@ -444,15 +401,10 @@ async fn a_resume_on_one_replica_wakes_the_followers_on_another() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn one_measurement_posted_to_two_replicas_at_once_is_stored_once() {
-    let dir = TestDir::on(Backend::Postgres);
-    let database = dir.database_arg();
-    let (a, b) = (
-        ServerProcess::start(&database),
-        ServerProcess::start(&database),
-    );
+    let (dir, a, b) = two_replicas().await;
     let client = reqwest::Client::new();
     let session_id = create_session(&client, &a.base, 0).await;
-    let mut sim = sim(&cell(0), 7);
+    let mut sim = gateway_sim(&cell(0), 7);
     let cycles = 12;
     for k in 1..=cycles {
         let next = client
@@ -493,6 +445,28 @@ async fn one_measurement_posted_to_two_replicas_at_once_is_stored_once() {
     assert!(grants.len() > 2, "{grants:?}");
     drop(conn);
     store.close().await;
+}
+
+/// Two replicas on a fresh PostgreSQL database, and what keeps that database.
+async fn two_replicas() -> (TestDir, ServerProcess, ServerProcess) {
+    let dir = TestDir::on(Backend::Postgres);
+    let database = dir.database_arg();
+    let (a, b) = (
+        ServerProcess::start(&database),
+        ServerProcess::start(&database),
+    );
+    (dir, a, b)
+}
+
+/// Posts the operator's command `action` (`pause`, `resume`) on the session `session_id` at
+/// `base`, which must answer 200.
+async fn command(client: &reqwest::Client, base: &str, session_id: i64, action: &str) {
+    let reply = client
+        .post(format!("{base}/v1/sessions/{session_id}/{action}"))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(reply.status(), 200, "{action}");
 }
 
 /// The next event of `events`, within [`EVENT_WAIT`] however many keep-alive comments come.

@@ -12,7 +12,7 @@ use std::time::Duration;
 
 use common::process::ServerProcess;
 use common::*;
-use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
+use cycletune::sim::SimulatedCell;
 use serde_json::{Value, json};
 
 /// Sessions posting at once.
@@ -25,22 +25,6 @@ fn cell(i: usize) -> Value {
     let inertia = cell["robot"]["axes"][0]["inertia"].as_f64().unwrap() * (1.0 + 0.01 * i as f64);
     let cell = with(cell, "/robot/axes/0/inertia", json!(inertia));
     with(cell, "/name", json!(format!("cell-{i}")))
-}
-
-fn sim(cell: &Value, seed: u64) -> SimulatedCell {
-    SimulatedCell::new(
-        &cell_model(cell),
-        Perturbation {
-            plc_wait_s: 0.05,
-            torque_noise_std: 0.3,
-            ..Perturbation::default()
-        },
-        SimOutput::MeanSquares {
-            sample_period_s: 0.004,
-        },
-        seed,
-    )
-    .unwrap()
 }
 
 /// Posts `body` to `url` and reads the key `key` of what it created.
@@ -120,7 +104,7 @@ async fn a_kill_during_grouped_commits_loses_no_acknowledged_measurement() {
             "session_id",
         )
         .await;
-        sessions.push((session_id, sim(&cell_json, i as u64)));
+        sessions.push((session_id, gateway_sim(&cell_json, i as u64)));
     }
     let acknowledged = Arc::new(AtomicUsize::new(0));
     let mut gateways = Vec::new();

@@ -7,7 +7,7 @@ mod common;
 use std::time::Instant;
 
 use common::*;
-use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
+
 use serde_json::{Value, json};
 
 /// Concurrent sessions.
@@ -25,22 +25,6 @@ fn cell(i: usize) -> Value {
         json!(40.0 + 0.2 * i as f64),
     );
     with(cell, "/name", json!(format!("cell-{i}")))
-}
-
-fn sim(cell: &Value, seed: u64) -> SimulatedCell {
-    SimulatedCell::new(
-        &cell_model(cell),
-        Perturbation {
-            plc_wait_s: 0.05,
-            torque_noise_std: 0.3,
-            ..Perturbation::default()
-        },
-        SimOutput::MeanSquares {
-            sample_period_s: 0.004,
-        },
-        seed,
-    )
-    .unwrap()
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -73,7 +57,7 @@ async fn a_hundred_concurrent_sessions_progress_independently() {
                 post(format!("{base}/v1/cells/{cell_id}/sessions"), body).await["session_id"]
                     .as_i64()
                     .unwrap();
-            let mut gateway = sim(&cell, i as u64);
+            let mut gateway = gateway_sim(&cell, i as u64);
             let turns = drive_gateway(&client, &base, session_id, &mut gateway, 1000).await;
             let result = client
                 .get(format!("{base}/v1/sessions/{session_id}/result"))
@@ -104,8 +88,12 @@ async fn a_hundred_concurrent_sessions_progress_independently() {
 
     // Each session is its own engine's run, whatever the others did meanwhile.
     for (i, session_id, requests, result) in &runs {
-        let (expected, expected_result) =
-            engine_reference(&cell(*i), &task, &start, &mut sim(&cell(*i), *i as u64));
+        let (expected, expected_result) = engine_reference(
+            &cell(*i),
+            &task,
+            &start,
+            &mut gateway_sim(&cell(*i), *i as u64),
+        );
         assert_eq!(requests, &expected, "session {session_id} of cell {i}");
         assert_eq!(
             Some(result),
