@@ -8,20 +8,25 @@
 //! simulated cell's own noise-free physics at the mean wait), per noise setting: the sensor
 //! noise of the earlier benches, and a plant's (2 % per-cycle torque gain error, 2 % per-sample
 //! torque noise, 5 ms jitter, 0.2 s PLC wait). Criterion then times one whole session of each
-//! kind in process (engine + simulator), which is the CPU cost per session.
+//! kind in process (engine + simulator), which is the CPU cost per session, and one
+//! BANG-zero-BANG `Engine::record` that completes an evaluation and plans the optimizer's next
+//! point, the server's cost of an accepted measurement. `CYCLETUNE_BENCH_TABLES=0` skips the
+//! tables (`CYCLETUNE_BENCH_TABLES=0 cargo bench --bench sessions -- record_step`).
 
 #[path = "../tests/session_support/mod.rs"]
 mod session_support;
 
 use std::hint::black_box;
 
-use criterion::{Criterion, criterion_group, criterion_main};
-use cycletune::cell::TaskSpec;
+use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
+use cycletune::cell::{CellSpec, TaskSpec};
 use cycletune::demo::{
     pick_and_place as demo_pick_and_place, puma560_cell, puma560_cell_with_payload, rx90_cell,
     simple_task,
 };
-use cycletune::session::{CellModel, Engine, SessionKind, SessionSpec, Strategy};
+use cycletune::session::{
+    CellModel, Engine, Measurement, SessionKind, SessionPhase, SessionSpec, Strategy,
+};
 use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
 use session_support::{cell, pick_and_place};
 
@@ -376,8 +381,10 @@ fn strategy_table() {
 }
 
 fn sessions(c: &mut Criterion) {
-    report();
-    strategy_table();
+    if std::env::var("CYCLETUNE_BENCH_TABLES").as_deref() != Ok("0") {
+        report();
+        strategy_table();
+    }
     let mut group = c.benchmark_group("session_to_end");
     group.sample_size(10);
     for (name, spline) in [("bang_zero_bang_12", false), ("spline_4", true)] {
@@ -399,5 +406,123 @@ fn sessions(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, sessions);
+/// The cell of `cycletune loadtest`: six independent axes, two thermal points.
+fn loadtest_cell() -> CellModel {
+    let axes: Vec<serde_json::Value> = (0..6)
+        .map(|k| {
+            serde_json::json!({"inertia": 2.0 + k as f64, "viscous": 1.0 + 0.2 * k as f64,
+                "coulomb": 2.0, "limits": {"position_min": -3.0, "position_max": 3.0,
+                "velocity": 4.0, "acceleration": 15.0, "torque": 1000.0}})
+        })
+        .collect();
+    let row = |scale: f64| -> Vec<f64> { (0..6).map(|k| scale / (1.0 + k as f64)).collect() };
+    let spec: CellSpec = serde_json::from_value(serde_json::json!({
+        "name": "loadtest",
+        "robot": {"kind": "independent_axes", "axes": axes},
+        "thermal": {"a": [row(2.0e-3), row(1.0e-3)], "b": [row(0.5), row(1.0)],
+            "gamma": [3.0, 3.0], "ambient_temperature_c": 25.0,
+            "max_temperature_c": [45.0, 45.0]}
+    }))
+    .unwrap();
+    CellModel::from_spec(&spec).unwrap()
+}
+
+/// The task of `cycletune loadtest`: out to a pose and back, with dwells.
+fn loadtest_task() -> TaskSpec {
+    let there: Vec<f64> = (0..6).map(|k| 1.2 - 0.3 * k as f64).collect();
+    let home = vec![0.0; 6];
+    let nominal = serde_json::json!(
+        {"acceleration_pct": 50.0, "velocity_pct": 60.0, "deceleration_pct": 50.0});
+    serde_json::from_value(serde_json::json!({
+        "name": "loadtest",
+        "motions": [
+            {"start": home, "end": there, "dwell_s": 0.2, "nominal": nominal},
+            {"start": there, "end": home, "dwell_s": 0.2, "nominal": nominal}
+        ]
+    }))
+    .unwrap()
+}
+
+/// A session's log up to its `skip`-th measurement in the optimize phase that completes an
+/// evaluation and asks for a new point: the log before it, and that measurement.
+fn record_step_log(
+    cell: &CellModel,
+    task: &TaskSpec,
+    spec: &SessionSpec,
+    skip: usize,
+) -> (Vec<Measurement>, Measurement) {
+    let mut engine = Engine::new(cell.clone(), task, spec.clone()).unwrap();
+    let mut sim = SimulatedCell::new(
+        cell,
+        Perturbation {
+            plc_wait_s: 0.05,
+            torque_noise_std: 0.3,
+            ..Perturbation::default()
+        },
+        SimOutput::MeanSquares {
+            sample_period_s: 0.004,
+        },
+        3,
+    )
+    .unwrap();
+    let mut log = Vec::new();
+    let mut seen = 0;
+    while let Some(request) = engine.pending().cloned() {
+        let m = sim.run(&request).unwrap();
+        let optimizing = engine.status().phase == SessionPhase::Optimize;
+        let outcome = engine.record(&m).unwrap();
+        let next = engine.pending().map(|p| p.evaluation);
+        if optimizing && outcome.evaluation_complete && next > Some(outcome.evaluation) {
+            if seen == skip {
+                return (log, m);
+            }
+            seen += 1;
+        }
+        log.push(m);
+    }
+    panic!("the session ended before {skip} optimizer steps");
+}
+
+/// One `Engine::record` of a BANG-zero-BANG session that completes an evaluation and plans the
+/// next point (the engine replayed to just before it, untimed).
+fn record_step(c: &mut Criterion) {
+    let mut group = c.benchmark_group("record_step");
+    let cases = [
+        (
+            "loadtest cell, 6 axes, 2 motions",
+            loadtest_cell(),
+            loadtest_task(),
+        ),
+        (
+            "pick-and-place, 3 axes, 4 motions",
+            cell(),
+            pick_and_place(),
+        ),
+        (
+            "Puma 560 pick-and-place, 6 axes, 4 motions",
+            puma560_cell(),
+            demo_pick_and_place(),
+        ),
+    ];
+    for (name, model, task) in cases {
+        // Long sessions, as `cycletune loadtest` starts them (within the history bound).
+        let mut spec = SessionSpec::bang_zero_bang();
+        spec.stop.max_cycles = 20_000;
+        spec.stop.rho_end = 1e-6;
+        let (log, step) = record_step_log(&model, &task, &spec, 5);
+        group.bench_function(BenchmarkId::new("bang_zero_bang", name), |b| {
+            b.iter_batched(
+                || Engine::replay(model.clone(), &task, spec.clone(), &log).unwrap(),
+                |mut engine| {
+                    black_box(engine.record(black_box(&step)).unwrap());
+                    engine
+                },
+                BatchSize::SmallInput,
+            )
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, sessions, record_step);
 criterion_main!(benches);

@@ -12,8 +12,8 @@ use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 
 use super::error::{ProfileError, positive, shape};
-use super::law::{ActiveLimit, LimitSet, PathState, Profile, TimeLaw};
-use super::peaks::JointLimitMode;
+use super::law::{ActiveLimit, LimitSet, PathState, Profile, TimeLaw, excesses};
+use super::peaks::{JointLimitMode, JointPeaks};
 use crate::model::{GeometricPath, JointLimits, PathDynamics};
 
 /// Abscissae scanned for the largest |Q'_k| when converting joint limits to path limits.
@@ -160,17 +160,25 @@ impl BangZeroBang {
 
     /// Phase boundaries [s], 0 and t_f included, zero-length phases dropped.
     pub fn breakpoints(&self) -> Vec<f64> {
-        let mut out = vec![0.0];
+        let (times, count) = self.breakpoint_array();
+        times[..count].to_vec()
+    }
+
+    /// [`Self::breakpoints`] without allocating: the first `count` entries of the array.
+    pub(crate) fn breakpoint_array(&self) -> ([f64; 4], usize) {
+        let mut out = [0.0; 4];
+        let mut count = 1;
         for t in [
             self.accel_time,
             self.accel_time + self.cruise_time,
             self.duration(),
         ] {
-            if t > *out.last().unwrap_or(&0.0) {
-                out.push(t);
+            if t > out[count - 1] {
+                out[count] = t;
+                count += 1;
             }
         }
-        out
+        (out, count)
     }
 
     /// Time [s] at which the law reaches abscissa `s` ∈ [0, 1] (inverse of λ(t)).
@@ -248,25 +256,37 @@ pub fn bang_zero_bang_with(
     limits: &BangZeroBangLimits,
     mode: JointLimitMode,
 ) -> Result<Profile, ProfileError> {
-    let profile = unchecked(dynamics, nominal, limits)?;
+    bang_zero_bang_and_peaks(dynamics, nominal, limits, mode).map(|(profile, _)| profile)
+}
+
+/// [`bang_zero_bang_with`] and the joint peaks of the profile, those its verification computed
+/// (the same as [`Profile::joint_peaks`], computed once).
+pub(crate) fn bang_zero_bang_and_peaks(
+    dynamics: &dyn PathDynamics,
+    nominal: &[JointLimits],
+    limits: &BangZeroBangLimits,
+    mode: JointLimitMode,
+) -> Result<(Profile, JointPeaks), ProfileError> {
+    let (profile, peaks) = unchecked(dynamics, nominal, limits)?;
     if mode == JointLimitMode::Enforce && !nominal.is_empty() {
         shape("nominal_limits", dynamics.axes(), nominal.len())?;
-        if let Some(excess) = profile.limit_excesses(dynamics, nominal).first() {
+        if let Some(excess) = excesses(&peaks, nominal).first() {
             return Err(ProfileError::LimitExceeded {
                 excess: *excess,
                 advice: "lower the BANG-zero-BANG limits of generator.limits".into(),
             });
         }
     }
-    Ok(profile)
+    Ok((profile, peaks))
 }
 
-/// The profile of `limits`, verified against the limits it was built from only.
+/// The profile of `limits`, verified against the limits it was built from only, and the joint
+/// peaks that verification computed.
 fn unchecked(
     dynamics: &dyn PathDynamics,
     nominal: &[JointLimits],
     limits: &BangZeroBangLimits,
-) -> Result<Profile, ProfileError> {
+) -> Result<(Profile, JointPeaks), ProfileError> {
     let axes = dynamics.axes();
     let caps = match limits {
         BangZeroBangLimits::Path {
@@ -279,8 +299,8 @@ fn unchecked(
                 active_limit: law.active_limit(),
                 law: TimeLaw::BangZeroBang(law),
             };
-            profile.verify(dynamics, &LimitSet::default(), None)?;
-            return Ok(profile);
+            let peaks = profile.verify_limits(dynamics, &LimitSet::default())?;
+            return Ok((profile, peaks));
         }
         BangZeroBangLimits::Joint {
             velocity,
@@ -337,7 +357,10 @@ fn unchecked(
     from_joint_caps(dynamics, &caps)
 }
 
-fn from_joint_caps(dynamics: &dyn PathDynamics, caps: &JointCaps) -> Result<Profile, ProfileError> {
+fn from_joint_caps(
+    dynamics: &dyn PathDynamics,
+    caps: &JointCaps,
+) -> Result<(Profile, JointPeaks), ProfileError> {
     let path = dynamics.path();
     let reach = largest_tangent(path);
     let axes = dynamics.axes();
@@ -371,8 +394,9 @@ fn from_joint_caps(dynamics: &dyn PathDynamics, caps: &JointCaps) -> Result<Prof
             active_limit: law.active_limit(),
             law: TimeLaw::BangZeroBang(law),
         };
-        match profile.verify(dynamics, &checks, None) {
-            Ok(_) => return Ok(profile),
+        // The limits only: the thermal integrals of a full verification are not used here.
+        match profile.verify_limits(dynamics, &checks) {
+            Ok(peaks) => return Ok((profile, peaks)),
             Err(err) => last_err = Some(err),
         }
         // Q''λ̇² adds to the joint acceleration on a curved path; shrinking the speed by s and

@@ -145,10 +145,12 @@ impl TimeLaw {
     pub fn piece_state(&self, piece: usize, t: f64) -> PathState {
         match self {
             Self::BangZeroBang(law) => {
-                let breaks = law.breakpoints();
-                let mid = match (breaks.get(piece), breaks.get(piece + 1)) {
-                    (Some(a), Some(b)) => 0.5 * (a + b),
-                    _ => t,
+                // Called for every sample of the peak search: the breakpoints without a vector.
+                let (breaks, count) = law.breakpoint_array();
+                let mid = if piece + 1 < count {
+                    0.5 * (breaks[piece] + breaks[piece + 1])
+                } else {
+                    t
                 };
                 law.phase_state(law.phase_at(mid), t)
             }
@@ -462,6 +464,37 @@ impl Profile {
         limits: &LimitSet,
         thermal: Option<(&ThermalModel, f64)>,
     ) -> Result<ProfileEvaluation, ProfileError> {
+        let peaks = self.verify_limits(dynamics, limits)?;
+        let evaluation = match thermal {
+            Some((model, _)) => self.evaluate_with(dynamics, model, &peaks),
+            None => self.evaluate_without_thermal(dynamics, &peaks),
+        };
+        if let Some((model, budget)) = thermal {
+            let duration = self.duration();
+            let headroom = model.headroom();
+            for (j, &c) in evaluation.constraint.iter().enumerate() {
+                let limit = budget + THERMAL_TOLERANCE * headroom[j] * duration;
+                if !(c <= limit) {
+                    return Err(verification(
+                        &format!("thermal constraint of point {j}"),
+                        c,
+                        budget,
+                    ));
+                }
+            }
+        }
+        Ok(evaluation)
+    }
+
+    /// The checks of [`Profile::verify`] without the thermal budget (boundary conditions,
+    /// monotone progress, joint limits), in the same order; returns the joint peaks checked, so
+    /// that a caller who needs neither the thermal integrals nor the peaks again computes them
+    /// not at all, or once.
+    pub(crate) fn verify_limits(
+        &self,
+        dynamics: &dyn PathDynamics,
+        limits: &LimitSet,
+    ) -> Result<JointPeaks, ProfileError> {
         let duration = self.duration();
         if !(duration.is_finite() && duration > 0.0) {
             return Err(verification("duration", duration, 0.0));
@@ -494,24 +527,7 @@ impl Profile {
         }
         let peaks = joint_peaks(&self.law, dynamics);
         check_peaks(&peaks, limits)?;
-        let evaluation = match thermal {
-            Some((model, _)) => self.evaluate_with(dynamics, model, &peaks),
-            None => self.evaluate_without_thermal(dynamics, &peaks),
-        };
-        if let Some((model, budget)) = thermal {
-            let headroom = model.headroom();
-            for (j, &c) in evaluation.constraint.iter().enumerate() {
-                let limit = budget + THERMAL_TOLERANCE * headroom[j] * duration;
-                if !(c <= limit) {
-                    return Err(verification(
-                        &format!("thermal constraint of point {j}"),
-                        c,
-                        budget,
-                    ));
-                }
-            }
-        }
-        Ok(evaluation)
+        Ok(peaks)
     }
 
     /// Peaks and integrals when no thermal model is at hand (constraint rows left empty).

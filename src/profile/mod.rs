@@ -36,6 +36,7 @@ mod request;
 mod spline;
 
 pub use analytic::{AnalyticLaw, ROOT_TOLERANCE, analytic_optimum};
+pub(crate) use bang_zero_bang::bang_zero_bang_and_peaks;
 pub use bang_zero_bang::{
     BangZeroBang, BangZeroBangLimits, PATH_SCAN_SAMPLES, bang_zero_bang, bang_zero_bang_with,
 };

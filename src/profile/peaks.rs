@@ -132,13 +132,21 @@ fn moving_sample(dynamics: &dyn PathDynamics, path: PathState) -> Sample {
     let terms = dynamics.terms(path.position);
     let curvature = dynamics.path().second_derivative(path.position);
     let speed = path.speed.max(0.0);
-    let velocity = &terms.tangent * path.speed;
-    let acceleration = curvature * (path.speed * path.speed) + &terms.tangent * path.acceleration;
-    let torque = &terms.inertia * path.acceleration
-        + &terms.quadratic * (speed * speed)
-        + &terms.viscous * speed
-        + &terms.coulomb
-        + &terms.gravity;
+    // Axis by axis, the operations of Q'λ̇, Q''λ̇² + Q'λ̈ and mλ̈ + cλ̇² + F_vλ̇ + F_s + g in
+    // the order of their vector form (the same values to the bit), without a temporary vector
+    // per term: this runs for every grid point and every step of the peak searches.
+    let axes = terms.tangent.len();
+    let velocity = DVector::from_fn(axes, |k, _| terms.tangent[k] * path.speed);
+    let acceleration = DVector::from_fn(axes, |k, _| {
+        curvature[k] * (path.speed * path.speed) + terms.tangent[k] * path.acceleration
+    });
+    let torque = DVector::from_fn(axes, |k, _| {
+        terms.inertia[k] * path.acceleration
+            + terms.quadratic[k] * (speed * speed)
+            + terms.viscous[k] * speed
+            + terms.coulomb[k]
+            + terms.gravity[k]
+    });
     ([velocity, acceleration, torque], terms.tangent)
 }
 
@@ -194,9 +202,16 @@ pub fn joint_peaks(law: &TimeLaw, dynamics: &dyn PathDynamics) -> JointPeaks {
         vec![zero; axes],
         vec![zero; axes],
     ];
+    // The quantity of one axis on the grid, reused: the scan reads each value several times.
+    let mut table: Vec<Vec<f64>> = grid.iter().map(|piece| vec![0.0; piece.len()]).collect();
     for (quantity, peaks) in out.iter_mut().enumerate() {
         for (k, peak) in peaks.iter_mut().enumerate() {
-            let value = |p: usize, i: usize| sample_value(&grid[p][i].1, quantity, k);
+            for (values, piece) in table.iter_mut().zip(&grid) {
+                for (v, (_, sample)) in values.iter_mut().zip(piece) {
+                    *v = sample_value(sample, quantity, k);
+                }
+            }
+            let value = |p: usize, i: usize| table[p][i];
             for (p, piece) in grid.iter().enumerate() {
                 for (i, (t, _)) in piece.iter().enumerate() {
                     if value(p, i) > peak.value {

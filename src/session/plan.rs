@@ -7,8 +7,8 @@ use super::error::SessionError;
 use crate::cell::{CellSpec, Motion, NominalSettings, TaskSpec};
 use crate::model::{JointLimits, LinearPath, ReducedPath, RobotDynamics, ThermalModel};
 use crate::profile::{
-    BangZeroBangLimits, LimitExcess, LimitKind, PathState, Profile, ProfileError, SplineSettings,
-    TimeLaw, bang_zero_bang, optimal_spline,
+    BangZeroBangLimits, JointLimitMode, JointPeaks, LimitExcess, LimitKind, PathState, Profile,
+    ProfileError, SplineSettings, TimeLaw, bang_zero_bang_and_peaks, optimal_spline,
 };
 
 /// Most SQP iterations of one spline motion.
@@ -373,6 +373,17 @@ pub(crate) fn bang_zero_bang_motion(
     motion: &PreparedMotion,
     scales: [f64; 3],
 ) -> Result<MotionRequest, ProfileError> {
+    bang_zero_bang_motion_and_peaks(cell, index, motion, scales).map(|(request, _)| request)
+}
+
+/// [`bang_zero_bang_motion`] and the joint peaks of its profile, computed once by the
+/// generator's verification.
+fn bang_zero_bang_motion_and_peaks(
+    cell: &CellModel,
+    index: usize,
+    motion: &PreparedMotion,
+    scales: [f64; 3],
+) -> Result<(MotionRequest, JointPeaks), ProfileError> {
     let n = &motion.nominal;
     // Never above 100 % of the joint limits; rounding of pct × (100/pct) must not exceed it.
     let pct = |nominal: f64, scale: f64| (nominal * scale).min(100.0);
@@ -381,7 +392,7 @@ pub(crate) fn bang_zero_bang_motion(
         velocity_pct: pct(n.velocity_pct, scales[1]),
         deceleration_pct: pct(n.deceleration_pct, scales[2]),
     };
-    let profile = bang_zero_bang(
+    let (profile, peaks) = bang_zero_bang_and_peaks(
         &motion.path,
         cell.limits(),
         &BangZeroBangLimits::Percent {
@@ -389,6 +400,7 @@ pub(crate) fn bang_zero_bang_motion(
             velocity_pct: limits.velocity_pct,
             deceleration_pct: limits.deceleration_pct,
         },
+        JointLimitMode::Enforce,
     )?;
     let joint = JointCaps {
         velocity: cell
@@ -420,7 +432,7 @@ pub(crate) fn bang_zero_bang_motion(
         acceleration: path_limit(&joint.acceleration),
         deceleration: path_limit(&joint.deceleration),
     };
-    Ok(MotionRequest {
+    let request = MotionRequest {
         motion: index,
         start: motion.start.clone(),
         end: motion.end.clone(),
@@ -438,7 +450,8 @@ pub(crate) fn bang_zero_bang_motion(
             joint,
         },
         samples: None,
-    })
+    };
+    Ok((request, peaks))
 }
 
 /// BANG-zero-BANG motion at `scales` × nominal, or, when that motion exceeds a joint limit the
@@ -452,20 +465,19 @@ pub(crate) fn bang_zero_bang_within_limits(
     motion: &PreparedMotion,
     scales: [f64; 3],
 ) -> Result<(MotionRequest, [f64; 3]), ProfileError> {
-    let torque_within = |request: &MotionRequest| {
-        let peaks = request.profile().joint_peaks(&motion.path);
+    // The peaks the generator verified the motion on: the same law along the same path.
+    let torque_within = |peaks: &JointPeaks| {
         peaks
             .torque
             .iter()
             .zip(cell.limits())
             .all(|(peak, limit)| peak.value <= limit.torque)
     };
-    let err = match bang_zero_bang_motion(cell, index, motion, scales) {
-        Ok(request) if torque_within(&request) => return Ok((request, scales)),
+    let err = match bang_zero_bang_motion_and_peaks(cell, index, motion, scales) {
+        Ok((request, peaks)) if torque_within(&peaks) => return Ok((request, scales)),
         // Over a torque limit by less than the verification's slack: the PLC must not get it
         // either, so it is stretched like a motion over the limit.
-        Ok(request) => {
-            let peaks = request.profile().joint_peaks(&motion.path);
+        Ok((_, peaks)) => {
             let (joint, peak, limit) = peaks
                 .torque
                 .iter()
@@ -493,8 +505,8 @@ pub(crate) fn bang_zero_bang_within_limits(
     let mut best = None;
     for _ in 0..LIMIT_STRETCH_BISECTIONS {
         let s = 0.5 * (fits + exceeds);
-        match bang_zero_bang_motion(cell, index, motion, stretched(s)) {
-            Ok(request) if torque_within(&request) => {
+        match bang_zero_bang_motion_and_peaks(cell, index, motion, stretched(s)) {
+            Ok((request, peaks)) if torque_within(&peaks) => {
                 fits = s;
                 best = Some(request);
             }
