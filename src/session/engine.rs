@@ -1,4 +1,6 @@
-use std::collections::BTreeMap;
+use std::collections::hash_map::Entry;
+use std::collections::{BTreeMap, HashMap};
+use std::hash::{DefaultHasher, Hash, Hasher};
 
 use serde::{Deserialize, Serialize};
 
@@ -297,6 +299,102 @@ pub struct RecordOutcome {
     pub next_cycle: Option<u64>,
 }
 
+/// A cycle's [`CycleEvaluation`] in one allocation, as the engine keeps it for every completed
+/// cycle: t_c, then I_k and V_k per axis, then T_pred, eq. (7) and c̃ per point.
+struct KeptEvaluation {
+    values: Box<[f64]>,
+    axes: usize,
+}
+
+impl KeptEvaluation {
+    /// `evaluation` as kept; it has as many I_k as V_k, and one T_pred, eq. (7) and c̃ per point.
+    fn new(evaluation: &CycleEvaluation) -> Self {
+        let axes = evaluation.mean_sq_torque.len();
+        let points = evaluation.constraints.len();
+        let mut values = Vec::with_capacity(1 + 2 * axes + 3 * points);
+        values.push(evaluation.cycle_time_s);
+        for part in [
+            &evaluation.mean_sq_torque,
+            &evaluation.mean_sq_velocity,
+            &evaluation.predicted_temperature_c,
+            &evaluation.constraint_k_s,
+            &evaluation.constraints,
+        ] {
+            values.extend_from_slice(part);
+        }
+        Self {
+            values: values.into_boxed_slice(),
+            axes,
+        }
+    }
+
+    /// Part `index` of the values: 0 I_k, 1 V_k, 2 T_pred, 3 eq. (7), 4 c̃.
+    fn part(&self, index: usize) -> &[f64] {
+        let points = (self.values.len() - 1 - 2 * self.axes) / 3;
+        let start = 1 + self.axes * index.min(2) + points * index.saturating_sub(2);
+        let length = if index < 2 { self.axes } else { points };
+        &self.values[start..start + length]
+    }
+
+    /// The evaluation as it was measured.
+    fn evaluation(&self) -> CycleEvaluation {
+        CycleEvaluation {
+            cycle_time_s: self.values[0],
+            mean_sq_torque: self.part(0).to_vec(),
+            mean_sq_velocity: self.part(1).to_vec(),
+            predicted_temperature_c: self.part(2).to_vec(),
+            constraint_k_s: self.part(3).to_vec(),
+            constraints: self.part(4).to_vec(),
+        }
+    }
+}
+
+/// What the engine reads of a cycle's evaluation, just measured or kept.
+trait CycleFigures {
+    /// Measured cycle time t_c [s].
+    fn cycle_time_s(&self) -> f64;
+    /// Predicted stabilized temperature per point [°C].
+    fn predicted_temperature_c(&self) -> &[f64];
+    /// Scaled constraint per point [-].
+    fn constraints(&self) -> &[f64];
+}
+
+impl CycleFigures for CycleEvaluation {
+    fn cycle_time_s(&self) -> f64 {
+        self.cycle_time_s
+    }
+    fn predicted_temperature_c(&self) -> &[f64] {
+        &self.predicted_temperature_c
+    }
+    fn constraints(&self) -> &[f64] {
+        &self.constraints
+    }
+}
+
+impl CycleFigures for KeptEvaluation {
+    fn cycle_time_s(&self) -> f64 {
+        self.values[0]
+    }
+    fn predicted_temperature_c(&self) -> &[f64] {
+        self.part(2)
+    }
+    fn constraints(&self) -> &[f64] {
+        self.part(4)
+    }
+}
+
+/// A recorded cycle as the engine keeps it: the fingerprint of its measurement and its
+/// [`RecordOutcome`], whose evaluation is the one kept among its row's samples (not a copy).
+struct Recorded {
+    fingerprint: u64,
+    evaluation: usize,
+    /// Index of the cycle's evaluation among its row's samples, `None` for an aborted cycle.
+    sample: Option<usize>,
+    evaluation_complete: bool,
+    state: SessionState,
+    next_cycle: Option<u64>,
+}
+
 /// The pending cycle and what it is for.
 struct Pending {
     request: CycleRequest,
@@ -315,6 +413,70 @@ struct Parameters {
     budget_unit: Vec<f64>,
     /// First point of the optimizer's own parameters before any retreat [-].
     start: Vec<f64>,
+}
+
+/// The completed cycles grouped by the bits of their row's parameters, the groups of repeated
+/// cycles the noise is learnt from, kept up to date as cycles are recorded: learning then walks
+/// the repeated groups only, not the whole history. A row's parameters are final before its
+/// first cycle is measured.
+#[derive(Default)]
+struct NoiseGroups {
+    /// Per 64-bit hash of a parameter vector's bits, a row of its group.
+    first: HashMap<u64, usize>,
+    /// A row of each group whose hash another group took first (a hash collision).
+    collided: Vec<usize>,
+    /// The groups of two cycles or more, in the order of their parameters' bits.
+    repeated: BTreeMap<Vec<u64>, RepeatedGroup>,
+}
+
+/// The cycles of one group of repeated cycles, in history order (row, then sample).
+#[derive(Default)]
+struct RepeatedGroup {
+    /// (row, sample) of each cycle.
+    cycles: Vec<(usize, usize)>,
+    /// Duty part of the rise per point of each cycle, T_j − T_amb − γ_j [K].
+    duty: Vec<Vec<f64>>,
+}
+
+impl NoiseGroups {
+    /// Adds cycle `sample` of row `row`, whose parameters' bits are `bits`: `same(r)` tells
+    /// whether row `r` has the same parameters, `duty(r, s)` is the duty part of the rise of
+    /// cycle `s` of row `r`.
+    fn add(
+        &mut self,
+        row: usize,
+        sample: usize,
+        bits: Vec<u64>,
+        same: impl Fn(usize) -> bool,
+        duty: impl Fn(usize, usize) -> Vec<f64>,
+    ) {
+        let mut hasher = DefaultHasher::new();
+        bits.hash(&mut hasher);
+        let hash = hasher.finish();
+        let known = match self.first.get(&hash) {
+            Some(&r) if same(r) => Some(r),
+            _ => self.collided.iter().copied().find(|&r| same(r)),
+        };
+        let Some(known) = known else {
+            // The first cycle of its group: alone, it tells nothing about the noise.
+            match self.first.entry(hash) {
+                Entry::Occupied(_) => self.collided.push(row),
+                Entry::Vacant(slot) => {
+                    slot.insert(row);
+                }
+            }
+            return;
+        };
+        let group = self.repeated.entry(bits).or_default();
+        if group.cycles.is_empty() {
+            // The group's first cycle, the first sample of the row that opened the group.
+            group.cycles.push((known, 0));
+            group.duty.push(duty(known, 0));
+        }
+        let at = group.cycles.partition_point(|c| *c < (row, sample));
+        group.cycles.insert(at, (row, sample));
+        group.duty.insert(at, duty(row, sample));
+    }
 }
 
 /// An optimization session as a deterministic state machine: paper §3.3, Table 1 and Fig. 3.
@@ -336,9 +498,11 @@ pub struct Engine {
     pending: Option<Pending>,
     history: Vec<HistoryRow>,
     /// Per history row, the completed cycles' evaluations.
-    samples: Vec<Vec<CycleEvaluation>>,
+    samples: Vec<Vec<KeptEvaluation>>,
+    /// The completed cycles grouped by their parameters, for learning the noise.
+    noise_groups: NoiseGroups,
     /// Per recorded cycle (index k − 1): fingerprint and outcome.
-    recorded: Vec<(u64, RecordOutcome)>,
+    recorded: Vec<Recorded>,
     retreats: u32,
     aborted_in_a_row: u32,
     /// Measured nominal cycle time, the objective's unit [s].
@@ -526,6 +690,7 @@ impl Engine {
             pending: None,
             history: Vec::new(),
             samples: Vec::new(),
+            noise_groups: NoiseGroups::default(),
             recorded: Vec::new(),
             retreats: 0,
             aborted_in_a_row: 0,
@@ -612,11 +777,25 @@ impl Engine {
     }
 
     /// The outcome recorded for cycle `cycle`, if it has been recorded.
-    pub fn recorded_outcome(&self, cycle: u64) -> Option<&RecordOutcome> {
+    pub fn recorded_outcome(&self, cycle: u64) -> Option<RecordOutcome> {
         cycle
             .checked_sub(1)
             .and_then(|i| self.recorded.get(i as usize))
-            .map(|(_, o)| o)
+            .map(|r| self.outcome(cycle, r))
+    }
+
+    /// The outcome of cycle `cycle`, recorded as `recorded`.
+    fn outcome(&self, cycle: u64, recorded: &Recorded) -> RecordOutcome {
+        RecordOutcome {
+            cycle,
+            evaluation: recorded.evaluation,
+            measured: recorded
+                .sample
+                .map(|s| self.samples[recorded.evaluation][s].evaluation()),
+            evaluation_complete: recorded.evaluation_complete,
+            state: recorded.state,
+            next_cycle: recorded.next_cycle,
+        }
     }
 
     /// Records the measurement of the pending cycle and advances the optimizer. On error
@@ -625,12 +804,12 @@ impl Engine {
     pub fn record(&mut self, measurement: &Measurement) -> Result<RecordOutcome, SessionError> {
         let cycle = measurement.cycle();
         let print = fingerprint(measurement);
-        if let Some((stored, outcome)) = cycle
+        if let Some(recorded) = cycle
             .checked_sub(1)
             .and_then(|i| self.recorded.get(i as usize))
         {
-            return if *stored == print {
-                Ok(outcome.clone())
+            return if recorded.fingerprint == print {
+                Ok(self.outcome(cycle, recorded))
             } else {
                 Err(SessionError::ConflictingRepost {
                     cycle,
@@ -667,10 +846,14 @@ impl Engine {
         let row = pending.request.evaluation;
         let purpose = self.history[row].purpose;
         self.history[row].cycles.push(cycle);
+        let sample = measured.as_ref().map(|_| self.samples[row].len());
         let complete = match &measured {
             Some(evaluation) => {
                 self.aborted_in_a_row = 0;
-                self.samples[row].push(evaluation.clone());
+                // Rows mostly hold one cycle: no room is kept for more.
+                self.samples[row].reserve_exact(1);
+                self.samples[row].push(KeptEvaluation::new(evaluation));
+                self.group_sample(row);
                 let complete = self.samples[row].len() == self.required_samples(purpose);
                 if complete {
                     self.finish_row(row, &pending.request.motions);
@@ -716,7 +899,14 @@ impl Engine {
             state: self.state,
             next_cycle: self.pending().map(|p| p.cycle),
         };
-        self.recorded.push((print, outcome.clone()));
+        self.recorded.push(Recorded {
+            fingerprint: print,
+            evaluation: row,
+            sample,
+            evaluation_complete: complete,
+            state: outcome.state,
+            next_cycle: outcome.next_cycle,
+        });
         Ok(outcome)
     }
 
@@ -880,20 +1070,34 @@ impl Engine {
         }
     }
 
-    /// Learns the noise from every group of repeated cycles (rows with the same parameters).
+    /// Files the last completed cycle of row `row` in its group of the same parameters.
+    fn group_sample(&mut self, row: usize) {
+        let sample = self.samples[row].len() - 1;
+        let bits = |r: usize| self.history[r].parameters.iter().map(|p| p.to_bits());
+        let key: Vec<u64> = bits(row).collect();
+        let mut groups = std::mem::take(&mut self.noise_groups);
+        groups.add(
+            row,
+            sample,
+            key.clone(),
+            |r| bits(r).eq(key.iter().copied()),
+            |r, s| self.duty(self.samples[r][s].predicted_temperature_c()),
+        );
+        self.noise_groups = groups;
+    }
+
+    /// Learns the noise from every group of repeated cycles (rows with the same parameters),
+    /// in the order of their parameters' bits and within a group in history order; groups of
+    /// one cycle tell nothing and are left out.
     fn refresh_noise(&mut self) {
-        let mut groups: BTreeMap<Vec<u64>, Vec<Vec<f64>>> = BTreeMap::new();
-        for (row, samples) in self.history.iter().zip(&self.samples) {
-            let key = row.parameters.iter().map(|p| p.to_bits()).collect();
-            let group = groups.entry(key).or_default();
-            group.extend(
-                samples
-                    .iter()
-                    .map(|s| self.duty(&s.predicted_temperature_c)),
-            );
-        }
         let points = self.cell.thermal().points();
-        self.noise.learn(points, groups.values().map(Vec::as_slice));
+        self.noise.learn(
+            points,
+            self.noise_groups
+                .repeated
+                .values()
+                .map(|g| g.duty.as_slice()),
+        );
     }
 
     /// Upper bound of the confirmation of a row measured on fresh cycles, `None` while the
@@ -1218,11 +1422,11 @@ impl Engine {
         let samples = &self.samples[row];
         let count = samples.len() as f64;
         let points = self.cell.thermal().points();
-        let mean = |f: &dyn Fn(&CycleEvaluation) -> f64| samples.iter().map(f).sum::<f64>() / count;
-        let cycle_time = mean(&|s| s.cycle_time_s);
-        let constraints: Vec<f64> = (0..points).map(|j| mean(&|s| s.constraints[j])).collect();
+        let mean = |f: &dyn Fn(&KeptEvaluation) -> f64| samples.iter().map(f).sum::<f64>() / count;
+        let cycle_time = mean(&|s| s.cycle_time_s());
+        let constraints: Vec<f64> = (0..points).map(|j| mean(&|s| s.constraints()[j])).collect();
         let temperature: Vec<f64> = (0..points)
-            .map(|j| mean(&|s| s.predicted_temperature_c[j]))
+            .map(|j| mean(&|s| s.predicted_temperature_c()[j]))
             .collect();
         let n = samples.len();
         self.refresh_noise();
@@ -1350,10 +1554,11 @@ impl Engine {
                 }
             }
             SessionPhase::Optimize => {
-                self.last_request = Some(pending.request.clone());
                 let seq = pending
                     .optimizer_seq
                     .expect("optimizer cycles carry a sequence");
+                // Moved, not copied: the request is not needed otherwise.
+                self.last_request = Some(pending.request);
                 let evaluation = measured.map(|m| self.objective(m));
                 if evaluation.is_none() {
                     self.history[row].failed = true;
@@ -1774,11 +1979,15 @@ impl Engine {
         // The first point NEWUOA asks for is its start: the cycles already measured there are
         // told again, without running the robot.
         let per_point = self.spec.cycles_per_evaluation as usize;
-        let samples: Vec<_> = self.samples[row].iter().take(per_point).cloned().collect();
-        for sample in &samples {
+        let evaluations: Vec<Evaluation> = self.samples[row]
+            .iter()
+            .take(per_point)
+            .map(|s| self.objective(s))
+            .collect();
+        for evaluation in evaluations {
             if let ConstrainedAsk::Evaluate(q) = optimizer.ask() {
                 optimizer
-                    .tell(q.seq, self.objective(sample))
+                    .tell(q.seq, evaluation)
                     .expect("the pending sequence is told");
             }
         }
@@ -1791,18 +2000,18 @@ impl Engine {
     /// The optimizer's evaluation of a measured cycle: t_c over the nominal t_c, and the scaled
     /// constraints (eq. 7 divided by headroom·t_c), shifted by the margin and by the screening
     /// bound z·σ_j/√k of the noise, so that the optimizer aims at cycles that pass screening.
-    fn objective(&self, measured: &CycleEvaluation) -> Evaluation {
+    fn objective(&self, measured: &impl CycleFigures) -> Evaluation {
         let z = self.spec.safety.screening_quantile() + SELECTION_ALLOWANCE;
         let root = f64::from(self.spec.cycles_per_evaluation).sqrt();
         let headroom = self.cell.thermal().headroom();
-        let duty = self.duty(&measured.predicted_temperature_c);
+        let duty = self.duty(measured.predicted_temperature_c());
         Evaluation {
-            objective: measured.cycle_time_s
+            objective: measured.cycle_time_s()
                 / self
                     .nominal_time
                     .expect("nominal measured before the optimizer"),
             constraints: measured
-                .constraints
+                .constraints()
                 .iter()
                 .enumerate()
                 .map(|(j, c)| {
