@@ -363,6 +363,10 @@ impl Actor {
         let session_id = self.session_id;
         let (record, log) = {
             let mut conn = self.store.read().await?;
+            // The revision alone first: most often no other replica wrote the session.
+            if sessions::revision_of(&mut conn, session_id).await? == Some(revision) {
+                return Ok(());
+            }
             let record = sessions::get(&mut conn, session_id)
                 .await?
                 .ok_or(JobError::SessionNotFound(session_id))?;
