@@ -406,9 +406,14 @@ impl Actor {
             }
         }
         let engine = self.engine.as_ref().expect("just put back");
+        // A session another replica cancelled hands out nothing more, as one cancelled here.
+        let pending = match record.state {
+            SessionLifecycle::Cancelled => None,
+            _ => engine.pending().cloned().map(Arc::new),
+        };
         let view = SessionView {
             progress: Arc::new(Progress::of(engine, record.state)),
-            pending: engine.pending().cloned().map(Arc::new),
+            pending,
             record,
         };
         self.view.send_replace(Arc::new(view));
