@@ -137,6 +137,38 @@ fn thermal_binding(constraints: &[f64]) -> Option<Binding> {
         .map(|(point, _)| Binding::ThermalLimit { point })
 }
 
+/// The joint's torque closest to its limit, when within tolerance: from `torques`, the peaks
+/// the motion was planned with [N·m], when known.
+fn torque_binding(
+    cell: &CellModel,
+    motion: &PreparedMotion,
+    request: &MotionRequest,
+    torques: Option<&[f64]>,
+) -> Option<Binding> {
+    let Some(torques) = torques.filter(|t| t.len() == cell.limits().len()) else {
+        return limit_binding(cell, motion, request, &[JointQuantity::Torque]);
+    };
+    closest_to_limit(
+        torques
+            .iter()
+            .zip(cell.limits())
+            .enumerate()
+            .map(|(joint, (peak, limit))| (JointQuantity::Torque, joint, peak / limit.torque)),
+    )
+}
+
+/// The binding of the largest of `ratios` (quantity, joint, peak / limit), when within
+/// tolerance of 1; the first of equal ones.
+fn closest_to_limit(ratios: impl Iterator<Item = (JointQuantity, usize, f64)>) -> Option<Binding> {
+    let mut closest: Option<(f64, Binding)> = None;
+    for (quantity, joint, ratio) in ratios {
+        if ratio >= 1.0 - LIMIT_BINDING_TOLERANCE && closest.is_none_or(|(r, _)| ratio > r) {
+            closest = Some((ratio, Binding::JointLimit { quantity, joint }));
+        }
+    }
+    closest.map(|(_, b)| b)
+}
+
 /// The joint quantity of `quantities` closest to its limit, when within tolerance.
 fn limit_binding(
     cell: &CellModel,
@@ -144,10 +176,9 @@ fn limit_binding(
     request: &MotionRequest,
     quantities: &[JointQuantity],
 ) -> Option<Binding> {
-    let peaks = request.profile().joint_peaks(&motion.path);
-    let mut closest: Option<(f64, Binding)> = None;
-    for quantity in quantities {
-        for (joint, limit) in cell.limits().iter().enumerate() {
+    let peaks = &request.profile().joint_peaks(&motion.path);
+    let ratios = quantities.iter().flat_map(|quantity| {
+        cell.limits().iter().enumerate().map(move |(joint, limit)| {
             let (peak, cap) = match quantity {
                 JointQuantity::Velocity => (peaks.velocity[joint].value, limit.velocity),
                 // A joint that turns back brakes and speeds up at once: its |q̈| against both.
@@ -160,19 +191,10 @@ fn limit_binding(
                 JointQuantity::Deceleration => (peaks.braking[joint].value, limit.braking()),
                 JointQuantity::Torque => (peaks.torque[joint].value, limit.torque),
             };
-            let ratio = peak / cap;
-            if ratio >= 1.0 - LIMIT_BINDING_TOLERANCE && closest.is_none_or(|(r, _)| ratio > r) {
-                closest = Some((
-                    ratio,
-                    Binding::JointLimit {
-                        quantity: *quantity,
-                        joint,
-                    },
-                ));
-            }
-        }
-    }
-    closest.map(|(_, b)| b)
+            (*quantity, joint, peak / cap)
+        })
+    });
+    closest_to_limit(ratios)
 }
 
 /// The joint whose `cap` is reached first along the straight path of `motion`: the k of
@@ -189,7 +211,8 @@ fn limiting_joint(motion: &PreparedMotion, cap: impl Fn(usize) -> f64) -> usize 
         .map_or(0, |(k, _)| k)
 }
 
-/// The binding of each motion of a BANG-zero-BANG point `parameters` (a, v, d per motion).
+/// The binding of each motion of a BANG-zero-BANG point `parameters` (a, v, d per motion);
+/// `torques`, the joints' torque peaks of each motion as planned [N·m], if known (else empty).
 pub(crate) fn bang_zero_bang_bindings(
     cell: &CellModel,
     motions: &[PreparedMotion],
@@ -197,6 +220,7 @@ pub(crate) fn bang_zero_bang_bindings(
     parameters: &[f64],
     scales: &ScaleBox<'_>,
     constraints: &[f64],
+    torques: &[Vec<f64>],
 ) -> Vec<MotionBinding> {
     let thermal = thermal_binding(constraints);
     motions
@@ -204,7 +228,8 @@ pub(crate) fn bang_zero_bang_bindings(
         .zip(requests)
         .enumerate()
         .map(|(i, (motion, request))| {
-            let torque = limit_binding(cell, motion, request, &[JointQuantity::Torque]);
+            let planned = torques.get(i).map(Vec::as_slice);
+            let torque = torque_binding(cell, motion, request, planned);
             let reaches_velocity = match &request.law {
                 TimeLaw::BangZeroBang(law) => law.cruise_time > 0.0,
                 _ => true,

@@ -395,11 +395,18 @@ struct Recorded {
     next_cycle: Option<u64>,
 }
 
+/// The motions of a parameter vector, the parameters they run, and their joints' torque peaks
+/// as planned (see [`Engine::plan`]).
+type Planned = (Vec<MotionRequest>, Vec<f64>, Vec<Vec<f64>>);
+
 /// The pending cycle and what it is for.
 struct Pending {
     request: CycleRequest,
     /// Sequence number of the optimizer's query, in the optimize phase.
     optimizer_seq: Option<u64>,
+    /// Torque peaks of each motion's joints as planned (BANG-zero-BANG) [N·m]; empty when
+    /// not known, and then computed again where needed.
+    torques: Vec<Vec<f64>>,
 }
 
 /// The parameter box and the start of the optimizer.
@@ -640,7 +647,7 @@ impl Engine {
                     };
                     let duration = nominal[i].duration_s;
                     let scale = least_headroom * duration;
-                    let (fastest, _) = bang_zero_bang_within_limits(&cell, i, m, [100.0; 3])
+                    let (fastest, _, _) = bang_zero_bang_within_limits(&cell, i, m, [100.0; 3])
                         .map_err(|e| SessionError::task(format!("motions[{i}]"), e.to_string()))?;
                     // Budgets of problem (6) that reproduce the nominal and the fastest
                     // BANG-zero-BANG motion's heating, in units of H_min·d_i^nominal.
@@ -722,6 +729,7 @@ impl Engine {
         engine.pending = Some(Pending {
             request,
             optimizer_seq: None,
+            torques: Vec::new(),
         });
         Ok(engine)
     }
@@ -856,7 +864,7 @@ impl Engine {
                 self.group_sample(row);
                 let complete = self.samples[row].len() == self.required_samples(purpose);
                 if complete {
-                    self.finish_row(row, &pending.request.motions);
+                    self.finish_row(row, &pending.request.motions, &pending.torques);
                 }
                 complete
             }
@@ -1366,7 +1374,7 @@ impl Engine {
             self.nominal_motions.clone()
         } else {
             self.plan(&parameters)
-                .map(|(motions, _)| motions)
+                .map(|(motions, _, _)| motions)
                 .unwrap_or_else(|_| self.nominal_motions.clone())
         };
         let row = self.push_row(CyclePurpose::Guard, parameters.clone(), None);
@@ -1382,6 +1390,7 @@ impl Engine {
                 motions,
             },
             optimizer_seq: None,
+            torques: Vec::new(),
         });
     }
 
@@ -1418,7 +1427,7 @@ impl Engine {
     }
 
     /// Means of a completed evaluation; the best feasible one is kept with its motions.
-    fn finish_row(&mut self, row: usize, motions: &[MotionRequest]) {
+    fn finish_row(&mut self, row: usize, motions: &[MotionRequest], torques: &[Vec<f64>]) {
         let samples = &self.samples[row];
         let count = samples.len() as f64;
         let points = self.cell.thermal().points();
@@ -1444,7 +1453,7 @@ impl Engine {
         entry.upper_bound_c = screen;
         let purpose = entry.purpose;
         self.last_complete = Some(row);
-        self.last_bindings = self.bindings(row, motions);
+        self.last_bindings = self.bindings(row, motions, torques);
         let faster_than = |other: Option<usize>| {
             other
                 .and_then(|b| self.history[b].cycle_time_s)
@@ -1502,8 +1511,14 @@ impl Engine {
             .collect()
     }
 
-    /// What binds each motion of the completed evaluation `row`, run as `motions`.
-    fn bindings(&self, row: usize, motions: &[MotionRequest]) -> Vec<MotionBinding> {
+    /// What binds each motion of the completed evaluation `row`, run as `motions` (with the
+    /// joints' torque peaks `torques` as planned, if known).
+    fn bindings(
+        &self,
+        row: usize,
+        motions: &[MotionRequest],
+        torques: &[Vec<f64>],
+    ) -> Vec<MotionBinding> {
         let entry = &self.history[row];
         let bang_zero_bang = matches!(self.spec.generator, SessionKind::BangZeroBang { .. });
         // The nominal cycle of a spline session has no parameters of its own.
@@ -1520,6 +1535,7 @@ impl Engine {
                 &entry.parameters,
                 &scales,
                 &self.aimed_constraints(row),
+                torques,
             )
         } else {
             spline_bindings(
@@ -1664,6 +1680,7 @@ impl Engine {
         self.pending = Some(Pending {
             request,
             optimizer_seq: None,
+            torques: Vec::new(),
         });
     }
 
@@ -1708,7 +1725,7 @@ impl Engine {
     /// when they cannot be generated, marks the row failed and returns false.
     fn propose(&mut self, row: usize, optimizer_seq: Option<u64>) -> bool {
         match self.plan(&self.history[row].parameters) {
-            Ok((motions, ran)) => {
+            Ok((motions, ran, torques)) => {
                 self.history[row].parameters = ran;
                 let entry = &self.history[row];
                 self.pending = Some(Pending {
@@ -1722,6 +1739,7 @@ impl Engine {
                         motions,
                     },
                     optimizer_seq,
+                    torques,
                 });
                 true
             }
@@ -1869,7 +1887,7 @@ impl Engine {
     /// What the cell's model predicts of a point, as the optimizer sees a measurement: t_c over
     /// the nominal t_c and the scaled constraints; `None` when no motion can be generated.
     fn model_evaluation(&self, point: &[f64]) -> Option<Evaluation> {
-        let (motions, _) = self.plan(point).ok()?;
+        let (motions, _, _) = self.plan(point).ok()?;
         let (cycle_time, constraints) = predict_cycle(&self.cell, &self.motions, &motions);
         let nominal = self.nominal_time?;
         Some(Evaluation {
@@ -2080,6 +2098,7 @@ impl Engine {
                                 ..previous
                             },
                             optimizer_seq: Some(query.seq),
+                            torques: Vec::new(),
                         });
                         return;
                     }
@@ -2138,19 +2157,23 @@ impl Engine {
     /// whose settings exceed a joint limit the percentages do not cap (torque) runs them
     /// stretched in time down to that limit ([`bang_zero_bang_within_limits`]); the optimizer
     /// sees the cycle time and temperatures of what ran, a plateau beyond the limit.
-    fn plan(&self, point: &[f64]) -> Result<(Vec<MotionRequest>, Vec<f64>), String> {
+    /// Also returns the joints' torque peaks of each BANG-zero-BANG motion (none for splines).
+    fn plan(&self, point: &[f64]) -> Result<Planned, String> {
         match &self.spec.generator {
             SessionKind::BangZeroBang { .. } => {
                 let mut motions = Vec::with_capacity(self.motions.len());
                 let mut ran = Vec::with_capacity(point.len());
+                let mut torques = Vec::with_capacity(self.motions.len());
                 for (i, m) in self.motions.iter().enumerate() {
                     let s = [point[3 * i], point[3 * i + 1], point[3 * i + 2]];
-                    let (request, scales) = bang_zero_bang_within_limits(&self.cell, i, m, s)
-                        .map_err(|e| format!("motion {i}: {e}"))?;
+                    let (request, scales, peaks) =
+                        bang_zero_bang_within_limits(&self.cell, i, m, s)
+                            .map_err(|e| format!("motion {i}: {e}"))?;
                     motions.push(request);
                     ran.extend(scales);
+                    torques.push(peaks);
                 }
-                Ok((motions, ran))
+                Ok((motions, ran, torques))
             }
             SessionKind::Spline { knots, .. } => {
                 let motions = self
@@ -2163,7 +2186,7 @@ impl Engine {
                             .map_err(|e| format!("motion {i}: {e}"))
                     })
                     .collect::<Result<Vec<_>, _>>()?;
-                Ok((motions, point.to_vec()))
+                Ok((motions, point.to_vec(), Vec::new()))
             }
         }
     }

@@ -458,13 +458,14 @@ fn bang_zero_bang_motion_and_peaks(
 /// percentages do not cap (torque), the same settings stretched in time as little as needed:
 /// acceleration and deceleration × s², velocity × s, for the largest s ∈ (0, 1) found by
 /// bisection whose motion holds every limit, its exact torque peaks at most the limits without
-/// the verification's slack. Returns the motion and the scales it runs [-].
+/// the verification's slack. Returns the motion, the scales it runs [-] and its joints' torque
+/// peaks [N·m], which the generator's verification computed.
 pub(crate) fn bang_zero_bang_within_limits(
     cell: &CellModel,
     index: usize,
     motion: &PreparedMotion,
     scales: [f64; 3],
-) -> Result<(MotionRequest, [f64; 3]), ProfileError> {
+) -> Result<(MotionRequest, [f64; 3], Vec<f64>), ProfileError> {
     // The peaks the generator verified the motion on: the same law along the same path.
     let torque_within = |peaks: &JointPeaks| {
         peaks
@@ -473,8 +474,11 @@ pub(crate) fn bang_zero_bang_within_limits(
             .zip(cell.limits())
             .all(|(peak, limit)| peak.value <= limit.torque)
     };
+    let torques = |peaks: &JointPeaks| peaks.torque.iter().map(|peak| peak.value).collect();
     let err = match bang_zero_bang_motion_and_peaks(cell, index, motion, scales) {
-        Ok((request, peaks)) if torque_within(&peaks) => return Ok((request, scales)),
+        Ok((request, peaks)) if torque_within(&peaks) => {
+            return Ok((request, scales, torques(&peaks)));
+        }
         // Over a torque limit by less than the verification's slack: the PLC must not get it
         // either, so it is stretched like a motion over the limit.
         Ok((_, peaks)) => {
@@ -508,13 +512,13 @@ pub(crate) fn bang_zero_bang_within_limits(
         match bang_zero_bang_motion_and_peaks(cell, index, motion, stretched(s)) {
             Ok((request, peaks)) if torque_within(&peaks) => {
                 fits = s;
-                best = Some(request);
+                best = Some((request, torques(&peaks)));
             }
             Ok(_) | Err(ProfileError::LimitExceeded { .. }) => exceeds = s,
             Err(other) => return Err(other),
         }
     }
-    let request = best.ok_or(err)?;
+    let (request, torque_peaks) = best.ok_or(err)?;
     let MotionSettings::BangZeroBang {
         percent_of_nominal, ..
     } = &request.settings
@@ -526,7 +530,7 @@ pub(crate) fn bang_zero_bang_within_limits(
         percent_of_nominal.velocity_pct / 100.0,
         percent_of_nominal.deceleration_pct / 100.0,
     ];
-    Ok((request, ran))
+    Ok((request, ran, torque_peaks))
 }
 
 /// Optimal spline motion for the thermal budget `budget` [K·s] of problem (6).
