@@ -452,19 +452,7 @@ fn record_step_log(
     skip: usize,
 ) -> (Vec<Measurement>, Measurement) {
     let mut engine = Engine::new(cell.clone(), task, spec.clone()).unwrap();
-    let mut sim = SimulatedCell::new(
-        cell,
-        Perturbation {
-            plc_wait_s: 0.05,
-            torque_noise_std: 0.3,
-            ..Perturbation::default()
-        },
-        SimOutput::MeanSquares {
-            sample_period_s: 0.004,
-        },
-        3,
-    )
-    .unwrap();
+    let mut sim = SimulatedCell::gateway(cell, 3).unwrap();
     let mut log = Vec::new();
     let mut seen = 0;
     while let Some(request) = engine.pending().cloned() {

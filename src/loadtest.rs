@@ -24,7 +24,7 @@ use std::time::{Duration, Instant};
 use serde_json::{Value, json};
 
 use crate::session::{CellModel, CycleRequest, Measurement};
-use crate::sim::{Perturbation, SimOutput, SimulatedCell};
+use crate::sim::SimulatedCell;
 
 /// Most sessions of one load test.
 pub const MAX_SESSIONS: usize = 5000;
@@ -567,19 +567,8 @@ async fn set_up(client: &Client, options: &LoadOptions) -> Result<Vec<Driven>, L
                     .map_err(|err| LoadError::Server(err.to_string()))?;
                 let model = CellModel::from_spec(&spec)
                     .map_err(|err| LoadError::Server(err.to_string()))?;
-                let sim = SimulatedCell::new(
-                    &model,
-                    Perturbation {
-                        plc_wait_s: 0.05,
-                        torque_noise_std: 0.3,
-                        ..Perturbation::default()
-                    },
-                    SimOutput::MeanSquares {
-                        sample_period_s: 0.004,
-                    },
-                    index as u64,
-                )
-                .map_err(|err| LoadError::Server(err.to_string()))?;
+                let sim = SimulatedCell::gateway(&model, index as u64)
+                    .map_err(|err| LoadError::Server(err.to_string()))?;
                 Ok::<_, LoadError>(Driven {
                     cell_id,
                     task_id,

@@ -352,6 +352,24 @@ pub struct SimulatedCell {
 }
 
 impl SimulatedCell {
+    /// A typical plant gateway's cell on `cell`'s model: its PLC waits 50 ms between cycles and
+    /// its torque readings carry noise (σ 0.3 N·m); it posts mean squares sampled every 4 ms.
+    /// What the load test and the concurrent-session tests and benches feed their sessions.
+    pub fn gateway(cell: &CellModel, seed: u64) -> Result<Self, SimError> {
+        Self::new(
+            cell,
+            Perturbation {
+                plc_wait_s: 0.05,
+                torque_noise_std: 0.3,
+                ..Perturbation::default()
+            },
+            SimOutput::MeanSquares {
+                sample_period_s: 0.004,
+            },
+            seed,
+        )
+    }
+
     /// A cell whose true dynamics are `cell`'s model under `perturbation`, posting `output`,
     /// with randomness from `seed`.
     pub fn new(

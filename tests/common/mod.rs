@@ -818,22 +818,9 @@ pub fn exact_sim(cell: &Value, seed: u64) -> cycletune::sim::SimulatedCell {
     .expect("a simulated cell")
 }
 
-/// A simulated cell for `cell` whose PLC waits 50 ms and whose torque readings carry noise
-/// (σ 0.3 N·m), reporting mean squares: what the concurrent-session tests feed their sessions.
+/// [`cycletune::sim::SimulatedCell::gateway`] on the cell `cell` (JSON).
 pub fn gateway_sim(cell: &Value, seed: u64) -> cycletune::sim::SimulatedCell {
-    cycletune::sim::SimulatedCell::new(
-        &cell_model(cell),
-        cycletune::sim::Perturbation {
-            plc_wait_s: 0.05,
-            torque_noise_std: 0.3,
-            ..cycletune::sim::Perturbation::default()
-        },
-        cycletune::sim::SimOutput::MeanSquares {
-            sample_period_s: 0.004,
-        },
-        seed,
-    )
-    .expect("a simulated cell")
+    cycletune::sim::SimulatedCell::gateway(&cell_model(cell), seed).expect("a simulated cell")
 }
 
 /// A BANG-zero-BANG session, default settings, of [`pick_and_place_task`] on
