@@ -3083,22 +3083,44 @@ components:
     SplineGenerator:
       type: object
       description: |
-        Optimal cubic-spline motions for one thermal budget per motion, the parameters: the
-        complete two-level algorithm.
+        Time-optimal motions for one thermal budget per motion, the parameters: the complete
+        two-level algorithm. Each motion comes from the cubic spline of the paper's §4.2
+        (`solver: spline`, the default) or from the convex generator (`solver: convex`).
       additionalProperties: false
       required: [kind]
       properties:
         kind:
           type: string
           const: spline
+        solver:
+          type: string
+          enum: [convex, spline]
+          description: |
+            Generator of each motion for its budget. `spline` (the default): the §4.2 cubic
+            spline on `knots` knots, by SQP, as in the paper. `convex`: the convex generator of
+            `POST /v1/profiles`, constant path acceleration on `grid_points` grid points, every
+            joint limit enforced; as short or shorter where joint limits bind, within 0.06 %
+            where the budget binds, and it still finds a motion for the smallest budgets, but
+            slower where the budget binds. A new session echoes the solver it runs; a session
+            stored before this setting existed has none and ran `spline`.
+        grid_points:
+          type: integer
+          minimum: 16
+          maximum: 400
+          default: 100
+          description: |
+            Grid points of each convex motion, both ends included (solver `convex`). A cycle's
+            convex work is bounded: motions × grid points at most 2 000 (2 to 5 motions: 400,
+            18: 111, 100: 20), about 10 s of computation per cycle at most; more is a 422 on
+            `generator.grid_points` that names the most this task allows.
         knots:
           type: integer
           minimum: 4
           maximum: 64
           default: 16
           description: |
-            Knots of each spline time law. A cycle's spline work is bounded: motions × knots² at
-            most 10 240 (2 motions: 64 knots, 10: 32, 40: 16, 100: 10), so that each cycle is
+            Knots of each spline time law (solver `spline`). A cycle's spline work is bounded:
+            motions × knots² at most 10 240 (2 motions: 64 knots, 10: 32, 40: 16, 100: 10), so that each cycle is
             computed well within a request's timeout; more is a 422 on `generator.knots` that
             names the most this task allows.
         budget_span:
@@ -3651,11 +3673,13 @@ components:
       oneOf:
         - $ref: "#/components/schemas/BangZeroBangMotionSettings"
         - $ref: "#/components/schemas/SplineMotionSettings"
+        - $ref: "#/components/schemas/ConvexMotionSettings"
       discriminator:
         propertyName: kind
         mapping:
           bang_zero_bang: "#/components/schemas/BangZeroBangMotionSettings"
           spline: "#/components/schemas/SplineMotionSettings"
+          convex: "#/components/schemas/ConvexMotionSettings"
     BangZeroBangMotionSettings:
       type: object
       description: A BANG-zero-BANG motion from the controller's own generator.
@@ -3739,6 +3763,31 @@ components:
                 type: array
                 items:
                   type: number
+    ConvexMotionSettings:
+      type: object
+      description: |
+        A time-optimal motion of the convex generator (constant path acceleration between grid
+        abscissae, exact between them), streamed as samples at the gateway's period.
+      required: [kind, budget_k_s, abscissae, times_s, samples]
+      properties:
+        kind:
+          type: string
+          const: convex
+        budget_k_s:
+          type: number
+          description: Thermal budget of the motion [K·s].
+        abscissae:
+          type: array
+          description: Grid abscissae s_i from 0 to 1 [-].
+          items:
+            type: number
+        times_s:
+          type: array
+          description: Times at which the grid abscissae are reached, from the motion's start [s].
+          items:
+            type: number
+        samples:
+          $ref: "#/components/schemas/JointSamples"
     CyclePercentages:
       type: object
       required: [acceleration_pct, velocity_pct, deceleration_pct]

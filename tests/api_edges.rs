@@ -222,6 +222,62 @@ async fn a_spline_session_is_bounded_by_motions_times_knots_squared() {
 }
 
 #[tokio::test]
+async fn a_convex_session_is_bounded_by_motions_times_grid_points() {
+    let server = TestServer::start().await;
+    let cell_id = server.create("/v1/cells", &pick_and_place_cell()).await["cell_id"]
+        .as_i64()
+        .unwrap();
+    for (motions, most) in [(10, 200), (18, 111), (100, 20)] {
+        assert_eq!(cycletune::session::max_session_grid_points(motions), most);
+        let task_id = server
+            .create(&format!("/v1/cells/{cell_id}/tasks"), &long_task(motions))
+            .await["task_id"]
+            .as_i64()
+            .unwrap();
+        let before = server.snapshot().await;
+        let generator = json!({"kind": "spline", "solver": "convex", "grid_points": most + 1});
+        let reply = server
+            .json(
+                Method::POST,
+                &format!("/v1/cells/{cell_id}/sessions"),
+                &json!({"task_id": task_id, "generator": generator}),
+            )
+            .await;
+        assert_problem(&reply, 422, Some("generator.grid_points"));
+        assert_detail_contains(&reply, &format!("at most {most} for this task"));
+        assert_eq!(server.snapshot().await, before);
+    }
+    // Outside [16, 400] whatever the task, and the knots of a spline are not a convex bound.
+    let task_id = server
+        .create(&format!("/v1/cells/{cell_id}/tasks"), &long_task(2))
+        .await["task_id"]
+        .as_i64()
+        .unwrap();
+    for grid_points in [json!(15), json!(401), json!(-1), json!(1.5), json!("100")] {
+        let before = server.snapshot().await;
+        let generator = json!({"kind": "spline", "solver": "convex", "grid_points": grid_points});
+        let reply = server
+            .json(
+                Method::POST,
+                &format!("/v1/cells/{cell_id}/sessions"),
+                &json!({"task_id": task_id, "generator": generator}),
+            )
+            .await;
+        assert_eq!(reply.status, 422, "{grid_points}: {}", reply.text);
+        assert_eq!(server.snapshot().await, before);
+    }
+    let generator = json!({"kind": "spline", "solver": "simplex"});
+    let reply = server
+        .json(
+            Method::POST,
+            &format!("/v1/cells/{cell_id}/sessions"),
+            &json!({"task_id": task_id, "generator": generator}),
+        )
+        .await;
+    assert_eq!(reply.status, 422, "{}", reply.text);
+}
+
+#[tokio::test]
 async fn a_session_at_the_largest_allowed_settings_answers_its_cycles_within_the_timeout() {
     // The default request timeout, 30 s, and the costliest spline work a session may ask for:
     // 10 motions of 32 knots (motions × knots² = 10 240).

@@ -160,11 +160,56 @@ async fn bang_zero_bang_samples_are_the_trapezoid_of_the_motion_limits() {
 
 #[tokio::test]
 async fn spline_samples_match_the_ones_the_settings_carry() {
+    let generator = json!({"kind": "spline", "knots": 6});
+    let motions = budget_samples_match_the_ones_the_settings_carry(generator, "spline").await;
+    for motion in &motions {
+        let settings = &motion["settings"];
+        assert_eq!(floats(&settings["knots"]), floats(&motion["law"]["knots"]));
+        assert_eq!(
+            floats(&settings["knot_times_s"]),
+            floats(&motion["law"]["times"])
+        );
+    }
+}
+
+#[tokio::test]
+async fn convex_samples_match_the_ones_the_settings_carry() {
+    let generator = json!({"kind": "spline", "solver": "convex", "grid_points": 24});
+    let motions = budget_samples_match_the_ones_the_settings_carry(generator, "convex").await;
+    for motion in &motions {
+        let settings = &motion["settings"];
+        let abscissae = floats(&settings["abscissae"]);
+        let times = floats(&settings["times_s"]);
+        assert_eq!(abscissae.len(), 24);
+        assert_eq!(abscissae, floats(&motion["law"]["abscissae"]));
+        assert_eq!(times, floats(&motion["law"]["times"]));
+        assert_eq!((abscissae[0], abscissae[23]), (0.0, 1.0));
+        assert_eq!(times[0], 0.0);
+        let duration = motion["duration_s"].as_f64().unwrap();
+        assert!((times[23] - duration).abs() <= 1e-12 * duration);
+        assert!(times.windows(2).all(|w| w[1] > w[0]));
+    }
+}
+
+/// Runs a budget session with `generator` to its first optimized cycle; checks that its
+/// motions' settings are of `kind` and carry the samples `next` gives; returns the motions.
+async fn budget_samples_match_the_ones_the_settings_carry(
+    generator: Value,
+    kind: &str,
+) -> Vec<Value> {
     let server = TestServer::start().await;
-    let start = json!({"generator": {"kind": "spline", "knots": 6}, "sample_period_s": 0.01});
+    let start = json!({"generator": generator, "sample_period_s": 0.01});
     let cell = pick_and_place_cell();
     let (_, _, session_id) = start_session(&server, &cell, &pick_and_place_task(), &start).await;
-    // The nominal cycles come first, as BANG-zero-BANG motions; run them to the first spline.
+    // The session echoes the generator it runs (`spline` unless asked).
+    let session = server.get(&format!("/v1/sessions/{session_id}")).await;
+    assert_eq!(
+        session.json["spec"]["generator"]["solver"], kind,
+        "{}",
+        session.text
+    );
+    // The nominal cycles come first, as BANG-zero-BANG motions; run them to the first budget
+    // motion.
     let mut sim = exact_sim(&cell, 7);
     let mut sampled = None;
     for _ in 0..20 {
@@ -174,7 +219,7 @@ async fn spline_samples_match_the_ones_the_settings_carry() {
             ))
             .await;
         assert_eq!(reply.status, 200, "{}", reply.text);
-        if reply.json["motions"][0]["settings"]["kind"] == "spline" {
+        if reply.json["motions"][0]["settings"]["kind"] != "bang_zero_bang" {
             sampled = Some(reply);
             break;
         }
@@ -185,8 +230,10 @@ async fn spline_samples_match_the_ones_the_settings_carry() {
             .await
             .expect("the session runs");
     }
-    let sampled = sampled.expect("a spline cycle within 20 cycles");
-    for motion in sampled.json["motions"].as_array().unwrap() {
+    let sampled = sampled.expect("a budget cycle within 20 cycles");
+    let motions = sampled.json["motions"].as_array().unwrap().clone();
+    for motion in &motions {
+        assert_eq!(motion["settings"]["kind"], kind);
         let (time, position, velocity) = check_common(motion, 0.01);
         let own = &motion["settings"]["samples"];
         assert_eq!(floats(&own["time_s"]).len(), time.len());
@@ -205,6 +252,7 @@ async fn spline_samples_match_the_ones_the_settings_carry() {
             }
         }
     }
+    motions
 }
 
 #[tokio::test]

@@ -24,6 +24,7 @@ fn demo_quick_writes_its_files() {
             "pick-and-place-optimized-bang-zero-bang.csv",
             "pick-and-place-payload-bang-zero-bang.csv",
             "pick-and-place.svg",
+            "simple-task-complete-algorithm-convex.csv",
             "simple-task-complete-algorithm.csv",
             "simple-task-optimal-spline.csv",
             "simple-task-optimized-bang-zero-bang.csv",
@@ -32,6 +33,7 @@ fn demo_quick_writes_its_files() {
     );
     let stdout = String::from_utf8(output.stdout).unwrap();
     assert!(stdout.contains("complete algorithm vs model-based optimum"));
+    assert!(stdout.contains("convex vs spline motions"));
     // Words for people, not Rust's debug text: stop reasons as the API names them, motions,
     // joints and thermal points counted from 1.
     assert!(!stdout.contains("Some("), "{stdout}");
@@ -43,7 +45,7 @@ fn demo_quick_writes_its_files() {
         .lines()
         .filter_map(|line| line.trim().strip_prefix("stopped ("))
         .collect();
-    assert_eq!(stops.len(), 5, "one stop line per session: {stdout}");
+    assert_eq!(stops.len(), 6, "one stop line per session: {stdout}");
     for stop in stops {
         let reason = stop.split(')').next().unwrap();
         assert!(
@@ -55,7 +57,7 @@ fn demo_quick_writes_its_files() {
         .lines()
         .filter_map(|line| line.trim().strip_prefix("limited by "))
         .collect();
-    assert_eq!(limited.len(), 5, "{stdout}");
+    assert_eq!(limited.len(), 6, "{stdout}");
     for line in limited {
         assert!(line.starts_with("M1: "), "{line}");
         assert!(

@@ -103,6 +103,14 @@ fn quick_demo_shows_the_acceptance_items_and_writes_its_files() {
     );
     // The pause is in every measured cycle, told to the model or not.
     assert!(complete.cycle_time_s > cycletune::demo::SIMPLE_TASK_PAUSE_S);
+    // The same algorithm with convex motions reaches the same optimum.
+    let convex = simple.session(Role::ConvexAlgorithm).unwrap();
+    assert!(
+        (convex.cycle_time_s / optimum.cycle_time_s - 1.0).abs() <= OPTIMUM_TOLERANCE,
+        "convex {} s vs model-based optimum {} s",
+        convex.cycle_time_s,
+        optimum.cycle_time_s
+    );
 
     let pick = &report.scenarios[1];
     let bare = pick.session(Role::OptimizedBangZeroBang).unwrap();

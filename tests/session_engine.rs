@@ -5,8 +5,8 @@
 mod session_support;
 
 use cycletune::session::{
-    CONSTRAINT_MARGIN, CyclePurpose, DEFAULT_CONFIRMATIONS, Engine, FEASIBILITY_TOLERANCE,
-    PenaltyKind, SessionError, SessionKind, SessionSpec, SessionState,
+    BudgetSolver, CONSTRAINT_MARGIN, CyclePurpose, DEFAULT_CONFIRMATIONS, Engine,
+    FEASIBILITY_TOLERANCE, PenaltyKind, SessionError, SessionKind, SessionSpec, SessionState,
 };
 use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
 use nalgebra::DVector;
@@ -359,11 +359,24 @@ fn spec_errors_name_the_field() {
         (
             Box::new(|s| {
                 s.generator = SessionKind::Spline {
+                    solver: Some(BudgetSolver::Spline),
                     knots: 2,
+                    grid_points: 100,
                     budget_span: 1.0,
                 }
             }),
             "generator.knots",
+        ),
+        (
+            Box::new(|s| {
+                s.generator = SessionKind::Spline {
+                    solver: Some(BudgetSolver::Convex),
+                    knots: 16,
+                    grid_points: 7,
+                    budget_span: 1.0,
+                }
+            }),
+            "generator.grid_points",
         ),
     ];
     for (change, field) in cases {
@@ -390,7 +403,20 @@ fn session_spec_reads_its_wire_format_with_defaults() {
     assert_eq!(
         spec.generator,
         SessionKind::Spline {
+            solver: None,
             knots: 12,
+            grid_points: 100,
+            budget_span: 1.0
+        }
+    );
+    // A stored session without the solver ran the §4.2 spline; a new one is given the
+    // default explicitly, so that a later default does not change how it replays.
+    assert_eq!(
+        spec.clone().with_current_defaults().generator,
+        SessionKind::Spline {
+            solver: Some(BudgetSolver::Spline),
+            knots: 12,
+            grid_points: 100,
             budget_span: 1.0
         }
     );

@@ -265,12 +265,23 @@ fn the_derivative_free_strategy_ends_within_0_15_percent_of_the_best_bang_zero_b
 
 #[test]
 fn spline_session_ends_near_the_optimal_cycle() {
-    let (engine, best_after) = run(SessionSpec::spline());
+    budget_session_ends_near_the_optimal_cycle("spline", SessionSpec::spline());
+}
+
+#[test]
+fn convex_session_ends_near_the_optimal_cycle() {
+    budget_session_ends_near_the_optimal_cycle("convex", SessionSpec::convex());
+}
+
+/// A budget session on the exact cell: never faster than the §4.1 optimum (it would break the
+/// thermal limit), within 0.1 % of it, in at most 30 cycles.
+fn budget_session_ends_near_the_optimal_cycle(name: &str, spec: SessionSpec) {
+    let (engine, best_after) = run(spec);
     let result = engine.result().unwrap();
     let status = engine.status();
     let optimum = optimal_cycle();
     println!(
-        "spline: optimal cycle {optimum:.6} s; session {:.6} s ({:+.4} %) after {} cycles, \
+        "{name}: optimal cycle {optimum:.6} s; session {:.6} s ({:+.4} %) after {} cycles, \
          {:?}/{:?}; within 0.5 % at {:?}, 0.1 % at {:?}",
         result.cycle_time_s,
         100.0 * (result.cycle_time_s / optimum - 1.0),

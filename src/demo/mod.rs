@@ -111,6 +111,9 @@ pub enum Role {
     OptimalSpline,
     /// Spline session on the true cell (the complete algorithm of Fig. 3).
     CompleteAlgorithm,
+    /// The complete algorithm on the true cell with each motion from the convex generator
+    /// instead of the §4.2 spline.
+    ConvexAlgorithm,
     /// BANG-zero-BANG session on the true cell carrying the undeclared payload.
     PayloadBangZeroBang,
 }
@@ -122,6 +125,7 @@ impl Role {
             Self::OptimizedBangZeroBang => "optimized-bang-zero-bang",
             Self::OptimalSpline => "optimal-spline",
             Self::CompleteAlgorithm => "complete-algorithm",
+            Self::ConvexAlgorithm => "complete-algorithm-convex",
             Self::PayloadBangZeroBang => "payload-bang-zero-bang",
         }
     }
@@ -212,11 +216,19 @@ fn noisy(plc_wait_s: f64) -> Perturbation {
     }
 }
 
-fn session_spec(spline: bool, max_cycles: u64, noise: bool) -> SessionSpec {
-    let mut spec = if spline {
-        SessionSpec::spline()
-    } else {
-        SessionSpec::bang_zero_bang()
+/// How a demo session generates its motions.
+#[derive(Clone, Copy)]
+enum Motions {
+    BangZeroBang,
+    Spline,
+    Convex,
+}
+
+fn session_spec(motions: Motions, max_cycles: u64, noise: bool) -> SessionSpec {
+    let mut spec = match motions {
+        Motions::BangZeroBang => SessionSpec::bang_zero_bang(),
+        Motions::Spline => SessionSpec::spline(),
+        Motions::Convex => SessionSpec::convex(),
     };
     spec.stop.max_cycles = max_cycles;
     spec.stop.cycle_time_noise_s = if noise { CYCLE_TIME_JITTER_S } else { 0.0 };
@@ -243,7 +255,7 @@ pub fn run_demo(options: &DemoOptions) -> Result<DemoReport, DemoError> {
             model: rx90.clone(),
             truth: rx90.clone(),
             perturbation: noisy(SIMPLE_TASK_PAUSE_S),
-            spec: session_spec(false, bzb_cycles, true),
+            spec: session_spec(Motions::BangZeroBang, bzb_cycles, true),
         },
         SessionPlan {
             role: Role::OptimalSpline,
@@ -251,15 +263,23 @@ pub fn run_demo(options: &DemoOptions) -> Result<DemoReport, DemoError> {
             model: rx90.clone(),
             truth: rx90.clone(),
             perturbation: Perturbation::default(),
-            spec: session_spec(true, spline_cycles, false),
+            spec: session_spec(Motions::Spline, spline_cycles, false),
         },
         SessionPlan {
             role: Role::CompleteAlgorithm,
             task: simple_task(0.0),
             model: rx90.clone(),
+            truth: rx90.clone(),
+            perturbation: noisy(SIMPLE_TASK_PAUSE_S),
+            spec: session_spec(Motions::Spline, spline_cycles, true),
+        },
+        SessionPlan {
+            role: Role::ConvexAlgorithm,
+            task: simple_task(0.0),
+            model: rx90.clone(),
             truth: rx90,
             perturbation: noisy(SIMPLE_TASK_PAUSE_S),
-            spec: session_spec(true, spline_cycles, true),
+            spec: session_spec(Motions::Convex, spline_cycles, true),
         },
     ];
     // Through the real HTTP API: an in-process server and the HTTP gateway link.
@@ -280,7 +300,7 @@ pub fn run_demo(options: &DemoOptions) -> Result<DemoReport, DemoError> {
         model: puma.clone(),
         truth: puma.clone(),
         perturbation: noisy(0.0),
-        spec: session_spec(false, bzb_cycles, true),
+        spec: session_spec(Motions::BangZeroBang, bzb_cycles, true),
     }];
     if !options.quick {
         pick_plans.push(SessionPlan {
@@ -289,7 +309,7 @@ pub fn run_demo(options: &DemoOptions) -> Result<DemoReport, DemoError> {
             model: puma.clone(),
             truth: puma.clone(),
             perturbation: Perturbation::default(),
-            spec: session_spec(true, spline_cycles, false),
+            spec: session_spec(Motions::Spline, spline_cycles, false),
         });
         pick_plans.push(SessionPlan {
             role: Role::CompleteAlgorithm,
@@ -297,7 +317,15 @@ pub fn run_demo(options: &DemoOptions) -> Result<DemoReport, DemoError> {
             model: puma.clone(),
             truth: puma.clone(),
             perturbation: noisy(0.0),
-            spec: session_spec(true, spline_cycles, true),
+            spec: session_spec(Motions::Spline, spline_cycles, true),
+        });
+        pick_plans.push(SessionPlan {
+            role: Role::ConvexAlgorithm,
+            task: pick_and_place(),
+            model: puma.clone(),
+            truth: puma.clone(),
+            perturbation: noisy(0.0),
+            spec: session_spec(Motions::Convex, spline_cycles, true),
         });
     }
     pick_plans.push(SessionPlan {
@@ -306,7 +334,7 @@ pub fn run_demo(options: &DemoOptions) -> Result<DemoReport, DemoError> {
         model: puma.clone(),
         truth: loaded,
         perturbation: noisy(0.0),
-        spec: session_spec(false, bzb_cycles, true),
+        spec: session_spec(Motions::BangZeroBang, bzb_cycles, true),
     });
     scenarios.push(run_scenario(
         "pick-and-place",
@@ -324,7 +352,7 @@ pub fn run_demo(options: &DemoOptions) -> Result<DemoReport, DemoError> {
                 model: puma.clone(),
                 truth: puma.clone(),
                 perturbation: noisy(0.0),
-                spec: session_spec(false, 2 * bzb_cycles, true),
+                spec: session_spec(Motions::BangZeroBang, 2 * bzb_cycles, true),
             },
             SessionPlan {
                 role: Role::CompleteAlgorithm,
@@ -332,7 +360,7 @@ pub fn run_demo(options: &DemoOptions) -> Result<DemoReport, DemoError> {
                 model: puma.clone(),
                 truth: puma,
                 perturbation: noisy(0.0),
-                spec: session_spec(true, spline_cycles, true),
+                spec: session_spec(Motions::Spline, spline_cycles, true),
             },
         ];
         scenarios.push(run_scenario(
@@ -562,6 +590,18 @@ pub fn format_report(report: &DemoReport) -> String {
                 text,
                 "  complete algorithm vs model-based optimum: {:+.2} %",
                 100.0 * (complete.cycle_time_s / model.cycle_time_s - 1.0)
+            );
+        }
+        if let (Some(spline), Some(convex)) = (
+            scenario.session(Role::CompleteAlgorithm),
+            scenario.session(Role::ConvexAlgorithm),
+        ) {
+            let _ = writeln!(
+                text,
+                "  convex vs spline motions: {:+.2} % in {} cycles instead of {}",
+                100.0 * (convex.cycle_time_s / spline.cycle_time_s - 1.0),
+                convex.cycles,
+                spline.cycles
             );
         }
         let _ = writeln!(text, "  plot: {}", scenario.svg.display());

@@ -311,6 +311,8 @@ impl Sessions {
         task_id: i64,
         spec: SessionSpec,
     ) -> Result<Arc<SessionView>, JobError> {
+        // Stored with its choices explicit, so that it replays as it ran.
+        let spec = spec.with_current_defaults();
         // A spec error is the request's, whatever the cell's state.
         spec.validate()
             .map_err(|err| JobError::from_start(err, task_id))?;

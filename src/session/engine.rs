@@ -11,9 +11,13 @@ use super::error::SessionError;
 use super::measurement::{CycleEvaluation, Measurement, check_reason, evaluate, fingerprint};
 use super::plan::{
     CellModel, CyclePurpose, CycleRequest, MotionRequest, PreparedMotion, bang_zero_bang_motion,
-    bang_zero_bang_within_limits, predict_cycle, predicted_cycle_time, prepare, spline_motion,
+    bang_zero_bang_within_limits, convex_motion, predict_cycle, predicted_cycle_time, prepare,
+    spline_motion,
 };
-use super::spec::{MAX_CYCLE_MOTIONS, SessionKind, SessionSpec, Strategy, max_session_knots};
+use super::spec::{
+    BudgetSolver, MAX_CYCLE_MOTIONS, SessionKind, SessionSpec, Strategy, max_session_grid_points,
+    max_session_knots,
+};
 use crate::cell::TaskSpec;
 use crate::optim::{
     BoxTransform, ConstrainedAsk, ConstrainedOptimizer, ConstrainedSettings, ConstrainedStatus,
@@ -557,10 +561,16 @@ pub struct Engine {
 impl Engine {
     /// Starts a session for `task` on `cell`; the first pending cycle runs the nominal settings.
     /// Refuses a spline session whose cycles would take longer to compute than a request may
-    /// wait (motions × knots² above [`super::MAX_SPLINE_WORK`]), and a session whose history
-    /// would outgrow [`MAX_CYCLE_MOTIONS`].
+    /// wait (motions × knots² above [`super::MAX_SPLINE_WORK`], motions × grid points above
+    /// [`super::MAX_CONVEX_WORK`]), and a session whose history would outgrow
+    /// [`MAX_CYCLE_MOTIONS`].
     pub fn new(cell: CellModel, task: &TaskSpec, spec: SessionSpec) -> Result<Self, SessionError> {
-        if let SessionKind::Spline { knots, .. } = &spec.generator {
+        if let SessionKind::Spline {
+            knots,
+            solver: None | Some(BudgetSolver::Spline),
+            ..
+        } = &spec.generator
+        {
             let motions = task.motions.len();
             let most = max_session_knots(motions);
             if *knots > most {
@@ -569,6 +579,24 @@ impl Engine {
                     format!(
                         "{knots} knots on each of {motions} motions is more than a cycle may \
                          compute within a request; at most {most} for this task"
+                    ),
+                ));
+            }
+        }
+        if let SessionKind::Spline {
+            grid_points,
+            solver: Some(BudgetSolver::Convex),
+            ..
+        } = &spec.generator
+        {
+            let motions = task.motions.len();
+            let most = max_session_grid_points(motions);
+            if *grid_points > most {
+                return Err(SessionError::spec(
+                    "generator.grid_points",
+                    format!(
+                        "{grid_points} grid points on each of {motions} motions is more than a \
+                         cycle may compute within a request; at most {most} for this task"
                     ),
                 ));
             }
@@ -2175,15 +2203,29 @@ impl Engine {
                 }
                 Ok((motions, ran, torques))
             }
-            SessionKind::Spline { knots, .. } => {
+            SessionKind::Spline {
+                solver,
+                knots,
+                grid_points,
+                ..
+            } => {
+                let period = self.spec.sample_period_s;
                 let motions = self
                     .motions
                     .iter()
                     .enumerate()
                     .map(|(i, m)| {
                         let budget = point[i] * self.parameters.budget_unit[i];
-                        spline_motion(&self.cell, i, m, budget, *knots, self.spec.sample_period_s)
-                            .map_err(|e| format!("motion {i}: {e}"))
+                        // A session stored before the choice existed ran the §4.2 spline.
+                        match solver.unwrap_or(BudgetSolver::Spline) {
+                            BudgetSolver::Convex => {
+                                convex_motion(&self.cell, i, m, budget, *grid_points, period)
+                            }
+                            BudgetSolver::Spline => {
+                                spline_motion(&self.cell, i, m, budget, *knots, period)
+                            }
+                        }
+                        .map_err(|e| format!("motion {i}: {e}"))
                     })
                     .collect::<Result<Vec<_>, _>>()?;
                 Ok((motions, point.to_vec(), Vec::new()))

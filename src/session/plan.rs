@@ -10,6 +10,7 @@ use crate::profile::{
     BangZeroBangLimits, JointLimitMode, JointPeaks, LimitExcess, LimitKind, PathState, Profile,
     ProfileError, SplineSettings, TimeLaw, bang_zero_bang_and_peaks, optimal_spline,
 };
+use crate::profile::{ConvexSettings, convex_optimum};
 
 /// Most SQP iterations of one spline motion.
 const SPLINE_MAX_ITERATIONS: usize = 100;
@@ -179,7 +180,7 @@ pub enum MotionSettings {
         /// The same limits per joint (the most limiting joint decides).
         joint: JointCaps,
     },
-    /// An optimal spline time law for the thermal budget p_i of problem (6).
+    /// An optimal spline time law (§4.2) for the thermal budget p_i of problem (6).
     Spline {
         /// Thermal budget p_i of the motion [K·s].
         budget_k_s: f64,
@@ -187,6 +188,18 @@ pub enum MotionSettings {
         knots: Vec<f64>,
         /// Knot times t_i from the start of the motion [s].
         knot_times_s: Vec<f64>,
+        /// Joint positions and velocities to stream at the gateway's period.
+        samples: MotionSamples,
+    },
+    /// A time-optimal motion of the convex generator for the thermal budget p_i of problem (6):
+    /// constant path acceleration between grid abscissae.
+    Convex {
+        /// Thermal budget p_i of the motion [K·s].
+        budget_k_s: f64,
+        /// Grid abscissae s_i ∈ [0, 1] [-].
+        abscissae: Vec<f64>,
+        /// Times t_i at which the grid abscissae are reached, from the start of the motion [s].
+        times_s: Vec<f64>,
         /// Joint positions and velocities to stream at the gateway's period.
         samples: MotionSamples,
     },
@@ -533,7 +546,7 @@ pub(crate) fn bang_zero_bang_within_limits(
     Ok((request, ran, torque_peaks))
 }
 
-/// Optimal spline motion for the thermal budget `budget` [K·s] of problem (6).
+/// Optimal spline motion (§4.2) for the thermal budget `budget` [K·s] of problem (6).
 pub(crate) fn spline_motion(
     cell: &CellModel,
     index: usize,
@@ -556,13 +569,62 @@ pub(crate) fn spline_motion(
         cell.limits(),
         &settings,
     )?;
-    let profile = outcome.profile;
+    budget_motion(
+        cell,
+        index,
+        motion,
+        budget,
+        outcome.profile,
+        sample_period_s,
+    )
+}
+
+/// Time-optimal motion of the convex generator on `grid_points` grid points for the thermal
+/// budget `budget` [K·s] of problem (6), every joint limit enforced.
+pub(crate) fn convex_motion(
+    cell: &CellModel,
+    index: usize,
+    motion: &PreparedMotion,
+    budget: f64,
+    grid_points: usize,
+    sample_period_s: f64,
+) -> Result<MotionRequest, ProfileError> {
+    let settings = ConvexSettings {
+        grid_points,
+        enforce_velocity: true,
+        enforce_acceleration: true,
+        enforce_torque: true,
+        ..ConvexSettings::default()
+    };
+    let outcome = convex_optimum(
+        &motion.path,
+        cell.thermal(),
+        budget,
+        cell.limits(),
+        &settings,
+    )?;
+    budget_motion(
+        cell,
+        index,
+        motion,
+        budget,
+        outcome.profile,
+        sample_period_s,
+    )
+}
+
+/// The request of a motion generated for the thermal budget `budget` [K·s]: its law, the
+/// law's own data for the controller and its samples at the gateway's period.
+fn budget_motion(
+    cell: &CellModel,
+    index: usize,
+    motion: &PreparedMotion,
+    budget: f64,
+    profile: Profile,
+    sample_period_s: f64,
+) -> Result<MotionRequest, ProfileError> {
     let samples = profile.sample(&motion.path, sample_period_s)?;
     let axes = cell.axes();
-    let (knot_abscissae, knot_times) = match &profile.law {
-        TimeLaw::Spline(law) => (law.knots.clone(), law.times.clone()),
-        _ => (Vec::new(), Vec::new()),
-    };
     let samples = MotionSamples {
         period_s: sample_period_s,
         time_s: samples.iter().map(|s| s.time).collect(),
@@ -573,6 +635,26 @@ pub(crate) fn spline_motion(
             .map(|k| samples.iter().map(|s| s.velocity[k]).collect())
             .collect(),
     };
+    let settings = match &profile.law {
+        TimeLaw::PiecewiseAcceleration(law) => MotionSettings::Convex {
+            budget_k_s: budget,
+            abscissae: law.abscissae.clone(),
+            times_s: law.times.clone(),
+            samples,
+        },
+        TimeLaw::Spline(law) => MotionSettings::Spline {
+            budget_k_s: budget,
+            knots: law.knots.clone(),
+            knot_times_s: law.times.clone(),
+            samples,
+        },
+        _ => MotionSettings::Spline {
+            budget_k_s: budget,
+            knots: Vec::new(),
+            knot_times_s: Vec::new(),
+            samples,
+        },
+    };
     Ok(MotionRequest {
         motion: index,
         start: motion.start.clone(),
@@ -580,12 +662,7 @@ pub(crate) fn spline_motion(
         dwell_s: motion.dwell_s,
         duration_s: profile.duration(),
         law: profile.law,
-        settings: MotionSettings::Spline {
-            budget_k_s: budget,
-            knots: knot_abscissae,
-            knot_times_s: knot_times,
-            samples,
-        },
+        settings,
         samples: None,
     })
 }

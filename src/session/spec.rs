@@ -28,12 +28,20 @@ pub enum SessionKind {
         #[serde(default, skip_serializing_if = "Option::is_none")]
         max_scale: Option<f64>,
     },
-    /// Optimal spline motions (§4.2) for one thermal budget p_i per motion: the complete
-    /// two-level algorithm of Fig. 3.
+    /// Time-optimal motions for one thermal budget p_i per motion: the complete two-level
+    /// algorithm of Fig. 3, each motion from the convex generator or the §4.2 spline.
     Spline {
-        /// Knots of each spline time law, in [4, 512].
+        /// Generator of each motion for its budget; absent only in sessions stored before the
+        /// choice existed, which ran the §4.2 spline (a new session is given the default,
+        /// [`BudgetSolver::Spline`], by [`SessionSpec::with_current_defaults`]).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        solver: Option<BudgetSolver>,
+        /// Knots of each spline time law (solver `spline`), in [4, 512].
         #[serde(default = "default_knots")]
         knots: usize,
+        /// Grid points of each convex motion (solver `convex`), both ends included.
+        #[serde(default = "default_grid_points")]
+        grid_points: usize,
         /// Range of the budgets explored below the nominal ones, in units of the nominal motion's
         /// duration times the smallest thermal headroom [-].
         #[serde(default = "default_budget_span")]
@@ -41,6 +49,25 @@ pub enum SessionKind {
     },
 }
 
+/// How each motion of a budget (`spline`) session is generated for its thermal budget.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BudgetSolver {
+    /// The convex time-optimal generator (`POST /v1/profiles` kind `convex`): constant path
+    /// acceleration on a grid, the fastest motion within the budget and every limit.
+    Convex,
+    /// The cubic-spline time law of §4.2, by SQP, as in the paper.
+    Spline,
+}
+
+/// Fewest grid points of a session's convex motions.
+pub const MIN_SESSION_GRID_POINTS: usize = 16;
+/// Most grid points of a session's convex motions.
+pub const MAX_SESSION_GRID_POINTS: usize = 400;
+
+fn default_grid_points() -> usize {
+    100
+}
 fn default_min_scale() -> f64 {
     0.1
 }
@@ -208,6 +235,17 @@ pub const MAX_SPLINE_WORK: usize = 10_240;
 /// (100 motions: 2 500 cycles; 4 motions: 62 500).
 pub const MAX_CYCLE_MOTIONS: u64 = 250_000;
 
+/// Most convex work per cycle of a session, motions × grid points: a convex motion's cost grows
+/// about linearly with its grid (up to about half a second per Puma 560 motion at 100 points
+/// where the budget binds), so that each cycle's computation stays within about 10 s, as for
+/// splines.
+pub const MAX_CONVEX_WORK: usize = 2_000;
+
+/// Most grid points per motion a convex session of a task of `motions` motions may use.
+pub fn max_session_grid_points(motions: usize) -> usize {
+    (MAX_CONVEX_WORK / motions.max(1)).min(MAX_SESSION_GRID_POINTS)
+}
+
 /// Most knots per motion a spline session of a task of `motions` motions may use.
 pub fn max_session_knots(motions: usize) -> usize {
     let by_work = (MAX_SPLINE_WORK as f64 / motions.max(1) as f64)
@@ -230,10 +268,23 @@ impl SessionSpec {
         })
     }
 
-    /// A spline session (the complete algorithm of Fig. 3) with the default settings.
+    /// A spline session (the complete algorithm of Fig. 3) with the default settings, its
+    /// motions from the §4.2 spline.
     pub fn spline() -> Self {
+        Self::budgets(BudgetSolver::Spline)
+    }
+
+    /// A session of the complete algorithm of Fig. 3 with the default settings, its motions
+    /// from the convex generator.
+    pub fn convex() -> Self {
+        Self::budgets(BudgetSolver::Convex)
+    }
+
+    fn budgets(solver: BudgetSolver) -> Self {
         Self::with_generator(SessionKind::Spline {
+            solver: Some(solver),
             knots: default_knots(),
+            grid_points: default_grid_points(),
             budget_span: default_budget_span(),
         })
     }
@@ -249,6 +300,19 @@ impl SessionSpec {
             safety: SafetySpec::default(),
             strategy: None,
         }
+    }
+
+    /// The settings a new session starts with: every choice left to the default is made
+    /// explicit, so that the stored session replays the same way whatever later versions
+    /// choose by default.
+    pub fn with_current_defaults(mut self) -> Self {
+        if let SessionKind::Spline { solver, .. } = &mut self.generator {
+            // The §4.2 spline stays the default: the convex generator is as good or better in
+            // duration but slower where the thermal budget binds (README, "Convex motions in
+            // sessions").
+            solver.get_or_insert(BudgetSolver::Spline);
+        }
+        self
     }
 
     /// The strategy the session runs: the one asked for, or `derivative_free`.
@@ -303,12 +367,26 @@ impl SessionSpec {
                     ));
                 }
             }
-            SessionKind::Spline { knots, budget_span } => {
+            SessionKind::Spline {
+                knots,
+                grid_points,
+                budget_span,
+                ..
+            } => {
                 // A new session is bounded further by `Engine::new`, with the task in view.
                 if !(MIN_KNOTS..=MAX_KNOTS).contains(knots) {
                     return Err(SessionError::spec(
                         "generator.knots",
                         format!("{knots} must be in [{MIN_KNOTS}, {MAX_KNOTS}]"),
+                    ));
+                }
+                if !(MIN_SESSION_GRID_POINTS..=MAX_SESSION_GRID_POINTS).contains(grid_points) {
+                    return Err(SessionError::spec(
+                        "generator.grid_points",
+                        format!(
+                            "{grid_points} must be in [{MIN_SESSION_GRID_POINTS}, \
+                             {MAX_SESSION_GRID_POINTS}]"
+                        ),
                     ));
                 }
                 positive("generator.budget_span", *budget_span)?;

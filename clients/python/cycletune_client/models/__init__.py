@@ -19,6 +19,7 @@ from .cell import Cell
 from .cell_input import CellInput
 from .cell_list import CellList
 from .completed_measurement import CompletedMeasurement
+from .convex_motion_settings import ConvexMotionSettings
 from .convex_profile_generator import ConvexProfileGenerator
 from .convex_settings import ConvexSettings
 from .created_token import CreatedToken
@@ -107,6 +108,7 @@ from .session_strategy import SessionStrategy
 from .session_summary import SessionSummary
 from .session_summary_generator import SessionSummaryGenerator
 from .spline_generator import SplineGenerator
+from .spline_generator_solver import SplineGeneratorSolver
 from .spline_law import SplineLaw
 from .spline_motion_settings import SplineMotionSettings
 from .spline_motion_settings_samples import SplineMotionSettingsSamples
@@ -150,6 +152,7 @@ __all__ = (
     "CellInput",
     "CellList",
     "CompletedMeasurement",
+    "ConvexMotionSettings",
     "ConvexProfileGenerator",
     "ConvexSettings",
     "CreatedToken",
@@ -238,6 +241,7 @@ __all__ = (
     "SessionSummary",
     "SessionSummaryGenerator",
     "SplineGenerator",
+    "SplineGeneratorSolver",
     "SplineLaw",
     "SplineMotionSettings",
     "SplineMotionSettingsSamples",

@@ -12,6 +12,7 @@ if TYPE_CHECKING:
     from ..models.analytic_law import AnalyticLaw
     from ..models.bang_zero_bang_law import BangZeroBangLaw
     from ..models.bang_zero_bang_motion_settings import BangZeroBangMotionSettings
+    from ..models.convex_motion_settings import ConvexMotionSettings
     from ..models.joint_samples import JointSamples
     from ..models.piecewise_acceleration_law import PiecewiseAccelerationLaw
     from ..models.spline_law import SplineLaw
@@ -34,7 +35,8 @@ class CycleMotion:
             path, tagged by `kind`: BANG-zero-BANG phases, the
             analytic optimum's rate, the spline's knots and intervals, or the grid of the convex
             generator.
-        settings (BangZeroBangMotionSettings | SplineMotionSettings): What the controller runs, tagged by `kind`.
+        settings (BangZeroBangMotionSettings | ConvexMotionSettings | SplineMotionSettings): What the controller runs,
+            tagged by `kind`.
         samples (JointSamples | Unset): Joint positions and velocities of a motion every `period_s` from its start, the
             last
             sample at its end, whatever the law: present only when `next` is asked for them with
@@ -47,7 +49,7 @@ class CycleMotion:
     dwell_s: float
     duration_s: float
     law: AnalyticLaw | BangZeroBangLaw | PiecewiseAccelerationLaw | SplineLaw
-    settings: BangZeroBangMotionSettings | SplineMotionSettings
+    settings: BangZeroBangMotionSettings | ConvexMotionSettings | SplineMotionSettings
     samples: JointSamples | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
@@ -56,6 +58,7 @@ class CycleMotion:
         from ..models.bang_zero_bang_law import BangZeroBangLaw  # noqa: PLC0415
         from ..models.bang_zero_bang_motion_settings import BangZeroBangMotionSettings  # noqa: PLC0415
         from ..models.spline_law import SplineLaw  # noqa: PLC0415
+        from ..models.spline_motion_settings import SplineMotionSettings  # noqa: PLC0415
 
         motion = self.motion
 
@@ -79,6 +82,8 @@ class CycleMotion:
 
         settings: dict[str, Any]
         if isinstance(self.settings, BangZeroBangMotionSettings):
+            settings = self.settings.to_dict()
+        elif isinstance(self.settings, SplineMotionSettings):
             settings = self.settings.to_dict()
         else:
             settings = self.settings.to_dict()
@@ -110,6 +115,7 @@ class CycleMotion:
         from ..models.analytic_law import AnalyticLaw  # noqa: PLC0415
         from ..models.bang_zero_bang_law import BangZeroBangLaw  # noqa: PLC0415
         from ..models.bang_zero_bang_motion_settings import BangZeroBangMotionSettings  # noqa: PLC0415
+        from ..models.convex_motion_settings import ConvexMotionSettings  # noqa: PLC0415
         from ..models.joint_samples import JointSamples  # noqa: PLC0415
         from ..models.piecewise_acceleration_law import PiecewiseAccelerationLaw  # noqa: PLC0415
         from ..models.spline_law import SplineLaw  # noqa: PLC0415
@@ -159,7 +165,7 @@ class CycleMotion:
 
         law = _parse_law(d.pop("law"))
 
-        def _parse_settings(data: object) -> BangZeroBangMotionSettings | SplineMotionSettings:
+        def _parse_settings(data: object) -> BangZeroBangMotionSettings | ConvexMotionSettings | SplineMotionSettings:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -168,11 +174,19 @@ class CycleMotion:
                 return componentsschemas_motion_settings_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_motion_settings_type_1 = SplineMotionSettings.from_dict(data)
+
+                return componentsschemas_motion_settings_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_motion_settings_type_1 = SplineMotionSettings.from_dict(data)
+            componentsschemas_motion_settings_type_2 = ConvexMotionSettings.from_dict(data)
 
-            return componentsschemas_motion_settings_type_1
+            return componentsschemas_motion_settings_type_2
 
         settings = _parse_settings(d.pop("settings"))
 
