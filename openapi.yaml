@@ -3105,14 +3105,15 @@ components:
             stored before this setting existed has none and ran `spline`.
         grid_points:
           type: integer
-          minimum: 16
+          minimum: 8
           maximum: 400
           default: 100
           description: |
             Grid points of each convex motion, both ends included (solver `convex`). A cycle's
-            convex work is bounded: motions × grid points at most 2 000 (2 to 5 motions: 400,
-            18: 111, 100: 20), about 10 s of computation per cycle at most; more is a 422 on
-            `generator.grid_points` that names the most this task allows.
+            convex work is bounded: motions × grid points at most 500 (2 motions: 250, 4: 125,
+            10: 50, 18: 27, 62: 8), about 10 s of computation per cycle at most; more is a 422
+            on `generator.grid_points` that names the most this task allows, and a task of more
+            than 62 motions is a 422 on `generator.solver`.
         knots:
           type: integer
           minimum: 4

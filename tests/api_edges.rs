@@ -227,7 +227,7 @@ async fn a_convex_session_is_bounded_by_motions_times_grid_points() {
     let cell_id = server.create("/v1/cells", &pick_and_place_cell()).await["cell_id"]
         .as_i64()
         .unwrap();
-    for (motions, most) in [(10, 200), (18, 111), (100, 20)] {
+    for (motions, most) in [(4, 125), (10, 50), (18, 27)] {
         assert_eq!(cycletune::session::max_session_grid_points(motions), most);
         let task_id = server
             .create(&format!("/v1/cells/{cell_id}/tasks"), &long_task(motions))
@@ -247,13 +247,31 @@ async fn a_convex_session_is_bounded_by_motions_times_grid_points() {
         assert_detail_contains(&reply, &format!("at most {most} for this task"));
         assert_eq!(server.snapshot().await, before);
     }
-    // Outside [16, 400] whatever the task, and the knots of a spline are not a convex bound.
+    // No convex motions at all where even the smallest grid costs too much per cycle.
+    assert_eq!(cycletune::session::max_session_grid_points(64), 7);
+    let task_id = server
+        .create(&format!("/v1/cells/{cell_id}/tasks"), &long_task(64))
+        .await["task_id"]
+        .as_i64()
+        .unwrap();
+    let before = server.snapshot().await;
+    let reply = server
+        .json(
+            Method::POST,
+            &format!("/v1/cells/{cell_id}/sessions"),
+            &json!({"task_id": task_id, "generator": {"kind": "spline", "solver": "convex", "grid_points": 8}}),
+        )
+        .await;
+    assert_problem(&reply, 422, Some("generator.solver"));
+    assert_detail_contains(&reply, "at most 62 motions");
+    assert_eq!(server.snapshot().await, before);
+    // Outside [8, 400] whatever the task.
     let task_id = server
         .create(&format!("/v1/cells/{cell_id}/tasks"), &long_task(2))
         .await["task_id"]
         .as_i64()
         .unwrap();
-    for grid_points in [json!(15), json!(401), json!(-1), json!(1.5), json!("100")] {
+    for grid_points in [json!(7), json!(401), json!(-1), json!(1.5), json!("100")] {
         let before = server.snapshot().await;
         let generator = json!({"kind": "spline", "solver": "convex", "grid_points": grid_points});
         let reply = server

@@ -372,7 +372,7 @@ fn spec_errors_name_the_field() {
                 s.generator = SessionKind::Spline {
                     solver: Some(BudgetSolver::Convex),
                     knots: 16,
-                    grid_points: 7,
+                    grid_points: 5,
                     budget_span: 1.0,
                 }
             }),

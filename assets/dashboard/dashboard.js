@@ -1006,7 +1006,8 @@ function drawDeploy(result, status, history) {
         row.append(el("td", { class: "num", "data-setting": name }, el("strong", {}, `${fmt(value, 1)} %`), held));
       }
     } else {
-      row.append(el("td", { colspan: 3 }, `spline motion, thermal budget ${fmt(settings.budget_k_s, 1)} K·s (streamed by the gateway)`));
+      const law = settings.kind === "convex" ? "convex grid motion" : "spline motion";
+      row.append(el("td", { colspan: 3 }, `${law}, thermal budget ${fmt(settings.budget_k_s, 1)} K·s (streamed by the gateway)`));
     }
     row.append(el("td", { class: binding && binding.binding.kind !== "none" ? "binding" : "" }, describeBinding(binding && binding.binding)));
     return row;

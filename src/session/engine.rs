@@ -15,8 +15,8 @@ use super::plan::{
     spline_motion,
 };
 use super::spec::{
-    BudgetSolver, MAX_CYCLE_MOTIONS, SessionKind, SessionSpec, Strategy, max_session_grid_points,
-    max_session_knots,
+    BudgetSolver, MAX_CONVEX_WORK, MAX_CYCLE_MOTIONS, MIN_SESSION_GRID_POINTS, SessionKind,
+    SessionSpec, Strategy, max_session_grid_points, max_session_knots,
 };
 use crate::cell::TaskSpec;
 use crate::optim::{
@@ -591,6 +591,16 @@ impl Engine {
         {
             let motions = task.motions.len();
             let most = max_session_grid_points(motions);
+            if most < MIN_SESSION_GRID_POINTS {
+                return Err(SessionError::spec(
+                    "generator.solver",
+                    format!(
+                        "convex motions on each of {motions} motions are more than a cycle may \
+                         compute within a request (at most {} motions); use the spline solver",
+                        MAX_CONVEX_WORK / MIN_SESSION_GRID_POINTS
+                    ),
+                ));
+            }
             if *grid_points > most {
                 return Err(SessionError::spec(
                     "generator.grid_points",

@@ -61,7 +61,7 @@ pub enum BudgetSolver {
 }
 
 /// Fewest grid points of a session's convex motions.
-pub const MIN_SESSION_GRID_POINTS: usize = 16;
+pub const MIN_SESSION_GRID_POINTS: usize = 8;
 /// Most grid points of a session's convex motions.
 pub const MAX_SESSION_GRID_POINTS: usize = 400;
 
@@ -236,10 +236,10 @@ pub const MAX_SPLINE_WORK: usize = 10_240;
 pub const MAX_CYCLE_MOTIONS: u64 = 250_000;
 
 /// Most convex work per cycle of a session, motions × grid points: a convex motion's cost grows
-/// about linearly with its grid (up to about half a second per Puma 560 motion at 100 points
-/// where the budget binds), so that each cycle's computation stays within about 10 s, as for
-/// splines.
-pub const MAX_CONVEX_WORK: usize = 2_000;
+/// with its grid, and where a low budget binds a motion at 100 points costs 2.5 to 15 times a
+/// 16-knot spline's (README, "Convex motions in sessions"); at this bound a cycle's computation
+/// stays within about 10 s as for splines, except at the lowest budgets of the longest motions.
+pub const MAX_CONVEX_WORK: usize = 500;
 
 /// Most grid points per motion a convex session of a task of `motions` motions may use.
 pub fn max_session_grid_points(motions: usize) -> usize {
