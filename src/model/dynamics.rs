@@ -58,6 +58,23 @@ pub trait RobotDynamics: Send + Sync {
     fn torque(&self, q: &DVector<f64>, qd: &DVector<f64>, qdd: &DVector<f64>) -> DVector<f64> {
         self.rigid_torque(q, qd, qdd, true) + self.friction().torque(qd)
     }
+    /// The rigid-torque coefficients of eq. (37) at `q` along a path of tangent Q' and
+    /// curvature Q'': [M Q', M Q'' + N(q, Q')Q', G(q)] [N·m]. Because N(q, q̇)q̇ is quadratic in
+    /// q̇, three inverse-dynamics calls give them; a robot whose calls can share their
+    /// kinematics overrides this with the same values.
+    fn path_torques(
+        &self,
+        q: &DVector<f64>,
+        tangent: &DVector<f64>,
+        curvature: &DVector<f64>,
+    ) -> [DVector<f64>; 3] {
+        let zero = DVector::zeros(q.len());
+        [
+            self.rigid_torque(q, &zero, tangent, false),
+            self.rigid_torque(q, tangent, curvature, false),
+            self.rigid_torque(q, &zero, &zero, true),
+        ]
+    }
 }
 
 /// Forwards the dynamics of a shared or boxed robot, so that one model can serve many paths.
@@ -81,6 +98,14 @@ macro_rules! forward_robot_dynamics {
             }
             fn torque(&self, q: &DVector<f64>, qd: &DVector<f64>, qdd: &DVector<f64>) -> DVector<f64> {
                 (**self).torque(q, qd, qdd)
+            }
+            fn path_torques(
+                &self,
+                q: &DVector<f64>,
+                tangent: &DVector<f64>,
+                curvature: &DVector<f64>,
+            ) -> [DVector<f64>; 3] {
+                (**self).path_torques(q, tangent, curvature)
             }
         }
     )*};
@@ -177,17 +202,13 @@ impl<R: RobotDynamics, P: GeometricPath> PathDynamics for ReducedPath<R, P> {
 
     fn terms(&self, s: f64) -> PathTerms {
         let n = self.robot.axes();
-        let zero = DVector::zeros(n);
         let q = self.path.position(s);
         let tangent = self.path.first_derivative(s);
         let curvature = self.path.second_derivative(s);
-        // With q̇ = Q'λ̇ and q̈ = Q''λ̇² + Q'λ̈ the rigid torque is M Q' λ̈ + (M Q'' + N(q,Q')Q') λ̇² + G,
-        // because N(q, q̇)q̇ is quadratic in q̇; three inverse-dynamics calls give m, c and g.
-        let inertia = self.robot.rigid_torque(&q, &zero, &tangent, false);
-        let quadratic = self.robot.rigid_torque(&q, &tangent, &curvature, false);
-        let gravity = self.robot.rigid_torque(&q, &zero, &zero, true);
+        // With q̇ = Q'λ̇ and q̈ = Q''λ̇² + Q'λ̈ the rigid torque is M Q' λ̈ + (M Q'' + N(q,Q')Q') λ̇² + G.
+        let [inertia, quadratic, gravity] = self.robot.path_torques(&q, &tangent, &curvature);
         let friction = self.robot.friction();
-        let viscous = friction.viscous.component_mul(&tangent);
+        let viscous = DVector::from_fn(n, |k, _| friction.viscous[k] * tangent[k]);
         let coulomb = DVector::from_fn(n, |k, _| friction.coulomb[k] * sign(tangent[k]));
         PathTerms {
             tangent,
@@ -323,6 +344,22 @@ impl RobotDynamics for IndependentAxes {
         _with_gravity: bool,
     ) -> DVector<f64> {
         DVector::from_fn(self.axes.len(), |k, _| self.axes[k].inertia * qdd[k])
+    }
+
+    fn path_torques(
+        &self,
+        _q: &DVector<f64>,
+        tangent: &DVector<f64>,
+        curvature: &DVector<f64>,
+    ) -> [DVector<f64>; 3] {
+        // The default's three calls without their zero vectors: independent axes have no
+        // gravity and no coupling, so the rigid torque is J q̈ alone.
+        let n = self.axes.len();
+        [
+            DVector::from_fn(n, |k, _| self.axes[k].inertia * tangent[k]),
+            DVector::from_fn(n, |k, _| self.axes[k].inertia * curvature[k]),
+            DVector::zeros(n),
+        ]
     }
 
     fn friction(&self) -> &Friction {

@@ -120,6 +120,18 @@ impl RobotDynamics for Robot {
         }
     }
 
+    fn path_torques(
+        &self,
+        q: &DVector<f64>,
+        tangent: &DVector<f64>,
+        curvature: &DVector<f64>,
+    ) -> [DVector<f64>; 3] {
+        match self {
+            Self::IndependentAxes(r) => r.path_torques(q, tangent, curvature),
+            Self::SerialArm(r) => r.path_torques(q, tangent, curvature),
+        }
+    }
+
     fn friction(&self) -> &Friction {
         match self {
             Self::IndependentAxes(r) => r.friction(),

@@ -455,6 +455,125 @@ fn motor_inertia(prefix: &str, rotor_inertia: f64, gear_ratio: f64) -> Result<f6
     Ok(rotor_inertia * gear_ratio * gear_ratio)
 }
 
+/// Links held on the stack by the inverse dynamics; longer chains use the heap.
+const INLINE_LINKS: usize = 8;
+
+/// Runs `f` on `n` default values, on the stack when `n` ≤ [`INLINE_LINKS`]: the inverse
+/// dynamics runs thousands of times per verified profile, and its per-link scratch must not
+/// cost an allocation each time.
+fn with_scratch<T: Copy + Default, R>(n: usize, f: impl FnOnce(&mut [T]) -> R) -> R {
+    if n <= INLINE_LINKS {
+        let mut inline = [T::default(); INLINE_LINKS];
+        f(&mut inline[..n])
+    } else {
+        f(&mut vec![T::default(); n])
+    }
+}
+
+/// What the passes of the recursion share at one configuration: link i's joint axis z_i, a
+/// point p_i on it, its centre of mass relative to p_i and its inertia tensor, in base
+/// coordinates.
+#[derive(Debug, Clone, Copy, Default)]
+struct LinkGeometry {
+    axis_point: Vector3<f64>,
+    axis: Vector3<f64>,
+    com_offset: Vector3<f64>,
+    inertia: Matrix3<f64>,
+}
+
+/// Force on the centre of mass and moment about it of one link, from the outward pass.
+#[derive(Debug, Clone, Copy, Default)]
+struct LinkLoad {
+    force: Vector3<f64>,
+    moment: Vector3<f64>,
+}
+
+impl SerialArm {
+    /// Fills `out` with the geometry of every link at `q`: the forward kinematics of
+    /// [`SerialArm::link_poses`], operation for operation, without its vector.
+    fn geometry(&self, q: &[f64], out: &mut [LinkGeometry]) {
+        let mut frame = Isometry3::identity();
+        for (i, (joint, link)) in self.joints.iter().zip(out.iter_mut()).enumerate() {
+            let joint_frame = frame * joint.pre;
+            let axis = joint_frame.rotation * joint.axis.into_inner();
+            let axis_point = joint_frame.translation.vector;
+            frame = joint_frame
+                * Isometry3::rotation(joint.axis.into_inner() * (q[i] + joint.offset))
+                * joint.post;
+            let rot = frame.rotation.to_rotation_matrix();
+            let com = frame * Point3::from(joint.body.com());
+            *link = LinkGeometry {
+                axis_point,
+                axis,
+                com_offset: com.coords - axis_point,
+                inertia: rot.matrix() * joint.body.inertia.matrix() * rot.matrix().transpose(),
+            };
+        }
+    }
+
+    /// Newton–Euler recursion on precomputed `geometry`: writes M(q)q̈ + N(q, q̇)q̇ (+ G(q)) to
+    /// `torque`.
+    fn recursion(
+        &self,
+        geometry: &[LinkGeometry],
+        qd: &[f64],
+        qdd: &[f64],
+        with_gravity: bool,
+        torque: &mut [f64],
+    ) {
+        let n = geometry.len();
+        with_scratch(n, |loads: &mut [LinkLoad]| {
+            // Outward pass. The base does not move; gravity is a fictitious upward acceleration
+            // of the base, so every inertial force below includes the weight.
+            let mut omega = Vector3::zeros();
+            let mut omega_dot = Vector3::zeros();
+            let mut point_accel = if with_gravity {
+                -self.gravity
+            } else {
+                Vector3::zeros()
+            };
+            let mut previous_point = geometry[0].axis_point;
+            for (i, ((joint, link), load)) in self
+                .joints
+                .iter()
+                .zip(geometry)
+                .zip(loads.iter_mut())
+                .enumerate()
+            {
+                // p_i is fixed in link i-1 (and in link i), so it moves with link i-1.
+                let r = link.axis_point - previous_point;
+                point_accel += omega_dot.cross(&r) + omega.cross(&omega.cross(&r));
+                let z = link.axis;
+                omega_dot += z * qdd[i] + omega.cross(&(z * qd[i]));
+                omega += z * qd[i];
+                let rc = link.com_offset;
+                let com_accel = point_accel + omega_dot.cross(&rc) + omega.cross(&omega.cross(&rc));
+                let inertia = link.inertia;
+                *load = LinkLoad {
+                    force: com_accel * joint.body.mass,
+                    moment: inertia * omega_dot + omega.cross(&(inertia * omega)),
+                };
+                previous_point = link.axis_point;
+            }
+            // Inward pass: force f and moment n (about p_i) that link i-1 exerts on link i.
+            let mut force = Vector3::zeros();
+            let mut moment = Vector3::zeros();
+            let mut next_point = geometry[n - 1].axis_point;
+            for i in (0..n).rev() {
+                let link = &geometry[i];
+                let p = link.axis_point;
+                moment = loads[i].moment
+                    + link.com_offset.cross(&loads[i].force)
+                    + moment
+                    + (next_point - p).cross(&force);
+                force += loads[i].force;
+                next_point = p;
+                torque[i] = link.axis.dot(&moment) + self.joints[i].reflected_inertia * qdd[i];
+            }
+        });
+    }
+}
+
 impl RobotDynamics for SerialArm {
     fn axes(&self) -> usize {
         self.joints.len()
@@ -468,53 +587,47 @@ impl RobotDynamics for SerialArm {
         with_gravity: bool,
     ) -> DVector<f64> {
         let n = self.joints.len();
-        let poses = self.link_poses(q);
-        // Outward pass. The base does not move; gravity is a fictitious upward acceleration of
-        // the base, so every inertial force below includes the weight.
-        let mut omega = Vector3::zeros();
-        let mut omega_dot = Vector3::zeros();
-        let mut point_accel = if with_gravity {
-            -self.gravity
-        } else {
-            Vector3::zeros()
-        };
-        let mut previous_point = poses[0].axis_point;
-        let mut forces = Vec::with_capacity(n);
-        let mut moments = Vec::with_capacity(n);
-        let mut com_offsets = Vec::with_capacity(n);
-        for (i, (joint, pose)) in self.joints.iter().zip(&poses).enumerate() {
-            // p_i is fixed in link i-1 (and in link i), so it moves with link i-1.
-            let r = pose.axis_point - previous_point;
-            point_accel += omega_dot.cross(&r) + omega.cross(&omega.cross(&r));
-            let z = pose.axis;
-            omega_dot += z * qdd[i] + omega.cross(&(z * qd[i]));
-            omega += z * qd[i];
-            let rot = pose.frame.rotation.to_rotation_matrix();
-            let com = pose.frame * Point3::from(joint.body.com());
-            let rc = com.coords - pose.axis_point;
-            let com_accel = point_accel + omega_dot.cross(&rc) + omega.cross(&omega.cross(&rc));
-            let inertia = rot.matrix() * joint.body.inertia.matrix() * rot.matrix().transpose();
-            forces.push(com_accel * joint.body.mass);
-            moments.push(inertia * omega_dot + omega.cross(&(inertia * omega)));
-            com_offsets.push(rc);
-            previous_point = pose.axis_point;
-        }
-        // Inward pass: force f and moment n (about p_i) that link i-1 exerts on link i.
         let mut torque = DVector::zeros(n);
-        let mut force = Vector3::zeros();
-        let mut moment = Vector3::zeros();
-        let mut next_point = poses[n - 1].axis_point;
-        for i in (0..n).rev() {
-            let p = poses[i].axis_point;
-            moment = moments[i]
-                + com_offsets[i].cross(&forces[i])
-                + moment
-                + (next_point - p).cross(&force);
-            force += forces[i];
-            next_point = p;
-            torque[i] = poses[i].axis.dot(&moment) + self.joints[i].reflected_inertia * qdd[i];
-        }
+        with_scratch(n, |geometry: &mut [LinkGeometry]| {
+            self.geometry(q.as_slice(), geometry);
+            self.recursion(
+                geometry,
+                qd.as_slice(),
+                qdd.as_slice(),
+                with_gravity,
+                torque.as_mut_slice(),
+            );
+        });
         torque
+    }
+
+    fn path_torques(
+        &self,
+        q: &DVector<f64>,
+        tangent: &DVector<f64>,
+        curvature: &DVector<f64>,
+    ) -> [DVector<f64>; 3] {
+        // The three recursions of the default share one forward kinematics here: the same
+        // values to the bit as three `rigid_torque` calls, at about a third of the kinematics.
+        let n = self.joints.len();
+        let mut out = [DVector::zeros(n), DVector::zeros(n), DVector::zeros(n)];
+        with_scratch(n, |geometry: &mut [LinkGeometry]| {
+            self.geometry(q.as_slice(), geometry);
+            with_scratch(n, |zero: &mut [f64]| {
+                let [inertia, quadratic, gravity] = &mut out;
+                let (tangent, curvature) = (tangent.as_slice(), curvature.as_slice());
+                self.recursion(geometry, zero, tangent, false, inertia.as_mut_slice());
+                self.recursion(
+                    geometry,
+                    tangent,
+                    curvature,
+                    false,
+                    quadratic.as_mut_slice(),
+                );
+                self.recursion(geometry, zero, zero, true, gravity.as_mut_slice());
+            });
+        });
+        out
     }
 
     fn friction(&self) -> &Friction {

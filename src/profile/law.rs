@@ -430,10 +430,22 @@ impl Profile {
             for &(node, weight) in &unit_gauss_rule() {
                 let path = self.law.state_inside(left + node * width);
                 let terms = dynamics.terms(path.position);
-                let torque = terms.torque(path.speed, path.acceleration);
-                let velocity = &terms.tangent * path.speed;
-                torque_sq += torque.map(|x| x * x) * (weight * width);
-                velocity_sq += velocity.map(|x| x * x) * (weight * width);
+                // Axis by axis, the operations of `PathTerms::torque`, Q'λ̇ and the weighted
+                // squares in the order of their vector form (the same values to the bit),
+                // without a temporary vector per term: this runs at every Gauss node.
+                let (speed, accel) = (path.speed, path.acceleration);
+                let coulomb_on = if speed > 0.0 { 1.0 } else { 0.0 };
+                let factor = weight * width;
+                for k in 0..axes {
+                    let torque = terms.inertia[k] * accel
+                        + terms.quadratic[k] * (speed * speed)
+                        + terms.viscous[k] * speed
+                        + terms.coulomb[k] * coulomb_on
+                        + terms.gravity[k];
+                    let velocity = terms.tangent[k] * speed;
+                    torque_sq[k] += torque * torque * factor;
+                    velocity_sq[k] += velocity * velocity * factor;
+                }
             }
         }
         (torque_sq, velocity_sq)

@@ -21,7 +21,7 @@ use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 
 use super::law::{DENSE_SAMPLES, PathState, TimeLaw};
-use crate::model::PathDynamics;
+use crate::model::{PathDynamics, PathTerms};
 
 /// Width of the final bracket of a peak search, relative to its piece [-] (Brent adds √ε·|t|):
 /// the peak value is then exact to about ½·|g''|·width², far below rounding of the limits.
@@ -131,6 +131,11 @@ type Sample = ([DVector<f64>; 3], DVector<f64>);
 fn moving_sample(dynamics: &dyn PathDynamics, path: PathState) -> Sample {
     let terms = dynamics.terms(path.position);
     let curvature = dynamics.path().second_derivative(path.position);
+    sample_at(&terms, &curvature, path)
+}
+
+/// [`moving_sample`] from the path terms and curvature at `path.position`.
+fn sample_at(terms: &PathTerms, curvature: &DVector<f64>, path: PathState) -> Sample {
     let speed = path.speed.max(0.0);
     // Axis by axis, the operations of Q'λ̇, Q''λ̇² + Q'λ̈ and mλ̈ + cλ̇² + F_vλ̇ + F_s + g in
     // the order of their vector form (the same values to the bit), without a temporary vector
@@ -147,7 +152,7 @@ fn moving_sample(dynamics: &dyn PathDynamics, path: PathState) -> Sample {
             + terms.coulomb[k]
             + terms.gravity[k]
     });
-    ([velocity, acceleration, torque], terms.tangent)
+    ([velocity, acceleration, torque], terms.tangent.clone())
 }
 
 /// The quantities [`joint_peaks`] maximizes, in the order of its search.
@@ -177,6 +182,9 @@ pub fn joint_peaks(law: &TimeLaw, dynamics: &dyn PathDynamics) -> JointPeaks {
     let breaks = law.breakpoints();
     let pieces = breaks.len().saturating_sub(1);
     // grid[piece][i] = (t, ([q̇, q̈, Γ], Q')) on DENSE_SAMPLES + 1 points, ends included.
+    // Consecutive pieces meet at one abscissa (λ is continuous): the path terms there, the
+    // costly part of a sample, are computed once for both one-sided states.
+    let mut last: Option<(u64, PathTerms, DVector<f64>)> = None;
     let grid: Vec<Vec<(f64, Sample)>> = (0..pieces)
         .map(|p| {
             let (a, b) = (breaks[p], breaks[p + 1]);
@@ -187,7 +195,17 @@ pub fn joint_peaks(law: &TimeLaw, dynamics: &dyn PathDynamics) -> JointPeaks {
                     } else {
                         a + (b - a) * i as f64 / DENSE_SAMPLES as f64
                     };
-                    (t, moving_sample(dynamics, law.piece_state(p, t)))
+                    let state = law.piece_state(p, t);
+                    let key = state.position.to_bits();
+                    let (_, terms, curvature) = match last.take() {
+                        Some(hit) if hit.0 == key => last.insert(hit),
+                        _ => last.insert((
+                            key,
+                            dynamics.terms(state.position),
+                            dynamics.path().second_derivative(state.position),
+                        )),
+                    };
+                    (t, sample_at(terms, curvature, state))
                 })
                 .collect()
         })
