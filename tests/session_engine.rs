@@ -174,18 +174,14 @@ fn infeasible_nominal_retreats_to_a_feasible_start() {
     assert!(next.parameters.iter().all(|p| *p < 1.0));
     drive(&mut engine, &mut sim, 1000);
     // The optimizer started from the first feasible retreat point.
-    let start = engine
-        .history()
+    let history = engine.history();
+    let start = history
         .iter()
         .find(|r| r.outer_iteration.is_some())
         .unwrap();
     assert_eq!(start.purpose, CyclePurpose::Retreat);
     assert!(start.feasible);
-    assert!(
-        engine.history()[..start.evaluation]
-            .iter()
-            .all(|r| !r.feasible)
-    );
+    assert!(history[..start.evaluation].iter().all(|r| !r.feasible));
     let result = engine.result().unwrap();
     assert!(result.constraints.iter().all(|c| *c <= 0.0));
     assert!(engine.status().retreats >= 1);

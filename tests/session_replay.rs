@@ -289,3 +289,49 @@ fn measurements_after_the_end_are_refused() {
     // A duplicate of the last cycle is still answered.
     assert_eq!(engine.record(&log[2]).unwrap().next_cycle, None);
 }
+
+/// A re-post of any recorded cycle, however long ago, answers the outcome the engine gave when
+/// it recorded the cycle; the history's rows hold each cycle once, in the row the outcome named,
+/// and a complete row's cycle time is the mean of its completed cycles' measured times.
+#[test]
+fn reposts_and_history_rows_match_what_each_cycle_answered() {
+    let cell = cell();
+    let mut spec = spec(false);
+    spec.stop.max_cycles = 90;
+    spec.stop.cycle_time_noise_s = 0.005;
+    spec.cycles_per_evaluation = 2;
+    let mut engine = Engine::new(cell.clone(), &pick_and_place(), spec).unwrap();
+    let mut sim = noisy_sim(&cell, false, 5);
+    let mut answered = Vec::new();
+    while let Some(request) = engine.pending().cloned() {
+        let m = sim.run(&request).unwrap();
+        let outcome = engine.record(&m).unwrap();
+        answered.push((m, outcome));
+    }
+    assert!(answered.iter().any(|(_, o)| o.measured.is_none()));
+    let before = snapshot(&engine);
+    for (m, outcome) in &answered {
+        assert_eq!(&engine.record(m).unwrap(), outcome);
+    }
+    assert_eq!(snapshot(&engine), before, "re-posts change nothing");
+    let history = engine.history();
+    let mut cycles: Vec<u64> = history.iter().flat_map(|r| r.cycles.clone()).collect();
+    cycles.sort_unstable();
+    assert_eq!(cycles, (1..=answered.len() as u64).collect::<Vec<_>>());
+    for row in &history {
+        for &cycle in &row.cycles {
+            assert_eq!(answered[cycle as usize - 1].1.evaluation, row.evaluation);
+        }
+        let Some(cycle_time) = row.cycle_time_s else {
+            continue;
+        };
+        let times: Vec<f64> = row
+            .cycles
+            .iter()
+            .filter_map(|&c| answered[c as usize - 1].1.measured.as_ref())
+            .map(|e| e.cycle_time_s)
+            .collect();
+        let mean = times.iter().sum::<f64>() / times.len() as f64;
+        assert_eq!(cycle_time, mean, "evaluation {}", row.evaluation);
+    }
+}

@@ -405,7 +405,7 @@ fn run_scenario(
                 let mut link = LocalSession { engine };
                 run_gateway(&mut link, &mut cell, None, options.progress)?;
                 let engine = link.engine;
-                (engine.history().to_vec(), engine.result(), engine.status())
+                (engine.history(), engine.result(), engine.status())
             }
         };
         if options.progress != Progress::Silent {

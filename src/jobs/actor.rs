@@ -25,12 +25,13 @@ const COMMAND_QUEUE: usize = 16;
 /// same moment (each time from the session as that replica left it).
 const STALE_RETRIES: usize = 3;
 
-/// What the actor of a session is asked to do.
+/// What the actor of a session is asked to do. Small (the measurement behind a pointer): a
+/// session's command queue takes room for a block of them however few are sent.
 pub(crate) enum Command {
     /// Record the measurement of a cycle; `posted_by` is the name of the token that posted it.
     Record {
-        measurement: Measurement,
-        posted_by: String,
+        measurement: Arc<Measurement>,
+        posted_by: Box<str>,
         reply: oneshot::Sender<Result<RecordOutcome, JobError>>,
     },
     /// The history of the session, one row per evaluation.
@@ -110,8 +111,11 @@ impl Actor {
     }
 
     async fn run(mut self, mut commands: mpsc::Receiver<Command>) {
+        // Each command's work is a future of its own, on the heap while it runs: inline, the
+        // largest of them (a measurement through the engine and the store, a catch-up with
+        // another replica) would make every idle session's task that large.
         while let Some(command) = commands.recv().await {
-            self.handle(command).await;
+            Box::pin(self.handle(command)).await;
             if !self.state().is_active() || self.engine.is_none() {
                 break;
             }
@@ -124,7 +128,7 @@ impl Actor {
         commands.close();
         if self.engine.is_some() {
             while let Some(command) = commands.recv().await {
-                self.handle(command).await;
+                Box::pin(self.handle(command)).await;
             }
         }
         tracing::debug!(session_id = self.session_id, "session actor stopped");
@@ -142,7 +146,7 @@ impl Actor {
             }
             Command::History { reply } => {
                 let history = match &self.engine {
-                    Some(engine) => Ok(engine.history().to_vec()),
+                    Some(engine) => Ok(engine.history()),
                     None => Err(JobError::Internal(format!(
                         "session {} has no engine",
                         self.session_id
@@ -174,10 +178,9 @@ impl Actor {
     /// their state when one of them wrote the session meanwhile.
     async fn record(
         &mut self,
-        measurement: Measurement,
-        posted_by: String,
+        measurement: Arc<Measurement>,
+        posted_by: Box<str>,
     ) -> Result<RecordOutcome, JobError> {
-        let measurement = Arc::new(measurement);
         let mut attempt = 0;
         loop {
             if self.shared {
@@ -204,7 +207,7 @@ impl Actor {
                 self.session_id
             )));
         };
-        if !state.is_active() || engine.recorded_outcome(measurement.cycle()).is_some() {
+        if !state.is_active() || engine.is_recorded(measurement.cycle()) {
             let outcome = record_without_moving(self.session_id, &mut engine, state, &measurement);
             self.engine = Some(engine);
             return outcome;
@@ -487,7 +490,7 @@ pub(crate) fn record_without_moving(
     measurement: &Measurement,
 ) -> Result<RecordOutcome, JobError> {
     let cycle = measurement.cycle();
-    if state == SessionLifecycle::Cancelled && engine.recorded_outcome(cycle).is_none() {
+    if state == SessionLifecycle::Cancelled && !engine.is_recorded(cycle) {
         return Err(JobError::Conflict {
             detail: format!(
                 "cycle {cycle} refused: session {session_id} was cancelled after {} cycles",

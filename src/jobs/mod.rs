@@ -529,13 +529,14 @@ impl Sessions {
         measurement: Measurement,
         posted_by: &str,
     ) -> Result<RecordOutcome, JobError> {
+        let measurement = Arc::new(measurement);
         for _ in 0..LOOKUP_ATTEMPTS {
             match self.find(session_id).await? {
                 Found::Active(handle) => {
                     let (reply, answer) = tokio::sync::oneshot::channel();
                     let command = Command::Record {
                         measurement: measurement.clone(),
-                        posted_by: posted_by.to_owned(),
+                        posted_by: posted_by.into(),
                         reply,
                     };
                     if handle.commands.send(command).await.is_err() {

@@ -10,10 +10,10 @@ use crate::store::sessions::{SessionLifecycle, SessionProgress, SessionRecord};
 /// What the engine says of a session: status, history and result. Stored as JSON when the
 /// session ends, so that an ended session is read without replaying it.
 ///
-/// The view of an active session is published on every measurement; it holds no history, which
-/// only its engine keeps (one copy, appended to in place): copying a growing history into each
-/// new view would cost a session time and memory quadratic in its cycles. Its history is asked
-/// of its actor when a client reads it ([`super::Sessions::history`]).
+/// The view of an active session is published on every measurement; it holds no history:
+/// copying a growing history into each new view would cost a session time and memory quadratic
+/// in its cycles. Its engine keeps only the numbers it decides on, and builds the history rows
+/// from them when a client reads them ([`super::Sessions::history`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Progress {
     /// Status for dashboards.
@@ -41,7 +41,7 @@ impl Progress {
             history: if state.is_active() {
                 Vec::new()
             } else {
-                engine.history().to_vec()
+                engine.history()
             },
             result,
         }

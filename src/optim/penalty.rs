@@ -603,7 +603,8 @@ impl ConstrainedOptimizer {
                     };
                     self.records.push(EvaluationRecord {
                         point,
-                        samples: Vec::new(),
+                        // Every record is kept for the run: room for its samples only.
+                        samples: Vec::with_capacity(self.settings.samples_per_point),
                         failed: false,
                         outer_iteration: self.outer_iteration,
                     });

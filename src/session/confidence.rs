@@ -172,38 +172,36 @@ impl ThermalNoise {
         }
     }
 
-    /// Learns ρ_j from `groups` of repeated cycles, each a list of samples of the duty part of
-    /// the rise per point, d_j = T_j − T_amb − γ_j [K]: ρ_j² = Σ_g Σ_i (d_gij − d̄_gj)²/d̄_gj² /
-    /// Σ_g (n_g − 1). A told figure stays as it is.
-    pub(crate) fn learn<'a>(
-        &mut self,
-        points: usize,
-        groups: impl Iterator<Item = &'a [Vec<f64>]>,
-    ) {
-        if self.source == NoiseSource::Told {
+    /// Learns ρ_j from `groups` of repeated cycles, each its samples of the duty part of the
+    /// rise per point, d_j = T_j − T_amb − γ_j [K], one sample after another (`points` values
+    /// each): ρ_j² = Σ_g Σ_i (d_gij − d̄_gj)²/d̄_gj² / Σ_g (n_g − 1). A told figure stays as it
+    /// is.
+    pub(crate) fn learn<'a>(&mut self, points: usize, groups: impl Iterator<Item = &'a [f64]>) {
+        if self.source == NoiseSource::Told || points == 0 {
             return;
         }
         let mut squares = vec![0.0; points];
         let mut dof = 0usize;
         for group in groups {
-            if group.len() < 2 {
+            let samples = group.len() / points;
+            if samples < 2 {
                 continue;
             }
-            let n = group.len() as f64;
+            let n = samples as f64;
             let mut usable = false;
             for (j, square) in squares.iter_mut().enumerate() {
-                let mean = group.iter().map(|s| s[j]).sum::<f64>() / n;
+                let mean = group.chunks_exact(points).map(|s| s[j]).sum::<f64>() / n;
                 // A point the cycle does not heat tells nothing relative about the noise.
                 if mean > 1e-9 {
                     *square += group
-                        .iter()
+                        .chunks_exact(points)
                         .map(|s| ((s[j] - mean) / mean).powi(2))
                         .sum::<f64>();
                     usable = true;
                 }
             }
             if usable {
-                dof += group.len() - 1;
+                dof += samples - 1;
             }
         }
         if dof == 0 {

@@ -303,54 +303,122 @@ pub struct RecordOutcome {
     pub next_cycle: Option<u64>,
 }
 
-/// A cycle's [`CycleEvaluation`] in one allocation, as the engine keeps it for every completed
-/// cycle: t_c, then I_k and V_k per axis, then T_pred, eq. (7) and c̃ per point.
-struct KeptEvaluation {
-    values: Box<[f64]>,
-    axes: usize,
+/// One evaluation as the engine keeps it while its session is active. Its numbers are in one
+/// allocation: the parameters, the upper bound per point it was judged on (zeros until it is
+/// complete), then t_c, T_pred per point and c̃ per point of each completed cycle. Its means and
+/// its [`HistoryRow`] are computed when asked, from the same numbers in the same order as when
+/// it completed, so that they are the ones the session was judged on; a [`HistoryRow`] kept
+/// whole would hold them twice, with its cycle numbers, which [`Recorded`] already holds.
+struct Row {
+    values: Vec<f64>,
+    /// Why no motion could be generated, when that is the failure.
+    generation_error: Option<Box<str>>,
+    outer_iteration: Option<u32>,
+    /// For a confirmation row, the evaluation it repeats.
+    confirms: Option<u32>,
+    /// Parameters at the start of `values`.
+    parameters: u32,
+    /// Cycles measured for it, aborted ones included.
+    cycles: u32,
+    purpose: CyclePurpose,
+    /// Whether its cycles are all measured and its means final.
+    complete: bool,
+    feasible: bool,
+    failed: bool,
+    confirmed: Option<bool>,
 }
 
-impl KeptEvaluation {
-    /// `evaluation` as kept; it has as many I_k as V_k, and one T_pred, eq. (7) and c̃ per point.
-    fn new(evaluation: &CycleEvaluation) -> Self {
-        let axes = evaluation.mean_sq_torque.len();
-        let points = evaluation.constraints.len();
-        let mut values = Vec::with_capacity(1 + 2 * axes + 3 * points);
-        values.push(evaluation.cycle_time_s);
-        for part in [
-            &evaluation.mean_sq_torque,
-            &evaluation.mean_sq_velocity,
-            &evaluation.predicted_temperature_c,
-            &evaluation.constraint_k_s,
-            &evaluation.constraints,
-        ] {
-            values.extend_from_slice(part);
-        }
+impl Row {
+    /// A row of `parameters` without cycles yet, for a cell of `points` thermal points.
+    fn new(
+        purpose: CyclePurpose,
+        parameters: Vec<f64>,
+        outer_iteration: Option<usize>,
+        points: usize,
+    ) -> Self {
+        let count = parameters.len() as u32;
+        let mut values = parameters;
+        values.reserve_exact(points);
+        values.resize(count as usize + points, 0.0);
         Self {
-            values: values.into_boxed_slice(),
-            axes,
+            values,
+            generation_error: None,
+            outer_iteration: outer_iteration.map(|o| o as u32),
+            confirms: None,
+            parameters: count,
+            cycles: 0,
+            purpose,
+            complete: false,
+            feasible: false,
+            failed: false,
+            confirmed: None,
         }
     }
 
-    /// Part `index` of the values: 0 I_k, 1 V_k, 2 T_pred, 3 eq. (7), 4 c̃.
-    fn part(&self, index: usize) -> &[f64] {
-        let points = (self.values.len() - 1 - 2 * self.axes) / 3;
-        let start = 1 + self.axes * index.min(2) + points * index.saturating_sub(2);
-        let length = if index < 2 { self.axes } else { points };
-        &self.values[start..start + length]
+    /// Parameters of the point [-].
+    fn parameters(&self) -> &[f64] {
+        &self.values[..self.parameters as usize]
     }
 
-    /// The evaluation as it was measured.
-    fn evaluation(&self) -> CycleEvaluation {
-        CycleEvaluation {
-            cycle_time_s: self.values[0],
-            mean_sq_torque: self.part(0).to_vec(),
-            mean_sq_velocity: self.part(1).to_vec(),
-            predicted_temperature_c: self.part(2).to_vec(),
-            constraint_k_s: self.part(3).to_vec(),
-            constraints: self.part(4).to_vec(),
-        }
+    /// Replaces the parameters, before any cycle is measured.
+    fn set_parameters(&mut self, parameters: Vec<f64>, points: usize) {
+        debug_assert_eq!(self.sample_count(points), 0);
+        let count = parameters.len();
+        let mut values = parameters;
+        values.reserve_exact(points);
+        values.resize(count + points, 0.0);
+        self.values = values;
+        self.parameters = count as u32;
     }
+
+    /// The upper bound per point the row was judged on [°C] (meaningful once complete).
+    fn upper_bound(&self, points: usize) -> &[f64] {
+        let start = self.parameters as usize;
+        &self.values[start..start + points]
+    }
+
+    fn set_upper_bound(&mut self, bound: &[f64]) {
+        let start = self.parameters as usize;
+        self.values[start..start + bound.len()].copy_from_slice(bound);
+    }
+
+    /// The completed cycles, in the order they were measured.
+    fn samples(&self, points: usize) -> std::slice::ChunksExact<'_, f64> {
+        self.values[self.parameters as usize + points..].chunks_exact(1 + 2 * points)
+    }
+
+    fn sample_count(&self, points: usize) -> usize {
+        self.samples(points).len()
+    }
+
+    /// Keeps what the engine reads of a completed cycle's `evaluation`.
+    fn push_sample(&mut self, evaluation: &CycleEvaluation) {
+        debug_assert!(!self.complete, "a complete row takes no more cycles");
+        let points = evaluation.constraints.len();
+        // Rows mostly hold one cycle: no room is kept for more.
+        self.values.reserve_exact(1 + 2 * points);
+        self.values.push(evaluation.cycle_time_s);
+        self.values
+            .extend_from_slice(&evaluation.predicted_temperature_c);
+        self.values.extend_from_slice(&evaluation.constraints);
+    }
+}
+
+/// A completed cycle as a row keeps it: t_c, then T_pred per point, then c̃ per point.
+#[derive(Clone, Copy)]
+struct Kept<'a>(&'a [f64]);
+
+impl Kept<'_> {
+    fn points(&self) -> usize {
+        (self.0.len() - 1) / 2
+    }
+}
+
+/// Mean of `f` over the completed cycles `samples` (as the row's figures were computed when it
+/// completed).
+fn mean(samples: std::slice::ChunksExact<'_, f64>, f: impl Fn(Kept<'_>) -> f64) -> f64 {
+    let count = samples.len() as f64;
+    samples.map(|s| f(Kept(s))).sum::<f64>() / count
 }
 
 /// What the engine reads of a cycle's evaluation, just measured or kept.
@@ -375,28 +443,31 @@ impl CycleFigures for CycleEvaluation {
     }
 }
 
-impl CycleFigures for KeptEvaluation {
+impl CycleFigures for Kept<'_> {
     fn cycle_time_s(&self) -> f64 {
-        self.values[0]
+        self.0[0]
     }
     fn predicted_temperature_c(&self) -> &[f64] {
-        self.part(2)
+        &self.0[1..1 + self.points()]
     }
     fn constraints(&self) -> &[f64] {
-        self.part(4)
+        &self.0[1 + self.points()..]
     }
 }
 
-/// A recorded cycle as the engine keeps it: the fingerprint of its measurement and its
-/// [`RecordOutcome`], whose evaluation is the one kept among its row's samples (not a copy).
+/// A recorded cycle as the engine keeps it, 16 bytes: the fingerprint of its measurement and
+/// its [`RecordOutcome`]. The outcome's evaluation of the cycle is computed again from the
+/// re-posted measurement, whose values are the recorded ones, and its next cycle is the one
+/// after it.
 struct Recorded {
     fingerprint: u64,
-    evaluation: usize,
-    /// Index of the cycle's evaluation among its row's samples, `None` for an aborted cycle.
-    sample: Option<usize>,
-    evaluation_complete: bool,
+    evaluation: u32,
     state: SessionState,
-    next_cycle: Option<u64>,
+    /// Whether the cycle completed (else it was aborted).
+    measured: bool,
+    evaluation_complete: bool,
+    /// Whether a next cycle was pending after it.
+    next: bool,
 }
 
 /// The motions of a parameter vector, the parameters they run, and their joints' torque peaks
@@ -444,9 +515,10 @@ struct NoiseGroups {
 #[derive(Default)]
 struct RepeatedGroup {
     /// (row, sample) of each cycle.
-    cycles: Vec<(usize, usize)>,
-    /// Duty part of the rise per point of each cycle, T_j − T_amb − γ_j [K].
-    duty: Vec<Vec<f64>>,
+    cycles: Vec<(u32, u32)>,
+    /// Duty part of the rise per point of each cycle, T_j − T_amb − γ_j [K], one cycle after
+    /// another.
+    duty: Vec<f64>,
 }
 
 impl NoiseGroups {
@@ -481,12 +553,15 @@ impl NoiseGroups {
         let group = self.repeated.entry(bits).or_default();
         if group.cycles.is_empty() {
             // The group's first cycle, the first sample of the row that opened the group.
-            group.cycles.push((known, 0));
-            group.duty.push(duty(known, 0));
+            group.cycles.push((known as u32, 0));
+            group.duty.extend(duty(known, 0));
         }
-        let at = group.cycles.partition_point(|c| *c < (row, sample));
-        group.cycles.insert(at, (row, sample));
-        group.duty.insert(at, duty(row, sample));
+        let cycle = (row as u32, sample as u32);
+        let at = group.cycles.partition_point(|c| *c < cycle);
+        group.cycles.insert(at, cycle);
+        let values = duty(row, sample);
+        let start = at * values.len();
+        group.duty.splice(start..start, values);
     }
 }
 
@@ -507,9 +582,8 @@ pub struct Engine {
     stop_reason: Option<StopReason>,
     optimizer: Option<ConstrainedOptimizer>,
     pending: Option<Pending>,
-    history: Vec<HistoryRow>,
-    /// Per history row, the completed cycles' evaluations.
-    samples: Vec<Vec<KeptEvaluation>>,
+    /// One per evaluation, in order.
+    rows: Vec<Row>,
     /// The completed cycles grouped by their parameters, for learning the noise.
     noise_groups: NoiseGroups,
     /// Per recorded cycle (index k − 1): fingerprint and outcome.
@@ -733,8 +807,7 @@ impl Engine {
             stop_reason: None,
             optimizer: None,
             pending: None,
-            history: Vec::new(),
-            samples: Vec::new(),
+            rows: Vec::new(),
             noise_groups: NoiseGroups::default(),
             recorded: Vec::new(),
             retreats: 0,
@@ -817,31 +890,118 @@ impl Engine {
         (&self.parameters.lower, &self.parameters.upper)
     }
 
-    /// One row per evaluation, in order.
-    pub fn history(&self) -> &[HistoryRow] {
-        &self.history
+    /// One row per evaluation, in order, built from what the engine keeps of each.
+    pub fn history(&self) -> Vec<HistoryRow> {
+        let mut cycles: Vec<Vec<u64>> = self
+            .rows
+            .iter()
+            .map(|r| Vec::with_capacity(r.cycles as usize))
+            .collect();
+        for (i, recorded) in self.recorded.iter().enumerate() {
+            cycles[recorded.evaluation as usize].push(i as u64 + 1);
+        }
+        cycles
+            .into_iter()
+            .enumerate()
+            .map(|(index, cycles)| self.history_row(index, cycles))
+            .collect()
     }
 
-    /// The outcome recorded for cycle `cycle`, if it has been recorded.
-    pub fn recorded_outcome(&self, cycle: u64) -> Option<RecordOutcome> {
-        cycle
-            .checked_sub(1)
-            .and_then(|i| self.recorded.get(i as usize))
-            .map(|r| self.outcome(cycle, r))
+    /// The history row of evaluation `index`, whose cycles are `cycles`.
+    fn history_row(&self, index: usize, cycles: Vec<u64>) -> HistoryRow {
+        let row = &self.rows[index];
+        HistoryRow {
+            evaluation: index,
+            purpose: row.purpose,
+            parameters: row.parameters().to_vec(),
+            cycles,
+            cycle_time_s: self.cycle_time(index),
+            constraints: self.mean_constraints(index),
+            predicted_temperature_c: self.mean_temperatures(index),
+            feasible: row.feasible,
+            failed: row.failed,
+            generation_error: row.generation_error.as_deref().map(str::to_owned),
+            outer_iteration: row.outer_iteration.map(|o| o as usize),
+            upper_bound_c: if row.complete {
+                row.upper_bound(self.points()).to_vec()
+            } else {
+                Vec::new()
+            },
+            confirms: row.confirms.map(|c| c as usize),
+            confirmed: row.confirmed,
+        }
     }
 
-    /// The outcome of cycle `cycle`, recorded as `recorded`.
-    fn outcome(&self, cycle: u64, recorded: &Recorded) -> RecordOutcome {
-        RecordOutcome {
+    /// Whether cycle `cycle` has been recorded.
+    pub fn is_recorded(&self, cycle: u64) -> bool {
+        cycle >= 1 && cycle <= self.cycles_used()
+    }
+
+    /// The outcome of cycle `cycle`, recorded as `recorded` from `measurement` (the re-post
+    /// of it, whose values are the recorded ones).
+    fn outcome(
+        &self,
+        cycle: u64,
+        recorded: &Recorded,
+        measurement: &Measurement,
+    ) -> Result<RecordOutcome, SessionError> {
+        let measured = match measurement {
+            Measurement::Completed {
+                cycle_time_s, duty, ..
+            } if recorded.measured => Some(evaluate(self.cell.thermal(), *cycle_time_s, duty)?),
+            _ => None,
+        };
+        Ok(RecordOutcome {
             cycle,
-            evaluation: recorded.evaluation,
-            measured: recorded
-                .sample
-                .map(|s| self.samples[recorded.evaluation][s].evaluation()),
+            evaluation: recorded.evaluation as usize,
+            measured,
             evaluation_complete: recorded.evaluation_complete,
             state: recorded.state,
-            next_cycle: recorded.next_cycle,
+            next_cycle: recorded.next.then_some(cycle + 1),
+        })
+    }
+
+    /// Thermal points of the cell.
+    fn points(&self) -> usize {
+        self.cell.thermal().points()
+    }
+
+    /// The completed cycles of row `row`, in order.
+    fn kept(&self, row: usize) -> std::slice::ChunksExact<'_, f64> {
+        self.rows[row].samples(self.points())
+    }
+
+    /// Completed cycles of row `row`.
+    fn sample_count(&self, row: usize) -> usize {
+        self.kept(row).len()
+    }
+
+    /// Mean measured cycle time of row `row` [s], `None` while incomplete.
+    fn cycle_time(&self, row: usize) -> Option<f64> {
+        self.rows[row]
+            .complete
+            .then(|| mean(self.kept(row), |s| s.cycle_time_s()))
+    }
+
+    /// Mean scaled constraint per point of row `row` [-], empty while incomplete.
+    fn mean_constraints(&self, row: usize) -> Vec<f64> {
+        if !self.rows[row].complete {
+            return Vec::new();
         }
+        (0..self.points())
+            .map(|j| mean(self.kept(row), |s| s.constraints()[j]))
+            .collect()
+    }
+
+    /// Mean predicted stabilized temperature per point of row `row` [°C], empty while
+    /// incomplete.
+    fn mean_temperatures(&self, row: usize) -> Vec<f64> {
+        if !self.rows[row].complete {
+            return Vec::new();
+        }
+        (0..self.points())
+            .map(|j| mean(self.kept(row), |s| s.predicted_temperature_c()[j]))
+            .collect()
     }
 
     /// Records the measurement of the pending cycle and advances the optimizer. On error
@@ -855,7 +1015,7 @@ impl Engine {
             .and_then(|i| self.recorded.get(i as usize))
         {
             return if recorded.fingerprint == print {
-                Ok(self.outcome(cycle, recorded))
+                self.outcome(cycle, recorded, measurement)
             } else {
                 Err(SessionError::ConflictingRepost {
                     cycle,
@@ -890,17 +1050,14 @@ impl Engine {
         // Validated: from here on the session moves.
         let pending = self.pending.take().expect("checked above");
         let row = pending.request.evaluation;
-        let purpose = self.history[row].purpose;
-        self.history[row].cycles.push(cycle);
-        let sample = measured.as_ref().map(|_| self.samples[row].len());
+        let purpose = self.rows[row].purpose;
+        self.rows[row].cycles += 1;
         let complete = match &measured {
             Some(evaluation) => {
                 self.aborted_in_a_row = 0;
-                // Rows mostly hold one cycle: no room is kept for more.
-                self.samples[row].reserve_exact(1);
-                self.samples[row].push(KeptEvaluation::new(evaluation));
+                self.rows[row].push_sample(evaluation);
                 self.group_sample(row);
-                let complete = self.samples[row].len() == self.required_samples(purpose);
+                let complete = self.sample_count(row) == self.required_samples(purpose);
                 if complete {
                     self.finish_row(row, &pending.request.motions, &pending.torques);
                 }
@@ -913,7 +1070,7 @@ impl Engine {
         };
         if purpose == CyclePurpose::Guard {
             if measured.is_none() {
-                self.history[row].failed = true;
+                self.rows[row].failed = true;
                 if self.aborted_in_a_row >= MAX_ABORTED_IN_A_ROW {
                     self.end(SessionState::Failed, StopReason::TooManyAbortedCycles);
                 }
@@ -945,23 +1102,22 @@ impl Engine {
             state: self.state,
             next_cycle: self.pending().map(|p| p.cycle),
         };
+        debug_assert!(outcome.next_cycle.is_none_or(|next| next == cycle + 1));
         self.recorded.push(Recorded {
             fingerprint: print,
-            evaluation: row,
-            sample,
-            evaluation_complete: complete,
+            evaluation: row as u32,
             state: outcome.state,
-            next_cycle: outcome.next_cycle,
+            measured: outcome.measured.is_some(),
+            evaluation_complete: complete,
+            next: outcome.next_cycle.is_some(),
         });
         Ok(outcome)
     }
 
     /// Status for dashboards.
     pub fn status(&self) -> SessionStatus {
-        let last = self.last_complete.map(|i| &self.history[i]);
-        let best = self.best.map(|i| &self.history[i]);
         let nominal = self.nominal_time;
-        let best_time = best.and_then(|r| r.cycle_time_s);
+        let best_time = self.best.and_then(|b| self.cycle_time(b));
         let (multipliers, penalties, outer_iteration, mut trust_radius) = match &self.optimizer {
             Some(o) => (
                 if self.spec.penalty.method == super::spec::PenaltyKind::AugmentedLagrangian {
@@ -983,24 +1139,25 @@ impl Engine {
             stop_reason: self.stop_reason,
             phase: self.phase,
             cycles_used: self.cycles_used(),
-            evaluations: self.history.len(),
+            evaluations: self.rows.len(),
             pending_cycle: self.pending().map(|p| p.cycle),
             nominal_cycle_time_s: nominal,
-            nominal_feasible: self
-                .history
-                .first()
-                .filter(|r| r.cycle_time_s.is_some())
-                .map(|r| r.feasible),
+            nominal_feasible: self.rows.first().filter(|r| r.complete).map(|r| r.feasible),
             retreats: self.retreats,
-            current_cycle_time_s: last.and_then(|r| r.cycle_time_s),
+            current_cycle_time_s: self.last_complete.and_then(|r| self.cycle_time(r)),
             best_cycle_time_s: best_time,
             gain: best_time.zip(nominal).map(|(b, n)| gain(b, n)),
-            constraints: last.map(|r| r.constraints.clone()).unwrap_or_default(),
-            predicted_temperature_c: last
-                .map(|r| r.predicted_temperature_c.clone())
+            constraints: self
+                .last_complete
+                .map(|r| self.mean_constraints(r))
                 .unwrap_or_default(),
-            best_predicted_temperature_c: best
-                .map(|r| r.predicted_temperature_c.clone())
+            predicted_temperature_c: self
+                .last_complete
+                .map(|r| self.mean_temperatures(r))
+                .unwrap_or_default(),
+            best_predicted_temperature_c: self
+                .best
+                .map(|r| self.mean_temperatures(r))
                 .unwrap_or_default(),
             max_temperature_c: self.max_temperatures(),
             multipliers,
@@ -1010,7 +1167,7 @@ impl Engine {
             message: self.message.clone(),
             limited_by: self.last_bindings.clone(),
             best_limited_by: self.best_bindings.clone(),
-            candidate_cycle_time_s: self.candidate.and_then(|c| self.history[c].cycle_time_s),
+            candidate_cycle_time_s: self.candidate.and_then(|c| self.cycle_time(c)),
             thermal_noise: self.noise.clone(),
             guard: self.guard.as_ref().map(|(g, _)| g.clone()),
             guard_cycles: self.guard_cycles,
@@ -1028,24 +1185,25 @@ impl Engine {
     /// feasible measurement.
     pub fn result(&self) -> Option<SessionResult> {
         let index = self.best?;
-        let row = &self.history[index];
+        let row = &self.rows[index];
         let nominal = self.nominal_time?;
-        let cycle_time = row.cycle_time_s?;
+        let cycle_time = self.cycle_time(index)?;
+        let temperature = self.mean_temperatures(index);
         Some(SessionResult {
             is_final: self.is_finished(),
             evaluation: index,
-            parameters: row.parameters.clone(),
+            parameters: row.parameters().to_vec(),
             cycle_time_s: cycle_time,
             nominal_cycle_time_s: nominal,
             gain: gain(cycle_time, nominal),
-            predicted_temperature_c: row.predicted_temperature_c.clone(),
             max_temperature_c: self.max_temperatures(),
-            constraints: row.constraints.clone(),
+            constraints: self.mean_constraints(index),
             motions: self.best_motions.clone(),
             limited_by: self.best_bindings.clone(),
-            measurements: self.samples[index].len(),
-            temperature_std_k: self.temperature_std(&row.predicted_temperature_c),
-            upper_bound_c: row.upper_bound_c.clone(),
+            measurements: self.sample_count(index),
+            temperature_std_k: self.temperature_std(&temperature),
+            predicted_temperature_c: temperature,
+            upper_bound_c: row.upper_bound(self.points()).to_vec(),
             confidence: self.spec.safety.confidence,
         })
     }
@@ -1118,8 +1276,8 @@ impl Engine {
 
     /// Files the last completed cycle of row `row` in its group of the same parameters.
     fn group_sample(&mut self, row: usize) {
-        let sample = self.samples[row].len() - 1;
-        let bits = |r: usize| self.history[r].parameters.iter().map(|p| p.to_bits());
+        let sample = self.sample_count(row) - 1;
+        let bits = |r: usize| self.rows[r].parameters().iter().map(|p| p.to_bits());
         let key: Vec<u64> = bits(row).collect();
         let mut groups = std::mem::take(&mut self.noise_groups);
         groups.add(
@@ -1127,7 +1285,10 @@ impl Engine {
             sample,
             key.clone(),
             |r| bits(r).eq(key.iter().copied()),
-            |r, s| self.duty(self.samples[r][s].predicted_temperature_c()),
+            |r, s| {
+                let kept = Kept(self.kept(r).nth(s).expect("a completed cycle of the row"));
+                self.duty(kept.predicted_temperature_c())
+            },
         );
         self.noise_groups = groups;
     }
@@ -1152,13 +1313,13 @@ impl Engine {
         let q = self
             .noise
             .confirmation_quantile(self.spec.safety.confidence)?;
-        let entry = &self.history[row];
-        let duty = self.duty(&entry.predicted_temperature_c);
+        let temperature = self.mean_temperatures(row);
+        let duty = self.duty(&temperature);
         Some(upper_bounds(
             &self.noise,
-            &entry.predicted_temperature_c,
+            &temperature,
             &duty,
-            self.samples[row].len(),
+            self.sample_count(row),
             q,
         ))
     }
@@ -1172,47 +1333,44 @@ impl Engine {
             return;
         }
         let confirmations = u64::from(self.spec.safety.confirmations);
-        let best_time = self.best.and_then(|b| self.history[b].cycle_time_s);
+        let best_time = self.best.and_then(|b| self.cycle_time(b));
         let offset = self.confirmation_offset();
         let max_c = self.max_temperatures();
         let z = self.spec.safety.screening_quantile() + SELECTION_ALLOWANCE;
         let k = self.spec.cycles_per_evaluation as usize;
-        let next = self
-            .history
-            .iter()
-            .filter(|r| {
-                matches!(
+        let next = (0..self.rows.len())
+            .filter_map(|i| {
+                let r = &self.rows[i];
+                let eligible = matches!(
                     r.purpose,
                     CyclePurpose::Start | CyclePurpose::Retreat | CyclePurpose::Optimize
                 ) && r.feasible
                     && !r.failed
-                    && r.confirmed.is_none()
-                    && r.cycle_time_s
-                        .is_some_and(|t| best_time.is_none_or(|b| t < b))
-                    && {
-                        let duty = self.duty(&r.predicted_temperature_c);
-                        upper_bounds(&self.noise, &r.predicted_temperature_c, &duty, k, z)
-                            .iter()
-                            .enumerate()
-                            .all(|(j, b)| b + offset[j] <= max_c[j])
-                    }
+                    && r.confirmed.is_none();
+                let time = self.cycle_time(i).filter(|_| eligible)?;
+                (best_time.is_none_or(|b| time < b) && {
+                    let temperature = self.mean_temperatures(i);
+                    let duty = self.duty(&temperature);
+                    upper_bounds(&self.noise, &temperature, &duty, k, z)
+                        .iter()
+                        .enumerate()
+                        .all(|(j, b)| b + offset[j] <= max_c[j])
+                })
+                .then_some((i, time))
             })
-            .min_by(|a, b| {
-                let (ta, tb) = (a.cycle_time_s.unwrap_or(0.0), b.cycle_time_s.unwrap_or(0.0));
-                ta.total_cmp(&tb)
-            })
-            .map(|r| r.evaluation);
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(i, _)| i);
         let fits = self.recorded.len() as u64 + 1 + confirmations <= self.spec.stop.max_cycles;
         match next {
             Some(candidate) if fits && self.confirm_attempts < MAX_CONFIRMATION_ATTEMPTS => {
                 self.confirm_attempts += 1;
                 self.concluding = Some((state, reason));
                 self.phase = SessionPhase::Confirm;
-                let parameters = self.history[candidate].parameters.clone();
+                let parameters = self.rows[candidate].parameters().to_vec();
                 let row = self.push_row(CyclePurpose::Confirm, parameters, None);
-                self.history[row].confirms = Some(candidate);
+                self.rows[row].confirms = Some(candidate as u32);
                 if !self.propose(row, None) {
-                    self.history[candidate].confirmed = Some(false);
+                    self.rows[candidate].confirmed = Some(false);
                     self.conclude(state, reason);
                 }
             }
@@ -1234,7 +1392,7 @@ impl Engine {
                      from the nominal settings"
                         .into(),
                 );
-                let x0 = self.history[0].parameters.clone();
+                let x0 = self.rows[0].parameters().to_vec();
                 self.start_derivative_free(0, x0);
             }
             _ if self.may_polish(state) => self.start_polish(state, reason),
@@ -1297,18 +1455,20 @@ impl Engine {
         let z = self.spec.safety.screening_quantile() + SELECTION_ALLOWANCE;
         let k = self.spec.cycles_per_evaluation as usize;
         let mut offset = vec![0.0_f64; points];
-        for row in &self.history {
+        for row in &self.rows {
             let (Some(candidate), Some(false)) = (row.confirms, row.confirmed) else {
                 continue;
             };
-            let c = &self.history[candidate];
-            if row.upper_bound_c.len() != points || c.predicted_temperature_c.len() != points {
+            let candidate = candidate as usize;
+            if !row.complete || !self.rows[candidate].complete {
                 continue;
             }
-            let duty = self.duty(&c.predicted_temperature_c);
-            let aimed = upper_bounds(&self.noise, &c.predicted_temperature_c, &duty, k, z);
+            let temperature = self.mean_temperatures(candidate);
+            let duty = self.duty(&temperature);
+            let aimed = upper_bounds(&self.noise, &temperature, &duty, k, z);
+            let bound = row.upper_bound(points);
             for j in 0..points {
-                offset[j] = offset[j].max(row.upper_bound_c[j] - aimed[j]);
+                offset[j] = offset[j].max(bound[j] - aimed[j]);
             }
         }
         offset
@@ -1387,15 +1547,14 @@ impl Engine {
 
     /// The completed evaluation with the lowest worst-point temperature, else the nominal.
     fn safest_row(&self) -> usize {
-        self.history
-            .iter()
-            .filter(|r| r.cycle_time_s.is_some() && !r.failed)
+        (0..self.rows.len())
+            .filter(|&r| self.rows[r].complete && !self.rows[r].failed)
             .map(|r| {
-                let worst = r
-                    .constraints
+                let worst = self
+                    .mean_constraints(r)
                     .iter()
                     .fold(f64::NEG_INFINITY, |a, c| a.max(*c));
-                (r.evaluation, worst)
+                (r, worst)
             })
             .min_by(|a, b| a.1.total_cmp(&b.1))
             .map_or(0, |(row, _)| row)
@@ -1407,8 +1566,8 @@ impl Engine {
             return;
         };
         let safe = status.safe_evaluation;
-        let parameters = self.history[safe].parameters.clone();
-        let motions = if self.history[safe].purpose == CyclePurpose::Nominal {
+        let parameters = self.rows[safe].parameters().to_vec();
+        let motions = if self.rows[safe].purpose == CyclePurpose::Nominal {
             self.nominal_motions.clone()
         } else {
             self.plan(&parameters)
@@ -1443,39 +1602,20 @@ impl Engine {
         parameters: Vec<f64>,
         outer_iteration: Option<usize>,
     ) -> usize {
-        let index = self.history.len();
-        self.history.push(HistoryRow {
-            evaluation: index,
-            purpose,
-            parameters,
-            cycles: Vec::new(),
-            cycle_time_s: None,
-            constraints: Vec::new(),
-            predicted_temperature_c: Vec::new(),
-            feasible: false,
-            failed: false,
-            generation_error: None,
-            outer_iteration,
-            upper_bound_c: Vec::new(),
-            confirms: None,
-            confirmed: None,
-        });
-        self.samples.push(Vec::new());
+        let index = self.rows.len();
+        let points = self.points();
+        self.rows
+            .push(Row::new(purpose, parameters, outer_iteration, points));
         index
     }
 
     /// Means of a completed evaluation; the best feasible one is kept with its motions.
     fn finish_row(&mut self, row: usize, motions: &[MotionRequest], torques: &[Vec<f64>]) {
-        let samples = &self.samples[row];
-        let count = samples.len() as f64;
-        let points = self.cell.thermal().points();
-        let mean = |f: &dyn Fn(&KeptEvaluation) -> f64| samples.iter().map(f).sum::<f64>() / count;
-        let cycle_time = mean(&|s| s.cycle_time_s());
-        let constraints: Vec<f64> = (0..points).map(|j| mean(&|s| s.constraints()[j])).collect();
-        let temperature: Vec<f64> = (0..points)
-            .map(|j| mean(&|s| s.predicted_temperature_c()[j]))
-            .collect();
-        let n = samples.len();
+        // Complete from here on: its means are final.
+        self.rows[row].complete = true;
+        let cycle_time = self.cycle_time(row).expect("complete");
+        let temperature = self.mean_temperatures(row);
+        let n = self.sample_count(row);
         self.refresh_noise();
         // Screening: the mean plus z·σ/√n under T_max at every point.
         let duty = self.duty(&temperature);
@@ -1483,18 +1623,15 @@ impl Engine {
         let screen = upper_bounds(&self.noise, &temperature, &duty, n, z);
         let max_c = self.max_temperatures();
         let feasible = screen.iter().zip(&max_c).all(|(b, m)| b <= m);
-        let entry = &mut self.history[row];
-        entry.cycle_time_s = Some(cycle_time);
-        entry.constraints = constraints;
-        entry.predicted_temperature_c = temperature;
+        let entry = &mut self.rows[row];
         entry.feasible = feasible;
-        entry.upper_bound_c = screen;
+        entry.set_upper_bound(&screen);
         let purpose = entry.purpose;
         self.last_complete = Some(row);
         self.last_bindings = self.bindings(row, motions, torques);
         let faster_than = |other: Option<usize>| {
             other
-                .and_then(|b| self.history[b].cycle_time_s)
+                .and_then(|b| self.cycle_time(b))
                 .is_none_or(|b| cycle_time < b)
         };
         match purpose {
@@ -1505,13 +1642,13 @@ impl Engine {
                     .as_ref()
                     .is_some_and(|b| b.iter().zip(&max_c).all(|(b, m)| b <= m));
                 let better = faster_than(self.best);
-                let entry = &mut self.history[row];
+                let entry = &mut self.rows[row];
                 entry.confirmed = Some(confirmed);
                 if let Some(bound) = bound {
-                    entry.upper_bound_c = bound;
+                    entry.set_upper_bound(&bound);
                 }
                 if let Some(candidate) = entry.confirms {
-                    self.history[candidate].confirmed = Some(confirmed);
+                    self.rows[candidate as usize].confirmed = Some(confirmed);
                 }
                 if confirmed && better {
                     self.best = Some(row);
@@ -1521,7 +1658,7 @@ impl Engine {
             }
             CyclePurpose::Guard => {}
             CyclePurpose::Start | CyclePurpose::Retreat | CyclePurpose::Optimize => {
-                let cycles = self.history[row].cycles.len() as u64;
+                let cycles = u64::from(self.rows[row].cycles);
                 if feasible && faster_than(self.candidate) {
                     self.candidate = Some(row);
                     self.improving_cycles += cycles;
@@ -1536,13 +1673,11 @@ impl Engine {
     /// c̃_j + (z + allowance)·σ_j/(√k·headroom_j): a thermal point binds when this reaches 0,
     /// whatever the backoff the noise demands (the plain c̃_j when noise-free).
     fn aimed_constraints(&self, row: usize) -> Vec<f64> {
-        let entry = &self.history[row];
         let z = self.spec.safety.screening_quantile() + SELECTION_ALLOWANCE;
         let root = f64::from(self.spec.cycles_per_evaluation).sqrt();
         let headroom = self.cell.thermal().headroom();
-        let duty = self.duty(&entry.predicted_temperature_c);
-        entry
-            .constraints
+        let duty = self.duty(&self.mean_temperatures(row));
+        self.mean_constraints(row)
             .iter()
             .enumerate()
             .map(|(j, c)| c + z * self.noise.std_k(j, duty[j]) / (root * headroom[j]))
@@ -1557,10 +1692,10 @@ impl Engine {
         motions: &[MotionRequest],
         torques: &[Vec<f64>],
     ) -> Vec<MotionBinding> {
-        let entry = &self.history[row];
+        let parameters = self.rows[row].parameters();
         let bang_zero_bang = matches!(self.spec.generator, SessionKind::BangZeroBang { .. });
         // The nominal cycle of a spline session has no parameters of its own.
-        if bang_zero_bang && entry.parameters.len() == 3 * self.motions.len() {
+        if bang_zero_bang && parameters.len() == 3 * self.motions.len() {
             let scales = ScaleBox {
                 lower: &self.parameters.lower,
                 upper: &self.parameters.upper,
@@ -1570,7 +1705,7 @@ impl Engine {
                 &self.cell,
                 &self.motions,
                 motions,
-                &entry.parameters,
+                parameters,
                 &scales,
                 &self.aimed_constraints(row),
                 torques,
@@ -1600,7 +1735,7 @@ impl Engine {
                     return;
                 }
                 if measured.is_none() {
-                    self.history[row].failed = true;
+                    self.rows[row].failed = true;
                 }
                 self.tell_adaptation(row);
                 if self.state == SessionState::Running && self.phase == SessionPhase::Optimize {
@@ -1615,7 +1750,7 @@ impl Engine {
                 self.last_request = Some(pending.request);
                 let evaluation = measured.map(|m| self.objective(m));
                 if evaluation.is_none() {
-                    self.history[row].failed = true;
+                    self.rows[row].failed = true;
                 }
                 let optimizer = self
                     .optimizer
@@ -1648,12 +1783,12 @@ impl Engine {
                     return;
                 }
                 if self.phase == SessionPhase::Nominal {
-                    self.nominal_time = self.history[row].cycle_time_s;
+                    self.nominal_time = self.cycle_time(row);
                 }
-                let feasible = self.history[row].feasible;
+                let feasible = self.rows[row].feasible;
                 let point = match (self.phase, &self.spec.generator) {
                     (SessionPhase::Nominal, SessionKind::Spline { .. }) => None,
-                    _ => Some(self.history[row].parameters.clone()),
+                    _ => Some(self.rows[row].parameters().to_vec()),
                 };
                 match point {
                     Some(x) if feasible => self.start_optimizer(row, x),
@@ -1663,7 +1798,7 @@ impl Engine {
                                 "the nominal settings are measured over the temperature limit \
                                  (predicted {}); retreating to slower settings before optimizing",
                                 describe_temperatures(
-                                    &self.history[row].predicted_temperature_c,
+                                    &self.mean_temperatures(row),
                                     self.cell.thermal().max_c().as_slice()
                                 )
                             ));
@@ -1676,7 +1811,7 @@ impl Engine {
                                 "the nominal settings are measured over the temperature limit \
                                  (predicted {}); the spline start will retreat if it is too",
                                 describe_temperatures(
-                                    &self.history[row].predicted_temperature_c,
+                                    &self.mean_temperatures(row),
                                     self.cell.thermal().max_c().as_slice()
                                 )
                             ));
@@ -1689,10 +1824,10 @@ impl Engine {
             SessionPhase::Confirm => {
                 if measured.is_none() && self.aborted_in_a_row >= MAX_ABORTED_IN_A_ROW {
                     // The candidate cannot be confirmed; the next one may.
-                    if let Some(candidate) = self.history[row].confirms {
-                        self.history[candidate].confirmed = Some(false);
+                    if let Some(candidate) = self.rows[row].confirms {
+                        self.rows[candidate as usize].confirmed = Some(false);
                     }
-                    self.history[row].failed = true;
+                    self.rows[row].failed = true;
                 } else if !complete {
                     self.repeat(pending.request);
                     return;
@@ -1709,7 +1844,7 @@ impl Engine {
 
     /// Next sample of the same point, or the same sample again after an aborted cycle.
     fn repeat(&mut self, previous: CycleRequest) {
-        let sample = self.samples[previous.evaluation].len() as u32;
+        let sample = self.sample_count(previous.evaluation) as u32;
         let request = CycleRequest {
             cycle: previous.cycle + 1,
             sample,
@@ -1762,17 +1897,18 @@ impl Engine {
     /// parameters (the row then holds the parameters the motions run, see [`Engine::plan`]);
     /// when they cannot be generated, marks the row failed and returns false.
     fn propose(&mut self, row: usize, optimizer_seq: Option<u64>) -> bool {
-        match self.plan(&self.history[row].parameters) {
+        match self.plan(self.rows[row].parameters()) {
             Ok((motions, ran, torques)) => {
-                self.history[row].parameters = ran;
-                let entry = &self.history[row];
+                let points = self.points();
+                self.rows[row].set_parameters(ran, points);
+                let entry = &self.rows[row];
                 self.pending = Some(Pending {
                     request: CycleRequest {
                         cycle: self.next_cycle(),
                         evaluation: row,
                         sample: 0,
                         purpose: entry.purpose,
-                        parameters: entry.parameters.clone(),
+                        parameters: entry.parameters().to_vec(),
                         predicted_cycle_time_s: predicted_cycle_time(&motions),
                         motions,
                     },
@@ -1782,8 +1918,8 @@ impl Engine {
                 true
             }
             Err(reason) => {
-                self.history[row].failed = true;
-                self.history[row].generation_error = Some(reason);
+                self.rows[row].failed = true;
+                self.rows[row].generation_error = Some(reason.into_boxed_str());
                 false
             }
         }
@@ -1845,12 +1981,12 @@ impl Engine {
             .min(MAX_CONFIRMATION_ATTEMPTS - POLISH_CONFIRMATIONS);
         // Set first: the measurements are then seen with the model's tighter margin.
         self.adaptation = Some(self.new_adaptation().with_radius(POLISH_RADIUS));
-        for row in 0..self.history.len() {
+        for row in 0..self.rows.len() {
             let (point, measured, model, feasible) = self.adaptation_observation(row);
             let (Some(measured), Some(model)) = (measured, model) else {
                 continue;
             };
-            let confirmed_hot = self.history[row].confirmed == Some(false);
+            let confirmed_hot = self.rows[row].confirmed == Some(false);
             self.adaptation.as_mut().expect("just set").observe(
                 row,
                 &point,
@@ -1872,7 +2008,7 @@ impl Engine {
         let Some(from) = self.polish_from else {
             return;
         };
-        let time = |row: Option<usize>| row.and_then(|r| self.history[r].cycle_time_s);
+        let time = |row: Option<usize>| row.and_then(|r| self.cycle_time(r));
         let (Some(before), Some(after)) = (time(Some(from)), time(self.best)) else {
             return;
         };
@@ -1904,11 +2040,11 @@ impl Engine {
         &self,
         row: usize,
     ) -> (Vec<f64>, Option<Evaluation>, Option<Evaluation>, bool) {
-        let entry = &self.history[row];
-        let point = entry.parameters.clone();
-        let measured = (!entry.failed && !self.samples[row].is_empty()).then(|| {
-            let samples = &self.samples[row];
-            let evaluations: Vec<Evaluation> = samples.iter().map(|s| self.objective(s)).collect();
+        let entry = &self.rows[row];
+        let point = entry.parameters().to_vec();
+        let measured = (!entry.failed && self.sample_count(row) > 0).then(|| {
+            let evaluations: Vec<Evaluation> =
+                self.kept(row).map(|s| self.objective(&Kept(s))).collect();
             let count = evaluations.len() as f64;
             Evaluation {
                 objective: evaluations.iter().map(|e| e.objective).sum::<f64>() / count,
@@ -1942,8 +2078,7 @@ impl Engine {
         };
         let root = f64::from(self.spec.cycles_per_evaluation).sqrt();
         let nominal = self.nominal_time.unwrap_or(1.0);
-        let entry = &self.history[row];
-        let duty = self.duty(&entry.predicted_temperature_c);
+        let duty = self.duty(&self.mean_temperatures(row));
         let headroom = self.cell.thermal().headroom();
         std::iter::once(self.spec.stop.cycle_time_noise_s / (root * nominal))
             .chain((0..duty.len()).map(|j| self.noise.std_k(j, duty[j]) / (root * headroom[j])))
@@ -1985,7 +2120,7 @@ impl Engine {
                         "{reason}; the derivative-free optimizer takes over from the fastest \
                          cycle measured within the limits"
                     ));
-                    let x0 = self.history[center].parameters.clone();
+                    let x0 = self.rows[center].parameters().to_vec();
                     self.start_derivative_free(center, x0);
                     return;
                 }
@@ -2035,10 +2170,10 @@ impl Engine {
         // The first point NEWUOA asks for is its start: the cycles already measured there are
         // told again, without running the robot.
         let per_point = self.spec.cycles_per_evaluation as usize;
-        let evaluations: Vec<Evaluation> = self.samples[row]
-            .iter()
+        let evaluations: Vec<Evaluation> = self
+            .kept(row)
             .take(per_point)
-            .map(|s| self.objective(s))
+            .map(|s| self.objective(&Kept(s)))
             .collect();
         for evaluation in evaluations {
             if let ConstrainedAsk::Evaluate(q) = optimizer.ask() {
@@ -2047,7 +2182,7 @@ impl Engine {
                     .expect("the pending sequence is told");
             }
         }
-        self.history[row].outer_iteration = Some(0);
+        self.rows[row].outer_iteration = Some(0);
         self.optimizer = Some(optimizer);
         self.phase = SessionPhase::Optimize;
         self.next_from_optimizer();
@@ -2091,7 +2226,7 @@ impl Engine {
     /// Stops the session when the best feasible cycle time has stalled within the noise.
     fn check_progress(&mut self) {
         self.optimizer_evaluations += 1;
-        let Some(best) = self.candidate.and_then(|b| self.history[b].cycle_time_s) else {
+        let Some(best) = self.candidate.and_then(|b| self.cycle_time(b)) else {
             return;
         };
         let k = self.spec.cycles_per_evaluation as f64;
