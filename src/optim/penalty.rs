@@ -145,13 +145,17 @@ pub struct Evaluation {
     pub constraints: Vec<f64>,
 }
 
-/// One measured point with its samples and their means.
+/// One measured point with its samples and their means. Its numbers are in one allocation, the
+/// parameters then each sample's objective and constraint values, since every record is kept
+/// for the whole run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EvaluationRecord {
-    /// Parameters p [units of p].
-    pub point: Vec<f64>,
-    /// Samples measured at that point.
-    pub samples: Vec<Evaluation>,
+    /// Parameters p [units of p], then per sample its objective and constraint values.
+    values: Vec<f64>,
+    /// Parameters at the start of `values`.
+    dimension: usize,
+    /// Constraint values per sample.
+    constraints: usize,
     /// Whether the point failed (an aborted cycle).
     pub failed: bool,
     /// Outer iteration during which the point was measured.
@@ -159,19 +163,58 @@ pub struct EvaluationRecord {
 }
 
 impl EvaluationRecord {
+    /// A record of `point` without samples, with room for `samples` of `constraints` values.
+    fn new(point: Vec<f64>, samples: usize, constraints: usize, outer_iteration: usize) -> Self {
+        let dimension = point.len();
+        let mut values = point;
+        values.reserve_exact(samples * (1 + constraints));
+        Self {
+            values,
+            dimension,
+            constraints,
+            failed: false,
+            outer_iteration,
+        }
+    }
+
+    /// Parameters p [units of p].
+    pub fn point(&self) -> &[f64] {
+        &self.values[..self.dimension]
+    }
+
+    /// Samples measured at that point, in order: each its objective and constraint values.
+    pub fn samples(&self) -> impl ExactSizeIterator<Item = (f64, &[f64])> + '_ {
+        self.values[self.dimension..]
+            .chunks_exact(1 + self.constraints)
+            .map(|s| (s[0], &s[1..]))
+    }
+
+    /// Samples measured at that point.
+    pub fn sample_count(&self) -> usize {
+        (self.values.len() - self.dimension) / (1 + self.constraints)
+    }
+
+    /// Keeps `evaluation`, which has the record's number of constraint values.
+    fn push(&mut self, evaluation: &Evaluation) {
+        debug_assert_eq!(evaluation.constraints.len(), self.constraints);
+        self.values.push(evaluation.objective);
+        self.values.extend_from_slice(&evaluation.constraints);
+    }
+
     /// Mean objective over the samples [units of the objective].
     pub fn objective(&self) -> f64 {
-        self.samples.iter().map(|s| s.objective).sum::<f64>() / self.samples.len() as f64
+        self.samples().map(|(objective, _)| objective).sum::<f64>() / self.sample_count() as f64
     }
 
     /// Mean of each constraint over the samples [units of c_i].
     pub fn constraints(&self) -> Vec<f64> {
-        let m = self.samples.first().map_or(0, |s| s.constraints.len());
+        let m = if self.sample_count() == 0 {
+            0
+        } else {
+            self.constraints
+        };
         (0..m)
-            .map(|i| {
-                self.samples.iter().map(|s| s.constraints[i]).sum::<f64>()
-                    / self.samples.len() as f64
-            })
+            .map(|i| self.samples().map(|(_, c)| c[i]).sum::<f64>() / self.sample_count() as f64)
             .collect()
     }
 }
@@ -395,7 +438,7 @@ impl ConstrainedOptimizer {
         match (&self.pending, &self.outcome) {
             (Some(p), _) => ConstrainedAsk::Evaluate(ConstrainedQuery {
                 seq: p.seq,
-                point: self.records[p.inner_seq as usize].point.clone(),
+                point: self.records[p.inner_seq as usize].point().to_vec(),
                 sample: p.sample,
             }),
             (None, Some(o)) => ConstrainedAsk::Done(o.clone()),
@@ -430,8 +473,8 @@ impl ConstrainedOptimizer {
         self.pending = None;
         self.cycles += 1;
         let record = &mut self.records[pending.inner_seq as usize];
-        record.samples.push(evaluation);
-        if record.samples.len() < self.settings.samples_per_point {
+        record.push(&evaluation);
+        if record.sample_count() < self.settings.samples_per_point {
             self.propose_sample(pending.inner_seq, pending.sample + 1);
             return Ok(());
         }
@@ -509,7 +552,7 @@ impl ConstrainedOptimizer {
         self.records
             .iter()
             .enumerate()
-            .filter(|(_, r)| !r.failed && r.samples.len() == self.settings.samples_per_point)
+            .filter(|(_, r)| !r.failed && r.sample_count() == self.settings.samples_per_point)
             .min_by(|a, b| self.merit(a.1).total_cmp(&self.merit(b.1)))
     }
 
@@ -569,12 +612,11 @@ impl ConstrainedOptimizer {
         for r in self
             .records
             .iter()
-            .filter(|r| !r.failed && r.samples.len() == k)
+            .filter(|r| !r.failed && r.sample_count() == k)
         {
             let values: Vec<f64> = r
-                .samples
-                .iter()
-                .map(|s| self.merit_of(s.objective, &s.constraints))
+                .samples()
+                .map(|(objective, constraints)| self.merit_of(objective, constraints))
                 .collect();
             let mean = values.iter().sum::<f64>() / k as f64;
             sum_sq += values.iter().map(|v| (v - mean).powi(2)).sum::<f64>();
@@ -601,13 +643,12 @@ impl ConstrainedOptimizer {
                         Some(b) => b.to_box(&q.point),
                         None => q.point.clone(),
                     };
-                    self.records.push(EvaluationRecord {
+                    self.records.push(EvaluationRecord::new(
                         point,
-                        // Every record is kept for the run: room for its samples only.
-                        samples: Vec::with_capacity(self.settings.samples_per_point),
-                        failed: false,
-                        outer_iteration: self.outer_iteration,
-                    });
+                        self.settings.samples_per_point,
+                        self.settings.constraints,
+                        self.outer_iteration,
+                    ));
                     self.propose_sample(q.seq, 0);
                     return;
                 }
@@ -744,7 +785,7 @@ impl ConstrainedOptimizer {
 
     fn finish(&mut self, status: ConstrainedStatus) {
         let (point, objective, constraints) = match self.best_record() {
-            Some((_, r)) => (r.point.clone(), Some(r.objective()), r.constraints()),
+            Some((_, r)) => (r.point().to_vec(), Some(r.objective()), r.constraints()),
             None => (self.start.clone(), None, Vec::new()),
         };
         let max_violation = constraints
@@ -794,7 +835,7 @@ impl ConstrainedOptimizer {
             .records
             .iter()
             .enumerate()
-            .filter(|(_, r)| !r.failed && r.samples.len() == k)
+            .filter(|(_, r)| !r.failed && r.sample_count() == k)
             .map(|(i, r)| {
                 let c = r
                     .constraints()
@@ -811,8 +852,8 @@ impl ConstrainedOptimizer {
                 let r = &self.records[*i];
                 Sample {
                     z: match &self.settings.bounds {
-                        Some(b) => b.from_box(&r.point),
-                        None => r.point.clone(),
+                        Some(b) => b.from_box(r.point()),
+                        None => r.point().to_vec(),
                     },
                     objective: r.objective(),
                     constraints: c,
@@ -962,7 +1003,7 @@ mod tests {
         assert_eq!(run.records.len(), run.cycles());
         for (i, a) in run.records.iter().enumerate() {
             for b in &run.records[..i] {
-                assert_ne!(a.point, b.point);
+                assert_ne!(a.point(), b.point());
             }
         }
     }
