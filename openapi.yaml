@@ -3041,6 +3041,10 @@ components:
             - $ref: "#/components/schemas/SessionStrategy"
             - type: "null"
           description: The strategy asked for; null for the default (`derivative_free`).
+    BudgetSolver:
+      type: string
+      enum: [convex, spline]
+      description: How a budget session generates each motion, as `SplineGenerator.solver` describes.
     SessionStrategy:
       type: string
       enum: [model, derivative_free]
@@ -3093,10 +3097,12 @@ components:
           type: string
           const: spline
         solver:
-          type: string
-          enum: [convex, spline]
+          oneOf:
+            - $ref: "#/components/schemas/BudgetSolver"
+            - type: "null"
           description: |
-            Generator of each motion for its budget. `spline` (the default): the §4.2 cubic
+            Generator of each motion for its budget. `spline` (the default, also when absent
+            or null): the §4.2 cubic
             spline on `knots` knots, by SQP, as in the paper. `convex`: the convex generator of
             `POST /v1/profiles`, constant path acceleration on `grid_points` grid points, every
             joint limit enforced; as short or shorter where joint limits bind, within 0.06 %

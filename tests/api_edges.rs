@@ -216,7 +216,30 @@ async fn a_spline_session_is_bounded_by_motions_times_knots_squared() {
             )
             .await;
         assert_problem(&reply, 422, Some("generator.knots"));
-        assert_detail_contains(&reply, &format!("at most {most} for this task"));
+        if most < cycletune::session::MAX_SESSION_KNOTS {
+            assert_detail_contains(&reply, &format!("at most {most} for this task"));
+        } else {
+            assert_detail_contains(&reply, &format!("must be in [4, {most}]"));
+        }
+        assert_eq!(server.snapshot().await, before);
+    }
+    // A convex session does not use its knots, but they stay within the contract's range.
+    let task_id = server
+        .create(&format!("/v1/cells/{cell_id}/tasks"), &long_task(2))
+        .await["task_id"]
+        .as_i64()
+        .unwrap();
+    let before = server.snapshot().await;
+    for knots in [3, 65] {
+        let generator = json!({"kind": "spline", "solver": "convex", "knots": knots});
+        let reply = server
+            .json(
+                Method::POST,
+                &format!("/v1/cells/{cell_id}/sessions"),
+                &json!({"task_id": task_id, "generator": generator}),
+            )
+            .await;
+        assert_problem(&reply, 422, Some("generator.knots"));
         assert_eq!(server.snapshot().await, before);
     }
 }

@@ -3,7 +3,7 @@ use serde::{Deserialize, Serialize};
 use super::confidence::SafetySpec;
 use super::error::SessionError;
 use crate::optim::PenaltyMethod;
-use crate::profile::{MAX_KNOTS, MIN_KNOTS};
+use crate::profile::MIN_KNOTS;
 
 /// Initial σ of the augmented Lagrangian, Table 5 of the paper.
 pub const AUGMENTED_LAGRANGIAN_INITIAL_PENALTY: f64 = 100.0;
@@ -31,12 +31,13 @@ pub enum SessionKind {
     /// Time-optimal motions for one thermal budget p_i per motion: the complete two-level
     /// algorithm of Fig. 3, each motion from the convex generator or the §4.2 spline.
     Spline {
-        /// Generator of each motion for its budget; absent only in sessions stored before the
-        /// choice existed, which ran the §4.2 spline (a new session is given the default,
+        /// Generator of each motion for its budget. A request may leave it out or give null
+        /// for the default; a stored session has none only if it was stored before the choice
+        /// existed, and it ran the §4.2 spline (a new session is given the default,
         /// [`BudgetSolver::Spline`], by [`SessionSpec::with_current_defaults`]).
         #[serde(default, skip_serializing_if = "Option::is_none")]
         solver: Option<BudgetSolver>,
-        /// Knots of each spline time law (solver `spline`), in [4, 512].
+        /// Knots of each spline time law (solver `spline`), in [4, 64].
         #[serde(default = "default_knots")]
         knots: usize,
         /// Grid points of each convex motion (solver `convex`), both ends included.
@@ -374,10 +375,12 @@ impl SessionSpec {
                 ..
             } => {
                 // A new session is bounded further by `Engine::new`, with the task in view.
-                if !(MIN_KNOTS..=MAX_KNOTS).contains(knots) {
+                // Whatever the solver: a convex session's knots are unused, but a body outside
+                // the contract's range is refused, not echoed back.
+                if !(MIN_KNOTS..=MAX_SESSION_KNOTS).contains(knots) {
                     return Err(SessionError::spec(
                         "generator.knots",
-                        format!("{knots} must be in [{MIN_KNOTS}, {MAX_KNOTS}]"),
+                        format!("{knots} must be in [{MIN_KNOTS}, {MAX_SESSION_KNOTS}]"),
                     ));
                 }
                 if !(MIN_SESSION_GRID_POINTS..=MAX_SESSION_GRID_POINTS).contains(grid_points) {

@@ -12,6 +12,7 @@ from .bang_zero_bang_motion_settings import BangZeroBangMotionSettings
 from .bang_zero_bang_motion_settings_joint import BangZeroBangMotionSettingsJoint
 from .bang_zero_bang_motion_settings_path import BangZeroBangMotionSettingsPath
 from .bang_zero_bang_profile_generator import BangZeroBangProfileGenerator
+from .budget_solver import BudgetSolver
 from .builtin_robot import BuiltinRobot
 from .builtin_robot_model import BuiltinRobotModel
 from .calibration_run import CalibrationRun
@@ -108,7 +109,6 @@ from .session_strategy import SessionStrategy
 from .session_summary import SessionSummary
 from .session_summary_generator import SessionSummaryGenerator
 from .spline_generator import SplineGenerator
-from .spline_generator_solver import SplineGeneratorSolver
 from .spline_law import SplineLaw
 from .spline_motion_settings import SplineMotionSettings
 from .spline_motion_settings_samples import SplineMotionSettingsSamples
@@ -145,6 +145,7 @@ __all__ = (
     "BangZeroBangMotionSettingsJoint",
     "BangZeroBangMotionSettingsPath",
     "BangZeroBangProfileGenerator",
+    "BudgetSolver",
     "BuiltinRobot",
     "BuiltinRobotModel",
     "CalibrationRun",
@@ -241,7 +242,6 @@ __all__ = (
     "SessionSummary",
     "SessionSummaryGenerator",
     "SplineGenerator",
-    "SplineGeneratorSolver",
     "SplineLaw",
     "SplineMotionSettings",
     "SplineMotionSettingsSamples",

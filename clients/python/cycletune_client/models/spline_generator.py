@@ -5,7 +5,7 @@ from typing import Any, Literal, TypeVar, cast
 
 from attrs import define as _attrs_define
 
-from ..models.spline_generator_solver import SplineGeneratorSolver
+from ..models.budget_solver import BudgetSolver
 from ..types import UNSET, Unset
 
 T = TypeVar("T", bound="SplineGenerator")
@@ -19,8 +19,9 @@ class SplineGenerator:
 
         Attributes:
             kind (Literal['spline']):
-            solver (SplineGeneratorSolver | Unset): Generator of each motion for its budget. `spline` (the default): the
-                §4.2 cubic
+            solver (BudgetSolver | None | Unset): Generator of each motion for its budget. `spline` (the default, also when
+                absent
+                or null): the §4.2 cubic
                 spline on `knots` knots, by SQP, as in the paper. `convex`: the convex generator of
                 `POST /v1/profiles`, constant path acceleration on `grid_points` grid points, every
                 joint limit enforced; as short or shorter where joint limits bind, within 0.06 %
@@ -28,9 +29,10 @@ class SplineGenerator:
                 slower where the budget binds. A new session echoes the solver it runs; a session
                 stored before this setting existed has none and ran `spline`.
             grid_points (int | Unset): Grid points of each convex motion, both ends included (solver `convex`). A cycle's
-                convex work is bounded: motions × grid points at most 2 000 (2 to 5 motions: 400,
-                18: 111, 100: 20), about 10 s of computation per cycle at most; more is a 422 on
-                `generator.grid_points` that names the most this task allows.
+                convex work is bounded: motions × grid points at most 500 (2 motions: 250, 4: 125,
+                10: 50, 18: 27, 62: 8), about 10 s of computation per cycle at most; more is a 422
+                on `generator.grid_points` that names the most this task allows, and a task of more
+                than 62 motions is a 422 on `generator.solver`.
                  Default: 100.
             knots (int | Unset): Knots of each spline time law (solver `spline`). A cycle's spline work is bounded:
                 motions × knots² at most 10 240 (2 motions: 64 knots, 10: 32, 40: 16, 100: 10), so that each cycle is
@@ -43,7 +45,7 @@ class SplineGenerator:
     """
 
     kind: Literal["spline"]
-    solver: SplineGeneratorSolver | Unset = UNSET
+    solver: BudgetSolver | None | Unset = UNSET
     grid_points: int | Unset = 100
     knots: int | Unset = 16
     budget_span: float | Unset = 1.0
@@ -51,9 +53,13 @@ class SplineGenerator:
     def to_dict(self) -> dict[str, Any]:
         kind = self.kind
 
-        solver: str | Unset = UNSET
-        if not isinstance(self.solver, Unset):
+        solver: None | str | Unset
+        if isinstance(self.solver, Unset):
+            solver = UNSET
+        elif isinstance(self.solver, BudgetSolver):
             solver = self.solver.value
+        else:
+            solver = self.solver
 
         grid_points = self.grid_points
 
@@ -86,12 +92,22 @@ class SplineGenerator:
         if kind != "spline":
             raise ValueError(f"kind must match const 'spline', got '{kind}'")
 
-        _solver = d.pop("solver", UNSET)
-        solver: SplineGeneratorSolver | Unset
-        if isinstance(_solver, Unset):
-            solver = UNSET
-        else:
-            solver = SplineGeneratorSolver(_solver)
+        def _parse_solver(data: object) -> BudgetSolver | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                solver_type_0 = BudgetSolver(data)
+
+                return solver_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(BudgetSolver | None | Unset, data)
+
+        solver = _parse_solver(d.pop("solver", UNSET))
 
         grid_points = d.pop("grid_points", UNSET)
 

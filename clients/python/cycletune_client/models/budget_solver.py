@@ -1,7 +1,7 @@
 from enum import StrEnum
 
 
-class SplineGeneratorSolver(StrEnum):
+class BudgetSolver(StrEnum):
     CONVEX = "convex"
     SPLINE = "spline"
 
