@@ -11,7 +11,8 @@
 //! kind in process (engine + simulator), which is the CPU cost per session, and one
 //! BANG-zero-BANG `Engine::record` that completes an evaluation and plans the optimizer's next
 //! point, the server's cost of an accepted measurement. `CYCLETUNE_BENCH_TABLES=0` skips the
-//! tables (`CYCLETUNE_BENCH_TABLES=0 cargo bench --bench sessions -- record_step`).
+//! tables (`CYCLETUNE_BENCH_TABLES=0 cargo bench --bench sessions -- record_step`),
+//! `CYCLETUNE_BENCH_TABLES=strategies` prints only the strategy table.
 
 #[path = "../tests/session_support/mod.rs"]
 mod session_support;
@@ -381,9 +382,13 @@ fn strategy_table() {
 }
 
 fn sessions(c: &mut Criterion) {
-    if std::env::var("CYCLETUNE_BENCH_TABLES").as_deref() != Ok("0") {
-        report();
-        strategy_table();
+    match std::env::var("CYCLETUNE_BENCH_TABLES").as_deref() {
+        Ok("0") => {}
+        Ok("strategies") => strategy_table(),
+        _ => {
+            report();
+            strategy_table();
+        }
     }
     let mut group = c.benchmark_group("session_to_end");
     group.sample_size(10);

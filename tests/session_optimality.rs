@@ -227,6 +227,53 @@ fn the_model_strategy_lands_on_the_best_bang_zero_bang_cycle_in_a_few_cycles() {
 }
 
 #[test]
+fn the_model_strategy_finds_the_best_cycle_of_a_cell_with_more_friction_than_modelled() {
+    // The cell's viscous and Coulomb friction are 20 % above the model's: its own best
+    // BANG-zero-BANG cycle, from the same closed form with its friction, is faster than what
+    // the model's optimum corrected by a constant would reach (that ended at +0.21 % after 51
+    // cycles): the measured torque heating scales the model's.
+    let mut x = axis();
+    x.fv *= 1.2;
+    x.fs *= 1.2;
+    let best = 2.0 * best_trapezoid(&x, 2.0 * AMPLITUDE_RAD);
+    let mut spec = SessionSpec::bang_zero_bang();
+    spec.strategy = Some(Strategy::Model);
+    let mut engine = Engine::new(rx90_cell(), &simple_task(0.0), spec).unwrap();
+    let perturbation = Perturbation {
+        friction_factor: 1.2,
+        ..Perturbation::default()
+    };
+    let output = SimOutput::MeanSquares {
+        sample_period_s: 0.004,
+    };
+    let mut cell = SimulatedCell::new(&rx90_cell(), perturbation, output, 1).unwrap();
+    while let Some(request) = engine.pending().cloned() {
+        engine.record(&cell.run(&request).unwrap()).unwrap();
+    }
+    let result = engine.result().unwrap();
+    let status = engine.status();
+    println!(
+        "friction +20 %, model strategy: the cell's best cycle {best:.6} s; session {:.6} s \
+         ({:+.4} %) after {} cycles, {:?}; first screened within 0.5 % at cycle {:?}",
+        result.cycle_time_s,
+        100.0 * (result.cycle_time_s / best - 1.0),
+        engine.cycles_used(),
+        status.stop_reason,
+        screened_within(&engine, best, 5e-3),
+    );
+    assert!(result.cycle_time_s >= best * (1.0 - 1e-6));
+    assert!(result.cycle_time_s <= best * 1.0015);
+    assert!(screened_within(&engine, best, 5e-3).is_some_and(|k| k <= 8));
+    assert!(
+        engine.cycles_used() <= 15,
+        "{} cycles",
+        engine.cycles_used()
+    );
+    assert_eq!(status.strategy, Strategy::Model);
+    assert_eq!(status.stop_reason, Some(StopReason::Converged));
+}
+
+#[test]
 fn the_derivative_free_strategy_ends_within_0_15_percent_of_the_best_bang_zero_bang_cycle() {
     let x = axis();
     let best = 2.0 * best_trapezoid(&x, 2.0 * AMPLITUDE_RAD);

@@ -13,6 +13,12 @@
 //! corrected model inside a trust region around p_c, found by the derivative-free optimizer of
 //! the upper level on the model alone (no robot cycle).
 //!
+//! Before the affine modifiers, each constraint's torque heating (A·I of eq. 1, the part an
+//! undeclared payload or a wrong friction changes) is scaled by the ratio measured at the centre,
+//! measured over predicted: the corrected model then trades torque heating against velocity
+//! heating (which the commanded motion fixes) as the cell does, from one measured cycle, and
+//! the affine modifiers only fit what that scaling leaves.
+//!
 //! The trust region (in units of the box, ∞-norm) starts as the whole box, so an exact model
 //! hands out its optimum on the first proposal. It grows when a proposal measured within the
 //! limits gains about what was predicted and shrinks to half the step otherwise. The strategy
@@ -56,6 +62,45 @@ const MISMATCH_SCALE: f64 = 0.3;
 /// out of the modifiers' fits [-].
 const FIT_REACH: f64 = 2.0;
 
+/// Torque scales outside this range are taken as a measurement the scaling cannot explain, and
+/// clamped to it [-].
+const TORQUE_SCALE_RANGE: (f64, f64) = (0.25, 4.0);
+
+/// What the cell's model predicts of a point.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Prediction {
+    /// The optimizer's evaluation of the point, as for a measured cycle.
+    pub(crate) evaluation: Evaluation,
+    /// Per constraint, the part of it the torque model carries (torque heating over the
+    /// headroom) [-]; empty when there is none to scale.
+    pub(crate) torque_heating: Vec<f64>,
+}
+
+impl From<Evaluation> for Prediction {
+    fn from(evaluation: Evaluation) -> Self {
+        Self {
+            evaluation,
+            torque_heating: Vec::new(),
+        }
+    }
+}
+
+impl Prediction {
+    /// The constraints with each torque heating scaled by `scale` (1 where it has none).
+    fn scaled_constraints(&self, scale: &[f64]) -> Vec<f64> {
+        self.evaluation
+            .constraints
+            .iter()
+            .enumerate()
+            .map(|(j, c)| {
+                let part = self.torque_heating.get(j).copied().unwrap_or(0.0);
+                let s = scale.get(j).copied().unwrap_or(1.0);
+                c + (s - 1.0) * part
+            })
+            .collect()
+    }
+}
+
 /// One measured point: parameters, the measured and the predicted evaluation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct Observed {
@@ -63,7 +108,9 @@ struct Observed {
     tag: usize,
     point: Vec<f64>,
     measured: Evaluation,
-    model: Evaluation,
+    model: Prediction,
+    /// Per constraint, the measured torque heating over the predicted one [-] (empty: 1).
+    torque_scale: Vec<f64>,
     feasible: bool,
 }
 
@@ -137,14 +184,16 @@ impl Adaptation {
     }
 
     /// Tells the measurement of `point` (its mean evaluation as the optimizer sees it, `None`
-    /// when it failed), what the model predicted there, and whether it was screened within the
-    /// limits.
+    /// when it failed), what the model predicted there, the measured over the predicted torque
+    /// heating per constraint (`torque_scale`, empty when not known), and whether it was
+    /// screened within the limits.
     pub(crate) fn tell(
         &mut self,
         tag: usize,
         point: &[f64],
         measured: Option<Evaluation>,
-        model: Option<Evaluation>,
+        model: Option<Prediction>,
+        torque_scale: &[f64],
         feasible: bool,
     ) {
         let proposal = self.proposal.take();
@@ -157,7 +206,7 @@ impl Adaptation {
             return;
         };
         let objective = measured.objective;
-        let better = self.remember(tag, point, measured, model, feasible);
+        let better = self.remember(tag, point, measured, model, torque_scale, feasible);
         if !better {
             // A miss the noise explains says nothing against the model: it only shrinks the
             // trust region, so that a noisy session converges instead of handing over.
@@ -214,10 +263,11 @@ impl Adaptation {
         tag: usize,
         point: &[f64],
         measured: Evaluation,
-        model: Evaluation,
+        model: Prediction,
+        torque_scale: &[f64],
         feasible: bool,
     ) {
-        if self.remember(tag, point, measured, model, feasible) {
+        if self.remember(tag, point, measured, model, torque_scale, feasible) {
             self.center = Some(self.observed.len() - 1);
         }
     }
@@ -228,15 +278,27 @@ impl Adaptation {
         tag: usize,
         point: &[f64],
         measured: Evaluation,
-        model: Evaluation,
+        model: Prediction,
+        torque_scale: &[f64],
         feasible: bool,
     ) -> bool {
         let better = self.improves_on_center(&measured, feasible);
+        let (low, high) = TORQUE_SCALE_RANGE;
         self.observed.push(Observed {
             tag,
             point: point.to_vec(),
             measured,
             model,
+            torque_scale: torque_scale
+                .iter()
+                .map(|s| {
+                    if s.is_finite() {
+                        s.clamp(low, high)
+                    } else {
+                        1.0
+                    }
+                })
+                .collect(),
             feasible,
         });
         better
@@ -292,7 +354,7 @@ impl Adaptation {
     /// constraint's [-]; it sets how far the fitted gradients may trust nearby points.
     pub(crate) fn next(
         &mut self,
-        model: &mut dyn FnMut(&[f64]) -> Option<Evaluation>,
+        model: &mut dyn FnMut(&[f64]) -> Option<Prediction>,
         noise: &[f64],
     ) -> Next {
         let Some(center) = self.center else {
@@ -307,16 +369,17 @@ impl Adaptation {
         if self.radius < self.radius_end {
             return self.converged();
         }
-        let (objective_fit, constraint_fits) = self.modifiers(center, noise);
+        let scale = self.torque_scale(center, noise);
+        let (objective_fit, constraint_fits) = self.modifiers(center, noise, &scale);
         let c = &self.observed[center];
         let x_c = c.point.clone();
         let f_c = c.measured.objective;
-        let corrected = |x: &[f64], e: &Evaluation| -> Evaluation {
+        let corrected = |x: &[f64], p: &Prediction| -> Evaluation {
             let d: Vec<f64> = x.iter().zip(&x_c).map(|(a, b)| a - b).collect();
             Evaluation {
-                objective: e.objective + objective_fit.at(&d),
-                constraints: e
-                    .constraints
+                objective: p.evaluation.objective + objective_fit.at(&d),
+                constraints: p
+                    .scaled_constraints(&scale)
                     .iter()
                     .zip(&constraint_fits)
                     .map(|(c, fit)| c + fit.at(&d))
@@ -359,8 +422,36 @@ impl Adaptation {
         }
     }
 
-    /// Affine fits of the mismatch of the objective and of each constraint at the centre.
-    fn modifiers(&self, center: usize, noise: &[f64]) -> (AffineFit, Vec<AffineFit>) {
+    /// Per constraint, the scale of the model's torque heating measured at the centre, shrunk
+    /// toward 1 as far as the noise explains it: a scale off 1 by d, whose measurement has the
+    /// standard deviation σ, counts with the weight d²/(d² + (3σ)²), so that an exact model
+    /// under noise is not bent by the noise of one cycle.
+    fn torque_scale(&self, center: usize, noise: &[f64]) -> Vec<f64> {
+        let c = &self.observed[center];
+        c.torque_scale
+            .iter()
+            .enumerate()
+            .map(|(j, scale)| {
+                let heating = c.model.torque_heating.get(j).copied().unwrap_or(0.0);
+                let sigma = noise.get(j + 1).copied().unwrap_or(0.0);
+                let d = scale - 1.0;
+                if heating <= 0.0 || sigma <= 0.0 {
+                    return *scale;
+                }
+                let spread = EXPLAINED_BY_NOISE * sigma / heating;
+                1.0 + d * d * d / (d * d + spread * spread).max(f64::MIN_POSITIVE)
+            })
+            .collect()
+    }
+
+    /// Affine fits of the mismatch of the objective and of each constraint at the centre, what
+    /// the torque scaling `scale` of the model leaves.
+    fn modifiers(
+        &self,
+        center: usize,
+        noise: &[f64],
+        scale: &[f64],
+    ) -> (AffineFit, Vec<AffineFit>) {
         let c = &self.observed[center];
         let n = c.point.len();
         // The centre and its 2n nearest neighbours (box units), the centre first.
@@ -394,21 +485,36 @@ impl Adaptation {
             .zip(&self.upper)
             .map(|(l, u)| u - l)
             .collect();
-        let fit = |value: &dyn Fn(&Observed) -> f64, sigma: f64| {
-            let values: Vec<f64> = order.iter().map(|i| value(&self.observed[*i])).collect();
+        let fit = |value: &dyn Fn(usize) -> f64, sigma: f64| {
+            let values: Vec<f64> = order.iter().map(|i| value(*i)).collect();
             // Prior on the mismatch gradient: about MISMATCH_SCALE over the box width; the
             // ridge is the noise over that prior, so noisy neighbours cannot tilt the model.
             let ridge: Vec<f64> = widths.iter().map(|w| sigma * w / MISMATCH_SCALE).collect();
             AffineFit::least_norm(&displacements, &values, &ridge)
         };
         let sigma = |k: usize| noise.get(k).copied().unwrap_or(0.0);
-        let objective = fit(&|o| o.measured.objective - o.model.objective, sigma(0));
+        let objective = fit(
+            &|i| {
+                let o = &self.observed[i];
+                o.measured.objective - o.model.evaluation.objective
+            },
+            sigma(0),
+        );
+        // The model as the centre's torque scale corrects it, at every point of the fit.
+        let modelled: Vec<(usize, Vec<f64>)> = order
+            .iter()
+            .map(|i| (*i, self.observed[*i].model.scaled_constraints(scale)))
+            .collect();
         let constraints = (0..c.measured.constraints.len())
             .map(|j| {
-                fit(
-                    &|o| o.measured.constraints[j] - o.model.constraints[j],
-                    sigma(j + 1),
-                )
+                let value = |i: usize| {
+                    let (_, scaled) = modelled
+                        .iter()
+                        .find(|(k, _)| *k == i)
+                        .expect("a point of the fit");
+                    self.observed[i].measured.constraints[j] - scaled[j]
+                };
+                fit(&value, sigma(j + 1))
             })
             .collect();
         (objective, constraints)
@@ -419,8 +525,8 @@ impl Adaptation {
     fn solve(
         &self,
         x_c: &[f64],
-        model: &mut dyn FnMut(&[f64]) -> Option<Evaluation>,
-        corrected: &dyn Fn(&[f64], &Evaluation) -> Evaluation,
+        model: &mut dyn FnMut(&[f64]) -> Option<Prediction>,
+        corrected: &dyn Fn(&[f64], &Prediction) -> Evaluation,
     ) -> Option<(Vec<f64>, f64)> {
         let n = x_c.len();
         let lower: Vec<f64> = (0..n)
@@ -590,14 +696,28 @@ mod tests {
     fn run(model: &mut dyn FnMut(&[f64]) -> Option<Evaluation>, x0: &[f64]) -> (Vec<f64>, usize) {
         let mut a = Adaptation::new(vec![-2.0; 2], vec![2.0; 2], 1e-6, 1e-9);
         let p = plant(x0);
-        a.tell(0, x0, Some(p.clone()), model(x0), p.constraints[0] <= 1e-6);
+        a.tell(
+            0,
+            x0,
+            Some(p.clone()),
+            model(x0).map(Prediction::from),
+            &[],
+            p.constraints[0] <= 1e-6,
+        );
         let mut measured = 1;
         loop {
-            match a.next(model, &[]) {
+            match a.next(&mut |x| model(x).map(Prediction::from), &[]) {
                 Next::Cycle(x) => {
                     let p = plant(&x);
                     let feasible = p.constraints[0] <= 1e-6;
-                    a.tell(measured, &x, Some(p), model(&x), feasible);
+                    a.tell(
+                        measured,
+                        &x,
+                        Some(p),
+                        model(&x).map(Prediction::from),
+                        &[],
+                        feasible,
+                    );
                     measured += 1;
                     assert!(measured < 60, "no convergence");
                 }
@@ -667,7 +787,7 @@ mod tests {
         // Another search stopped short of x* = (−1, −1): its points, observed in any order,
         // make the fastest one within the aim the centre (not the infeasible x*-beyond point,
         // not the first), and count as no rejection; a small trust region then walks to x*.
-        let mut model = shifted_model;
+        let model = shifted_model;
         let seen = [
             vec![0.0, 0.0],
             vec![-1.2, -1.2],
@@ -679,7 +799,7 @@ mod tests {
         for (tag, x) in seen.iter().enumerate() {
             let p = plant(x);
             let feasible = p.constraints[0] <= 1e-6;
-            a.observe(tag, x, p, model(x).unwrap(), feasible);
+            a.observe(tag, x, p, model(x).unwrap().into(), &[], feasible);
         }
         assert_eq!(
             a.center_tag(),
@@ -690,11 +810,18 @@ mod tests {
         assert!((a.radius() - 0.05).abs() < 1e-15);
         let mut tag = seen.len();
         let x = loop {
-            match a.next(&mut model, &[]) {
+            match a.next(&mut |x| model(x).map(Prediction::from), &[]) {
                 Next::Cycle(x) => {
                     let p = plant(&x);
                     let feasible = p.constraints[0] <= 1e-6;
-                    a.tell(tag, &x, Some(p), model(&x), feasible);
+                    a.tell(
+                        tag,
+                        &x,
+                        Some(p),
+                        model(&x).map(Prediction::from),
+                        &[],
+                        feasible,
+                    );
                     tag += 1;
                     assert!(tag < 40, "no convergence");
                 }
@@ -709,5 +836,79 @@ mod tests {
             "{x:?} after {} proposals",
             tag - seen.len()
         );
+    }
+
+    /// min x₀ + x₁ on [−2, 2]² s.t. torque heating + velocity heating ≤ 1, where the cell's
+    /// torque heating 0.75 x₀² is 1.5 times the model's 0.5 x₀² (an undeclared payload) and the
+    /// velocity heating 0.5 x₁² is the commanded motion's: x* = −(√(6/5)·2/3, √(6/5)).
+    fn heating_plant(x: &[f64]) -> (Evaluation, f64) {
+        let torque = 0.75 * x[0] * x[0];
+        let evaluation = Evaluation {
+            objective: x[0] + x[1],
+            constraints: vec![torque + 0.5 * x[1] * x[1] - 1.0],
+        };
+        (evaluation, torque)
+    }
+
+    fn heating_model(x: &[f64]) -> Option<Prediction> {
+        let torque = 0.5 * x[0] * x[0];
+        Some(Prediction {
+            evaluation: Evaluation {
+                objective: x[0] + x[1],
+                constraints: vec![torque + 0.5 * x[1] * x[1] - 1.0],
+            },
+            torque_heating: vec![torque],
+        })
+    }
+
+    /// Runs the strategy on the heating plant from (−0.5, −0.5), telling each point's measured
+    /// over predicted torque heating when `scaled`: the first proposal, the end and the points
+    /// measured.
+    fn heating_run(scaled: bool) -> (Vec<f64>, Vec<f64>, usize) {
+        let mut a = Adaptation::new(vec![-2.0; 2], vec![2.0; 2], 1e-6, 1e-9);
+        let tell = |a: &mut Adaptation, tag: usize, x: &[f64]| {
+            let (measured, torque) = heating_plant(x);
+            let model = heating_model(x).unwrap();
+            let scale = if scaled {
+                vec![torque / model.torque_heating[0]]
+            } else {
+                Vec::new()
+            };
+            let feasible = measured.constraints[0] <= 1e-6;
+            a.tell(tag, x, Some(measured), Some(model), &scale, feasible);
+        };
+        tell(&mut a, 0, &[-0.5, -0.5]);
+        let mut first = None;
+        let mut measured = 1;
+        loop {
+            match a.next(&mut heating_model, &[]) {
+                Next::Cycle(x) => {
+                    first.get_or_insert_with(|| x.clone());
+                    tell(&mut a, measured, &x);
+                    measured += 1;
+                    assert!(measured < 60, "no convergence");
+                }
+                Next::Converged => break,
+                Next::HandOver(reason) => panic!("{reason}"),
+            }
+        }
+        let end = a.observed[a.center.unwrap()].point.clone();
+        (first.expect("a proposal"), end, measured)
+    }
+
+    #[test]
+    fn a_measured_torque_scale_corrects_the_trade_of_torque_against_velocity_heating() {
+        let mu = (5.0f64 / 6.0).sqrt();
+        let optimum = [-1.0 / (1.5 * mu), -1.0 / mu];
+        let from = |x: &[f64]| ((x[0] - optimum[0]).powi(2) + (x[1] - optimum[1]).powi(2)).sqrt();
+        let (first, end, measured) = heating_run(true);
+        assert!(from(&first) < 1e-3, "first proposal {first:?}");
+        assert!(heating_plant(&end).0.constraints[0] <= 1e-6, "{end:?}");
+        assert!(from(&end) < 1e-4, "{end:?}");
+        assert!(measured <= 4, "{measured} measured points");
+        // Additive modifiers alone keep the model's trade at first: their proposal lands on
+        // x₀ = x₁, far from x*.
+        let (first, _, _) = heating_run(false);
+        assert!(from(&first) > 0.1, "first proposal {first:?}");
     }
 }

@@ -4,7 +4,7 @@ use std::hash::{DefaultHasher, Hash, Hasher};
 
 use serde::{Deserialize, Serialize};
 
-use super::adaptation::{Adaptation, Next};
+use super::adaptation::{Adaptation, Next, Prediction};
 use super::binding::{MotionBinding, ScaleBox, bang_zero_bang_bindings, spline_bindings};
 use super::confidence::{MOTOR_TEMPERATURE_RANGE_C, ThermalNoise, upper_bounds};
 use super::error::SessionError;
@@ -44,6 +44,23 @@ pub const CONSTRAINT_MARGIN: f64 = 5e-3;
 /// time changes little with the penalty's overshoot; 0.1 % of the headroom costs about 0.03 %
 /// of the cycle time on the simple task, where 0.5 % cost 0.15 %.
 pub const TIGHT_CONSTRAINT_MARGIN: f64 = 1e-3;
+/// Torque heating of a point, over its headroom, below which modifier adaptation leaves the
+/// model's torque unscaled there [-]: the ratio of two small numbers says nothing.
+const MIN_SCALED_TORQUE_HEATING: f64 = 0.02;
+
+/// What modifier adaptation is told of a history row.
+struct AdaptationObservation {
+    point: Vec<f64>,
+    /// The mean evaluation as the optimizer sees it, `None` without a measured cycle.
+    measured: Option<Evaluation>,
+    /// The model's prediction, `None` when no motion can be generated.
+    model: Option<Prediction>,
+    /// Per point, measured over predicted torque heating (empty without both).
+    torque_scale: Vec<f64>,
+    /// Screened within the limits.
+    feasible: bool,
+}
+
 /// Smallest gain [-] of the cycle time that modifier adaptation spends a cycle on, as predicted
 /// by the corrected model: 0.01 %, half a millisecond on a 5 s cycle.
 pub const ADAPTATION_IMPROVEMENT_FLOOR: f64 = 1e-4;
@@ -1982,17 +1999,18 @@ impl Engine {
         // Set first: the measurements are then seen with the model's tighter margin.
         self.adaptation = Some(self.new_adaptation().with_radius(POLISH_RADIUS));
         for row in 0..self.rows.len() {
-            let (point, measured, model, feasible) = self.adaptation_observation(row);
-            let (Some(measured), Some(model)) = (measured, model) else {
+            let seen = self.adaptation_observation(row);
+            let (Some(measured), Some(model)) = (seen.measured, seen.model) else {
                 continue;
             };
             let confirmed_hot = self.rows[row].confirmed == Some(false);
             self.adaptation.as_mut().expect("just set").observe(
                 row,
-                &point,
+                &seen.point,
                 measured,
                 model,
-                feasible && !confirmed_hot,
+                &seen.torque_scale,
+                seen.feasible && !confirmed_hot,
             );
         }
         self.message = Some(
@@ -2027,19 +2045,21 @@ impl Engine {
 
     /// Tells modifier adaptation the completed (or failed) row `row`.
     fn tell_adaptation(&mut self, row: usize) {
-        let (point, measured, model, feasible) = self.adaptation_observation(row);
+        let seen = self.adaptation_observation(row);
         let mut adaptation = self.adaptation.take().expect("adaptation runs");
-        adaptation.tell(row, &point, measured, model, feasible);
+        adaptation.tell(
+            row,
+            &seen.point,
+            seen.measured,
+            seen.model,
+            &seen.torque_scale,
+            seen.feasible,
+        );
         self.adaptation = Some(adaptation);
     }
 
-    /// What modifier adaptation is told of row `row`: its point, its mean evaluation as the
-    /// optimizer sees it (`None` without a measured cycle), the model's and whether it was
-    /// screened within the limits.
-    fn adaptation_observation(
-        &self,
-        row: usize,
-    ) -> (Vec<f64>, Option<Evaluation>, Option<Evaluation>, bool) {
+    /// What modifier adaptation is told of row `row`.
+    fn adaptation_observation(&self, row: usize) -> AdaptationObservation {
         let entry = &self.rows[row];
         let point = entry.parameters().to_vec();
         let measured = (!entry.failed && self.sample_count(row) > 0).then(|| {
@@ -2053,21 +2073,66 @@ impl Engine {
                     .collect(),
             }
         });
-        let model = self.model_evaluation(&point);
-        let feasible = entry.feasible && !entry.failed;
-        (point, measured, model, feasible)
+        let model = self.model_prediction(&point);
+        // Near a converged search's result its many cycles fit the mismatch locally, and a
+        // scaled torque model only bends that fit (on the simple task with 20 % more friction
+        // the refinement then ended 0.21 % above the cell's optimum instead of 0.005 %).
+        let torque_scale = match (&measured, &model) {
+            (Some(_), Some((prediction, cycle_time))) if self.polish_of.is_none() => {
+                self.torque_scale(row, prediction, *cycle_time)
+            }
+            _ => Vec::new(),
+        };
+        AdaptationObservation {
+            point,
+            measured,
+            model: model.map(|(p, _)| p),
+            torque_scale,
+            feasible: entry.feasible && !entry.failed,
+        }
+    }
+
+    /// Per point, the torque heating of row `row`'s measured cycles over the model's
+    /// `prediction` of it (whose cycle takes `cycle_time` [s]), as integrals over the cycle:
+    /// eq. (1) with the velocity heating of the commanded motion taken from the model. 1 where
+    /// the model predicts almost no torque heating.
+    fn torque_scale(&self, row: usize, prediction: &Prediction, cycle_time: f64) -> Vec<f64> {
+        let measured_time = mean(self.kept(row), |s| s.cycle_time_s());
+        let predicted = &prediction.evaluation.constraints;
+        (0..self.points())
+            .map(|j| {
+                let torque = prediction.torque_heating[j];
+                if torque < MIN_SCALED_TORQUE_HEATING {
+                    return 1.0;
+                }
+                let measured = mean(self.kept(row), |s| s.constraints()[j]) + 1.0;
+                let velocity = predicted[j] + 1.0 - torque;
+                (measured * measured_time - velocity * cycle_time) / (torque * cycle_time)
+            })
+            .collect()
     }
 
     /// What the cell's model predicts of a point, as the optimizer sees a measurement: t_c over
     /// the nominal t_c and the scaled constraints; `None` when no motion can be generated.
-    fn model_evaluation(&self, point: &[f64]) -> Option<Evaluation> {
+    fn model_evaluation(&self, point: &[f64]) -> Option<Prediction> {
+        self.model_prediction(point).map(|(p, _)| p)
+    }
+
+    /// [`Self::model_evaluation`] and the predicted cycle time [s].
+    fn model_prediction(&self, point: &[f64]) -> Option<(Prediction, f64)> {
         let (motions, _, _) = self.plan(point).ok()?;
-        let (cycle_time, constraints) = predict_cycle(&self.cell, &self.motions, &motions);
+        let predicted = predict_cycle(&self.cell, &self.motions, &motions);
         let nominal = self.nominal_time?;
-        Some(Evaluation {
-            objective: cycle_time / nominal,
-            constraints,
-        })
+        Some((
+            Prediction {
+                evaluation: Evaluation {
+                    objective: predicted.cycle_time / nominal,
+                    constraints: predicted.constraints,
+                },
+                torque_heating: predicted.torque_heating,
+            },
+            predicted.cycle_time,
+        ))
     }
 
     /// Standard deviation of one evaluation as the optimizer sees it at history row `row`:

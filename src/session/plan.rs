@@ -673,14 +673,25 @@ pub(crate) fn predicted_cycle_time(motions: &[MotionRequest]) -> f64 {
 }
 
 /// What the cell's model predicts of one cycle of `motions`, dwells included (holding the
-/// gravity torque at each motion's end; Coulomb friction is 0 at rest) and no PLC wait: cycle
-/// time [s] and the scaled constraint (T_pred − T_max)/(T_max − γ − T_amb) per point [-], the
-/// quantities a measured cycle gives (eq. 1 and 7).
+/// gravity torque at each motion's end; Coulomb friction is 0 at rest) and no PLC wait.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct CyclePrediction {
+    /// Cycle time [s].
+    pub(crate) cycle_time: f64,
+    /// Scaled constraint (T_pred − T_max)/(T_max − γ − T_amb) per point [-], the quantity a
+    /// measured cycle gives (eq. 1 and 7).
+    pub(crate) constraints: Vec<f64>,
+    /// Torque heating per point, (A·I)_j/(T_max − γ − T_amb) [-]: with the velocity heating
+    /// (B·V)_j over the same headroom, it makes constraint + 1.
+    pub(crate) torque_heating: Vec<f64>,
+}
+
+/// [`CyclePrediction`] of one cycle of `motions` (eq. 1 and 7).
 pub(crate) fn predict_cycle(
     cell: &CellModel,
     prepared: &[PreparedMotion],
     motions: &[MotionRequest],
-) -> (f64, Vec<f64>) {
+) -> CyclePrediction {
     let axes = cell.axes();
     let mut torque_sq = DVector::zeros(axes);
     let mut velocity_sq = DVector::zeros(axes);
@@ -697,12 +708,18 @@ pub(crate) fn predict_cycle(
         }
     }
     let thermal = cell.thermal();
-    let temperature =
-        thermal.stabilized_temperature(&(torque_sq / cycle_time), &(velocity_sq / cycle_time));
+    let torque_sq = torque_sq / cycle_time;
+    let temperature = thermal.stabilized_temperature(&torque_sq, &(velocity_sq / cycle_time));
+    let torque_rise = thermal.torque_resistance() * torque_sq;
     let headroom = thermal.headroom();
     let max_c = thermal.max_c();
-    let constraints = (0..thermal.points())
-        .map(|j| (temperature[j] - max_c[j]) / headroom[j])
-        .collect();
-    (cycle_time, constraints)
+    let points = 0..thermal.points();
+    CyclePrediction {
+        cycle_time,
+        constraints: points
+            .clone()
+            .map(|j| (temperature[j] - max_c[j]) / headroom[j])
+            .collect(),
+        torque_heating: points.map(|j| torque_rise[j] / headroom[j]).collect(),
+    }
 }
