@@ -4,7 +4,9 @@
 mod session_support;
 
 use cycletune::model::SampledTrace;
-use cycletune::session::{Engine, MeasuredDuty, Measurement, SessionError, SessionKind};
+use cycletune::session::{
+    Engine, MeasuredDuty, Measurement, SessionError, SessionKind, SessionSpec, Strategy,
+};
 use cycletune::sim::{Perturbation, SimOutput, SimulatedCell};
 use session_support::*;
 
@@ -34,16 +36,22 @@ fn noisy_sim(cell: &cycletune::session::CellModel, traces: bool, seed: u64) -> S
     SimulatedCell::new(cell, perturbation, output, seed).unwrap()
 }
 
-/// Runs a session, returning every pending request as JSON, the measurements, and the final
-/// status and result as JSON.
-fn run(spline: bool, traces: bool, cycles: u64) -> (Vec<String>, Vec<Measurement>, String) {
-    let cell = cell();
+/// The session of a replay test: `strategy` `None` is the default.
+fn replay_spec(spline: bool, strategy: Option<Strategy>, cycles: u64) -> SessionSpec {
     let mut spec = spec(spline);
     if let SessionKind::Spline { knots, .. } = &mut spec.generator {
         *knots = 8;
     }
+    spec.strategy = strategy;
     spec.stop.max_cycles = cycles;
     spec.stop.cycle_time_noise_s = 0.005;
+    spec
+}
+
+/// Runs a session, returning every pending request as JSON, the measurements, and the final
+/// status and result as JSON.
+fn run(spec: SessionSpec, traces: bool) -> (Vec<String>, Vec<Measurement>, String) {
+    let cell = cell();
     let mut engine = Engine::new(cell.clone(), &pick_and_place(), spec).unwrap();
     let mut sim = noisy_sim(&cell, traces, 11);
     let mut requests = Vec::new();
@@ -59,8 +67,13 @@ fn run(spline: bool, traces: bool, cycles: u64) -> (Vec<String>, Vec<Measurement
 }
 
 fn check_replay(spline: bool, traces: bool, cycles: u64) {
-    let (requests, log, end) = run(spline, traces, cycles);
-    assert!(log.len() >= 10);
+    check_replay_of(replay_spec(spline, None, cycles), traces, 10);
+}
+
+/// Checks the replay of a session of at least `least` cycles.
+fn check_replay_of(spec: SessionSpec, traces: bool, least: usize) {
+    let (requests, log, end) = run(spec.clone(), traces);
+    assert!(log.len() >= least, "{} cycles", log.len());
     // The stored log, as the service keeps it: JSON text.
     let stored = serde_json::to_string(&log).unwrap();
     let restored: Vec<Measurement> = serde_json::from_str(&stored).unwrap();
@@ -69,12 +82,6 @@ fn check_replay(spline: bool, traces: bool, cycles: u64) {
         "the JSON round trip must keep every float bit for bit"
     );
     let cell = cell();
-    let mut spec = spec(spline);
-    if let SessionKind::Spline { knots, .. } = &mut spec.generator {
-        *knots = 8;
-    }
-    spec.stop.max_cycles = cycles;
-    spec.stop.cycle_time_noise_s = 0.005;
     let mut engine = Engine::new(cell.clone(), &pick_and_place(), spec.clone()).unwrap();
     for (k, m) in restored.iter().enumerate() {
         let pending = serde_json::to_string(engine.pending().unwrap()).unwrap();
@@ -107,6 +114,13 @@ fn bang_zero_bang_replay_reproduces_every_request_from_mean_squares() {
 #[test]
 fn spline_replay_reproduces_every_request() {
     check_replay(true, true, 24);
+}
+
+#[test]
+fn model_strategy_replay_reproduces_every_request() {
+    // The simulated cell carries 10 % more load and 10 % less friction than the model, so the
+    // model's torque heating is scaled by what was measured.
+    check_replay_of(replay_spec(false, Some(Strategy::Model), 80), false, 6);
 }
 
 /// The observable state of an engine.
