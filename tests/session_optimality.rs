@@ -230,7 +230,7 @@ fn the_model_strategy_lands_on_the_best_bang_zero_bang_cycle_in_a_few_cycles() {
 fn the_model_strategy_finds_the_best_cycle_of_a_cell_with_more_friction_than_modelled() {
     // The cell's viscous and Coulomb friction are 20 % above the model's: its own best
     // BANG-zero-BANG cycle, from the same closed form with its friction, is faster than what
-    // the model's optimum corrected by a constant would reach (that ended at +0.21 % after 51
+    // the model's optimum corrected by a constant would reach (that ended at +0.24 % after 51
     // cycles): the measured torque heating scales the model's.
     let mut x = axis();
     x.fv *= 1.2;
