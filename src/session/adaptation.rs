@@ -485,36 +485,35 @@ impl Adaptation {
             .zip(&self.upper)
             .map(|(l, u)| u - l)
             .collect();
-        let fit = |value: &dyn Fn(usize) -> f64, sigma: f64| {
-            let values: Vec<f64> = order.iter().map(|i| value(*i)).collect();
+        // `values` in the order of `order`.
+        let fit = |values: Vec<f64>, sigma: f64| {
             // Prior on the mismatch gradient: about MISMATCH_SCALE over the box width; the
             // ridge is the noise over that prior, so noisy neighbours cannot tilt the model.
             let ridge: Vec<f64> = widths.iter().map(|w| sigma * w / MISMATCH_SCALE).collect();
             AffineFit::least_norm(&displacements, &values, &ridge)
         };
         let sigma = |k: usize| noise.get(k).copied().unwrap_or(0.0);
+        let points: Vec<&Observed> = order.iter().map(|i| &self.observed[*i]).collect();
         let objective = fit(
-            &|i| {
-                let o = &self.observed[i];
-                o.measured.objective - o.model.evaluation.objective
-            },
+            points
+                .iter()
+                .map(|o| o.measured.objective - o.model.evaluation.objective)
+                .collect(),
             sigma(0),
         );
-        // The model as the centre's torque scale corrects it, at every point of the fit.
-        let modelled: Vec<(usize, Vec<f64>)> = order
+        // The model as the torque scale corrects it, at every point of the fit.
+        let modelled: Vec<Vec<f64>> = points
             .iter()
-            .map(|i| (*i, self.observed[*i].model.scaled_constraints(scale)))
+            .map(|o| o.model.scaled_constraints(scale))
             .collect();
         let constraints = (0..c.measured.constraints.len())
             .map(|j| {
-                let value = |i: usize| {
-                    let (_, scaled) = modelled
-                        .iter()
-                        .find(|(k, _)| *k == i)
-                        .expect("a point of the fit");
-                    self.observed[i].measured.constraints[j] - scaled[j]
-                };
-                fit(&value, sigma(j + 1))
+                let values = points
+                    .iter()
+                    .zip(&modelled)
+                    .map(|(o, m)| o.measured.constraints[j] - m[j])
+                    .collect();
+                fit(values, sigma(j + 1))
             })
             .collect();
         (objective, constraints)
