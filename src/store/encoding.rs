@@ -26,7 +26,7 @@
 //! signal takes that form only if every one of its samples comes back bit for bit (checked when
 //! it is encoded); otherwise its samples are stored as they are.
 
-use std::io::{Read, Write};
+use std::io::Read;
 
 use crate::model::SampledTrace;
 use crate::session::{MeasuredDuty, Measurement};
@@ -94,13 +94,34 @@ pub fn encode(measurement: &Measurement) -> Vec<u8> {
             readings(&mut out, motor_temperature_c);
         }
     }
-    let mut deflated = flate2::write::DeflateEncoder::new(
-        Vec::with_capacity(out.len() / 2 + 64),
-        flate2::Compression::new(COMPRESSION),
-    );
-    // Writing to a vector cannot fail.
-    deflated.write_all(&out).expect("deflate into memory");
-    deflated.finish().expect("deflate into memory")
+    deflate(&out)
+}
+
+thread_local! {
+    /// One compressor per thread, reset between measurements: a new one allocates and clears
+    /// some 300 KB of tables, which cost more than compressing a mean-squares measurement.
+    static COMPRESSOR: std::cell::RefCell<flate2::Compress> =
+        std::cell::RefCell::new(flate2::Compress::new(flate2::Compression::new(COMPRESSION), false));
+}
+
+/// `raw` as one raw deflate stream.
+fn deflate(raw: &[u8]) -> Vec<u8> {
+    COMPRESSOR.with_borrow_mut(|compressor| {
+        compressor.reset();
+        let mut deflated = Vec::with_capacity(raw.len() / 2 + 64);
+        loop {
+            let read = compressor.total_in() as usize;
+            let status = compressor
+                .compress_vec(&raw[read..], &mut deflated, flate2::FlushCompress::Finish)
+                .expect("deflate into memory");
+            if status == flate2::Status::StreamEnd {
+                break;
+            }
+            // The output was full: room for the rest.
+            deflated.reserve(deflated.capacity().max(64));
+        }
+        deflated
+    })
 }
 
 /// The measurement stored as `bytes` by [`encode`].
@@ -483,6 +504,42 @@ mod tests {
             "{stored} bytes stored for {json} of JSON"
         );
         assert_eq!(decode(&encode(&measurement)).unwrap(), measurement);
+    }
+
+    #[test]
+    fn the_reused_compressor_starts_every_measurement_afresh() {
+        // Incompressible raw values make the stream outgrow its first buffer.
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            f64::from_bits((state >> 2) | 0x3ff0_0000_0000_0000)
+        };
+        let big = Measurement::Completed {
+            cycle: 3,
+            cycle_time_s: 1.5,
+            duty: MeasuredDuty::Traces(SampledTrace {
+                timestamps: (0..2000).map(|i| f64::from(i) * 0.001).collect(),
+                torque: vec![(0..2000).map(|_| next()).collect()],
+                velocity: vec![(0..2000).map(|_| next()).collect()],
+            }),
+            motor_temperature_c: None,
+        };
+        let small = Measurement::Aborted {
+            cycle: 4,
+            reason: "door opened".to_owned(),
+            motor_temperature_c: Some(vec![40.0]),
+        };
+        let first = encode(&small);
+        let big_stored = encode(&big);
+        assert!(big_stored.len() > 30_000, "{} bytes", big_stored.len());
+        assert_eq!(decode(&big_stored).unwrap(), big);
+        // The same bytes after another stream, and the same as a compressor of its own makes.
+        assert_eq!(encode(&small), first);
+        let again = std::thread::spawn(move || encode(&small)).join().unwrap();
+        assert_eq!(again, first);
+        assert_eq!(encode(&big), big_stored);
     }
 
     #[test]
