@@ -408,7 +408,12 @@ async fn a_cell_with_tasks_keeps_its_axes_and_is_not_deleted() {
 #[tokio::test]
 async fn responses_are_gzipped_on_request() {
     let server = TestServer::start().await;
-    server.create("/v1/cells", &cell_example()).await;
+    // Enough cells for a list worth compressing.
+    for k in 0..4 {
+        let mut cell = cell_example();
+        cell["name"] = json!(format!("cell {k}"));
+        server.create("/v1/cells", &cell).await;
+    }
     let reply = server
         .client
         .get(format!("{}/v1/cells", server.base))
@@ -419,6 +424,28 @@ async fn responses_are_gzipped_on_request() {
     assert_eq!(reply.status(), 200);
     assert_eq!(reply.headers()["content-encoding"], "gzip");
     assert!(reply.headers().contains_key("x-request-id"));
+    let plain = server.get("/v1/cells").await;
+    assert!(
+        plain.text.len() > cycletune::api::MIN_COMPRESSED_BYTES as usize,
+        "{} bytes",
+        plain.text.len()
+    );
+    // A short answer, such as a gateway's `next` or the health check, goes out as it is.
+    let short = server
+        .client
+        .get(format!("{}/healthz", server.base))
+        .header("accept-encoding", "gzip")
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(short.status(), 200);
+    assert!(!short.headers().contains_key("content-encoding"));
+    let text = short.text().await.unwrap();
+    assert!(
+        text.len() < cycletune::api::MIN_COMPRESSED_BYTES as usize,
+        "{text}"
+    );
+    assert!(text.contains("status"), "{text}");
     server.stop().await;
 }
 

@@ -36,6 +36,7 @@ use axum::http::{HeaderValue, Method, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{MethodFilter, MethodRouter, on};
 use tower_http::compression::CompressionLayer;
+use tower_http::compression::predicate::{DefaultPredicate, Predicate, SizeAbove};
 use tower_http::limit::RequestBodyLimitLayer;
 use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
 use tower_http::timeout::TimeoutLayer;
@@ -72,6 +73,10 @@ pub const DEFAULT_BODY_LIMIT_BYTES: usize = 1024 * 1024;
 
 /// Default longest time a request may take before it is answered 503 [s].
 pub const DEFAULT_REQUEST_TIMEOUT: Duration = Duration::from_secs(30);
+/// Responses shorter than this go out as they are, even to a client that accepts gzip [bytes]:
+/// they fit one Ethernet frame anyway, and a compressor costs more to set up than a PLC
+/// gateway's few hundred bytes of JSON take to send.
+pub const MIN_COMPRESSED_BYTES: u64 = 1400;
 
 /// Limits and access settings applied to every request.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -459,7 +464,9 @@ pub fn router(state: AppState) -> Router {
         .layer(axum::middleware::map_response(move |response: Response| {
             std::future::ready(error::problem_for_bare_error(response, limit))
         }))
-        .layer(CompressionLayer::new())
+        .layer(CompressionLayer::new().compress_when(
+            DefaultPredicate::new().and(SizeAbove::new(MIN_COMPRESSED_BYTES)),
+        ))
         .layer(PropagateRequestIdLayer::x_request_id())
         .layer(
             TraceLayer::new_for_http().make_span_with(|request: &Request| {
