@@ -122,55 +122,47 @@ pub struct JointPeaks {
     pub torque: Vec<Peak>,
 }
 
-/// q̇, q̈ and Γ of a robot at one instant, and the path tangent Q'.
-type Sample = ([DVector<f64>; 3], DVector<f64>);
-
-/// q̇, q̈ and the torque of a moving robot (Coulomb friction in the direction of motion), and
-/// the path tangent Q'(λ), whose sign is the direction of each joint's motion (λ̇ ≥ 0), also
-/// at the ends where λ̇ = 0.
-fn moving_sample(dynamics: &dyn PathDynamics, path: PathState) -> Sample {
-    let terms = dynamics.terms(path.position);
-    let curvature = dynamics.path().second_derivative(path.position);
-    sample_at(&terms, &curvature, path)
-}
-
-/// [`moving_sample`] from the path terms and curvature at `path.position`.
-fn sample_at(terms: &PathTerms, curvature: &DVector<f64>, path: PathState) -> Sample {
-    let speed = path.speed.max(0.0);
-    // Axis by axis, the operations of Q'λ̇, Q''λ̇² + Q'λ̈ and mλ̈ + cλ̇² + F_vλ̇ + F_s + g in
-    // the order of their vector form (the same values to the bit), without a temporary vector
-    // per term: this runs for every grid point and every step of the peak searches.
-    let axes = terms.tangent.len();
-    let velocity = DVector::from_fn(axes, |k, _| terms.tangent[k] * path.speed);
-    let acceleration = DVector::from_fn(axes, |k, _| {
-        curvature[k] * (path.speed * path.speed) + terms.tangent[k] * path.acceleration
-    });
-    let torque = DVector::from_fn(axes, |k, _| {
-        terms.inertia[k] * path.acceleration
-            + terms.quadratic[k] * (speed * speed)
-            + terms.viscous[k] * speed
-            + terms.coulomb[k]
-            + terms.gravity[k]
-    });
-    ([velocity, acceleration, torque], terms.tangent.clone())
-}
-
 /// The quantities [`joint_peaks`] maximizes, in the order of its search.
 const VELOCITY: usize = 0;
 const SPEEDING_UP: usize = 1;
 const BRAKING: usize = 2;
 const TORQUE: usize = 3;
 
-/// Quantity `quantity` of axis `k` of a sample: |q̇|, |q̈| while speeding up (0 otherwise),
-/// |q̈| while braking (0 otherwise), |Γ|. q̈·Q' has the sign of q̈·q̇ while moving and tells a
-/// start (q̈ along the motion) from a stop at the ends.
-fn sample_value(sample: &Sample, quantity: usize, k: usize) -> f64 {
-    let ([velocity, acceleration, torque], tangent) = sample;
+/// Quantity `quantity` of axis `k` of a moving robot (Coulomb friction in the direction of
+/// motion) in path state `path`, from the path terms and curvature there: |q̇|, |q̈| while
+/// speeding up (0 otherwise), |q̈| while braking (0 otherwise), |Γ|. q̈·Q' has the sign of q̈·q̇
+/// while moving and tells a start (q̈ along the motion) from a stop at the ends, where λ̇ = 0.
+fn quantity_at(
+    terms: &PathTerms,
+    curvature: &DVector<f64>,
+    path: PathState,
+    quantity: usize,
+    k: usize,
+) -> f64 {
+    // The operations of Q'λ̇, Q''λ̇² + Q'λ̈ and mλ̈ + cλ̇² + F_vλ̇ + F_s + g in the order of
+    // their vector form, the same values to the bit, one axis at a time: this runs for every
+    // grid point and every step of the peak searches, and allocates nothing.
+    let acceleration =
+        || curvature[k] * (path.speed * path.speed) + terms.tangent[k] * path.acceleration;
     match quantity {
-        VELOCITY => velocity[k].abs(),
-        SPEEDING_UP if acceleration[k] * tangent[k] >= 0.0 => acceleration[k].abs(),
-        BRAKING if acceleration[k] * tangent[k] < 0.0 => acceleration[k].abs(),
-        TORQUE => torque[k].abs(),
+        VELOCITY => (terms.tangent[k] * path.speed).abs(),
+        SPEEDING_UP | BRAKING => {
+            let a = acceleration();
+            match quantity {
+                SPEEDING_UP if a * terms.tangent[k] >= 0.0 => a.abs(),
+                BRAKING if a * terms.tangent[k] < 0.0 => a.abs(),
+                _ => 0.0,
+            }
+        }
+        TORQUE => {
+            let speed = path.speed.max(0.0);
+            (terms.inertia[k] * path.acceleration
+                + terms.quadratic[k] * (speed * speed)
+                + terms.viscous[k] * speed
+                + terms.coulomb[k]
+                + terms.gravity[k])
+                .abs()
+        }
         _ => 0.0,
     }
 }
@@ -181,35 +173,46 @@ pub fn joint_peaks(law: &TimeLaw, dynamics: &dyn PathDynamics) -> JointPeaks {
     let axes = dynamics.axes();
     let breaks = law.breakpoints();
     let pieces = breaks.len().saturating_sub(1);
-    // grid[piece][i] = (t, ([q̇, q̈, Γ], Q')) on DENSE_SAMPLES + 1 points, ends included.
-    // Consecutive pieces meet at one abscissa (λ is continuous): the path terms there, the
-    // costly part of a sample, are computed once for both one-sided states.
+    let samples = DENSE_SAMPLES + 1;
+    // times[piece][i] on DENSE_SAMPLES + 1 points, ends included; values holds, per piece,
+    // sample, quantity and axis, the quantity's value there, and tangents Q' per sample and
+    // axis. Consecutive pieces meet at one abscissa (λ is continuous): the path terms there,
+    // the costly part of a sample, are computed once for both one-sided states.
+    let mut times = vec![vec![0.0; samples]; pieces];
+    let mut values = vec![0.0; pieces * samples * 4 * axes];
+    let mut tangents = vec![0.0; pieces * samples * axes];
+    let at = |p: usize, i: usize, quantity: usize, k: usize| {
+        ((p * samples + i) * 4 + quantity) * axes + k
+    };
     let mut last: Option<(u64, PathTerms, DVector<f64>)> = None;
-    let grid: Vec<Vec<(f64, Sample)>> = (0..pieces)
-        .map(|p| {
-            let (a, b) = (breaks[p], breaks[p + 1]);
-            (0..=DENSE_SAMPLES)
-                .map(|i| {
-                    let t = if i == DENSE_SAMPLES {
-                        b
-                    } else {
-                        a + (b - a) * i as f64 / DENSE_SAMPLES as f64
-                    };
-                    let state = law.piece_state(p, t);
-                    let key = state.position.to_bits();
-                    let (_, terms, curvature) = match last.take() {
-                        Some(hit) if hit.0 == key => last.insert(hit),
-                        _ => last.insert((
-                            key,
-                            dynamics.terms(state.position),
-                            dynamics.path().second_derivative(state.position),
-                        )),
-                    };
-                    (t, sample_at(terms, curvature, state))
-                })
-                .collect()
-        })
-        .collect();
+    for (p, piece_times) in times.iter_mut().enumerate() {
+        let (a, b) = (breaks[p], breaks[p + 1]);
+        for (i, time) in piece_times.iter_mut().enumerate() {
+            let t = if i == DENSE_SAMPLES {
+                b
+            } else {
+                a + (b - a) * i as f64 / DENSE_SAMPLES as f64
+            };
+            *time = t;
+            let state = law.piece_state(p, t);
+            let key = state.position.to_bits();
+            let (_, terms, curvature) = match last.take() {
+                Some(hit) if hit.0 == key => last.insert(hit),
+                _ => last.insert((
+                    key,
+                    dynamics.terms(state.position),
+                    dynamics.path().second_derivative(state.position),
+                )),
+            };
+            for quantity in 0..4 {
+                for k in 0..axes {
+                    values[at(p, i, quantity, k)] =
+                        quantity_at(terms, curvature, state, quantity, k);
+                }
+            }
+            tangents[(p * samples + i) * axes..][..axes].copy_from_slice(terms.tangent.as_slice());
+        }
+    }
     let zero = Peak {
         value: 0.0,
         time: 0.0,
@@ -220,18 +223,11 @@ pub fn joint_peaks(law: &TimeLaw, dynamics: &dyn PathDynamics) -> JointPeaks {
         vec![zero; axes],
         vec![zero; axes],
     ];
-    // The quantity of one axis on the grid, reused: the scan reads each value several times.
-    let mut table: Vec<Vec<f64>> = grid.iter().map(|piece| vec![0.0; piece.len()]).collect();
     for (quantity, peaks) in out.iter_mut().enumerate() {
         for (k, peak) in peaks.iter_mut().enumerate() {
-            for (values, piece) in table.iter_mut().zip(&grid) {
-                for (v, (_, sample)) in values.iter_mut().zip(piece) {
-                    *v = sample_value(sample, quantity, k);
-                }
-            }
-            let value = |p: usize, i: usize| table[p][i];
-            for (p, piece) in grid.iter().enumerate() {
-                for (i, (t, _)) in piece.iter().enumerate() {
+            let value = |p: usize, i: usize| values[at(p, i, quantity, k)];
+            for (p, piece) in times.iter().enumerate() {
+                for (i, t) in piece.iter().enumerate() {
                     if value(p, i) > peak.value {
                         *peak = Peak {
                             value: value(p, i),
@@ -241,7 +237,7 @@ pub fn joint_peaks(law: &TimeLaw, dynamics: &dyn PathDynamics) -> JointPeaks {
                 }
             }
             let best_sample = peak.value;
-            for (p, piece) in grid.iter().enumerate() {
+            for (p, piece) in times.iter().enumerate() {
                 let last = piece.len() - 1;
                 let second_difference = |i: usize| {
                     if i == 0 || i == last {
@@ -264,11 +260,14 @@ pub fn joint_peaks(law: &TimeLaw, dynamics: &dyn PathDynamics) -> JointPeaks {
                     {
                         continue;
                     }
-                    let (a, b) = (piece[left].0, piece[right].0);
+                    let (a, b) = (piece[left], piece[right]);
                     let f = |t: f64| {
-                        sample_value(&moving_sample(dynamics, law.piece_state(p, t)), quantity, k)
+                        let state = law.piece_state(p, t);
+                        let terms = dynamics.terms(state.position);
+                        let curvature = dynamics.path().second_derivative(state.position);
+                        quantity_at(&terms, &curvature, state, quantity, k)
                     };
-                    let tolerance = PEAK_TIME_TOLERANCE * (piece[last].0 - piece[0].0);
+                    let tolerance = PEAK_TIME_TOLERANCE * (piece[last] - piece[0]);
                     let (t, v) = brent_maximum(&f, a, b, tolerance);
                     if v > peak.value {
                         *peak = Peak { value: v, time: t };
@@ -279,11 +278,10 @@ pub fn joint_peaks(law: &TimeLaw, dynamics: &dyn PathDynamics) -> JointPeaks {
     }
     let reverses = (0..axes)
         .map(|k| {
-            let signs = grid.iter().flatten().map(|(_, (_, tangent))| tangent[k]);
             let (mut forward, mut backward) = (false, false);
-            for q in signs {
-                forward |= q > 0.0;
-                backward |= q < 0.0;
+            for q in tangents.iter().skip(k).step_by(axes) {
+                forward |= *q > 0.0;
+                backward |= *q < 0.0;
             }
             forward && backward
         })
