@@ -108,11 +108,39 @@ struct Observed {
     tag: usize,
     point: Vec<f64>,
     measured: Evaluation,
-    model: Prediction,
+    /// What the model predicts there; `None` until a fit first needs it (a point observed
+    /// without it is recalled then).
+    model: Option<Prediction>,
     /// Per constraint, the measured torque heating over the predicted one [-] (empty: 1).
     torque_scale: Vec<f64>,
     feasible: bool,
 }
+
+impl Observed {
+    /// The model's prediction, recalled before any fit reads it.
+    fn prediction(&self) -> &Prediction {
+        self.model.as_ref().expect("recalled for the fit")
+    }
+}
+
+/// Measured torque scales clamped to [`TORQUE_SCALE_RANGE`], 1 for a non-finite one.
+fn clamped_scale(scale: &[f64]) -> Vec<f64> {
+    let (low, high) = TORQUE_SCALE_RANGE;
+    scale
+        .iter()
+        .map(|s| {
+            if s.is_finite() {
+                s.clamp(low, high)
+            } else {
+                1.0
+            }
+        })
+        .collect()
+}
+
+/// Recalls what the model predicts at the observed point of a tag, and the measured torque
+/// scale there (empty: 1); `None` if the model cannot generate the point.
+pub(crate) type Recall<'a> = dyn FnMut(usize) -> Option<(Prediction, Vec<f64>)> + 'a;
 
 /// The proposal being measured.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -206,7 +234,7 @@ impl Adaptation {
             return;
         };
         let objective = measured.objective;
-        let better = self.remember(tag, point, measured, model, torque_scale, feasible);
+        let better = self.remember(tag, point, measured, Some(model), torque_scale, feasible);
         if !better {
             // A miss the noise explains says nothing against the model: it only shrinks the
             // trust region, so that a noisy session converges instead of handing over.
@@ -258,12 +286,14 @@ impl Adaptation {
 
     /// Records a point another search measured, without judging a proposal: the strategy then
     /// starts from everything measured so far, its centre the fastest point within the aim.
+    /// Without `model` the point's prediction and torque scale are recalled when a fit first
+    /// needs them (most points another search measured lie too far from the centre for any).
     pub(crate) fn observe(
         &mut self,
         tag: usize,
         point: &[f64],
         measured: Evaluation,
-        model: Prediction,
+        model: Option<Prediction>,
         torque_scale: &[f64],
         feasible: bool,
     ) {
@@ -278,30 +308,64 @@ impl Adaptation {
         tag: usize,
         point: &[f64],
         measured: Evaluation,
-        model: Prediction,
+        model: Option<Prediction>,
         torque_scale: &[f64],
         feasible: bool,
     ) -> bool {
         let better = self.improves_on_center(&measured, feasible);
-        let (low, high) = TORQUE_SCALE_RANGE;
         self.observed.push(Observed {
             tag,
             point: point.to_vec(),
             measured,
             model,
-            torque_scale: torque_scale
-                .iter()
-                .map(|s| {
-                    if s.is_finite() {
-                        s.clamp(low, high)
-                    } else {
-                        1.0
-                    }
-                })
-                .collect(),
+            torque_scale: clamped_scale(torque_scale),
             feasible,
         });
         better
+    }
+
+    /// Makes sure observed point `i` has its model prediction, recalling it if needed; whether
+    /// it has one.
+    fn recalled(&mut self, i: usize, recall: &mut Recall) -> bool {
+        let o = &mut self.observed[i];
+        if o.model.is_none()
+            && let Some((model, torque_scale)) = recall(o.tag)
+        {
+            o.model = Some(model);
+            o.torque_scale = clamped_scale(&torque_scale);
+        }
+        o.model.is_some()
+    }
+
+    /// The points of the modifiers' fits around `center`, the centre first: its 2n nearest
+    /// neighbours (box units) with a model prediction, within [`FIT_REACH`] radii. `None` if
+    /// the centre has no prediction.
+    fn fit_order(&mut self, center: usize, recall: &mut Recall) -> Option<Vec<usize>> {
+        if !self.recalled(center, recall) {
+            return None;
+        }
+        let c = &self.observed[center].point;
+        let n = c.len();
+        let mut nearest: Vec<(f64, usize)> = (0..self.observed.len())
+            .filter(|i| *i != center)
+            .map(|i| (self.distance(&self.observed[i].point, c), i))
+            .collect();
+        nearest.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        // A mismatch is affine only near the centre: farther points (the nominal, a retreat, the
+        // first long steps) would tilt the fitted gradients and stall the corrected model short
+        // of the cell's optimum.
+        let reach = FIT_REACH * self.radius;
+        let mut order = Vec::with_capacity(2 * n + 1);
+        order.push(center);
+        for (distance, i) in nearest {
+            if order.len() > 2 * n || distance > reach {
+                break;
+            }
+            if self.recalled(i, recall) {
+                order.push(i);
+            }
+        }
+        Some(order)
     }
 
     /// The same strategy with a trust region `radius` box widths wide at first, for a start
@@ -355,6 +419,7 @@ impl Adaptation {
     pub(crate) fn next(
         &mut self,
         model: &mut dyn FnMut(&[f64]) -> Option<Prediction>,
+        recall: &mut Recall,
         noise: &[f64],
     ) -> Next {
         let Some(center) = self.center else {
@@ -369,8 +434,11 @@ impl Adaptation {
         if self.radius < self.radius_end {
             return self.converged();
         }
+        let Some(order) = self.fit_order(center, recall) else {
+            return Next::HandOver("the cell's model cannot generate the centre's cycle".into());
+        };
         let scale = self.torque_scale(center, noise);
-        let (objective_fit, constraint_fits) = self.modifiers(center, noise, &scale);
+        let (objective_fit, constraint_fits) = self.modifiers(&order, noise, &scale);
         let c = &self.observed[center];
         let x_c = c.point.clone();
         let f_c = c.measured.objective;
@@ -432,7 +500,11 @@ impl Adaptation {
             .iter()
             .enumerate()
             .map(|(j, scale)| {
-                let heating = c.model.torque_heating.get(j).copied().unwrap_or(0.0);
+                let heating = c
+                    .model
+                    .as_ref()
+                    .and_then(|m| m.torque_heating.get(j).copied())
+                    .unwrap_or(0.0);
                 let sigma = noise.get(j + 1).copied().unwrap_or(0.0);
                 let d = scale - 1.0;
                 if heating <= 0.0 || sigma <= 0.0 {
@@ -448,26 +520,11 @@ impl Adaptation {
     /// the torque scaling `scale` of the model leaves.
     fn modifiers(
         &self,
-        center: usize,
+        order: &[usize],
         noise: &[f64],
         scale: &[f64],
     ) -> (AffineFit, Vec<AffineFit>) {
-        let c = &self.observed[center];
-        let n = c.point.len();
-        // The centre and its 2n nearest neighbours (box units), the centre first.
-        let mut order: Vec<usize> = (0..self.observed.len()).filter(|i| *i != center).collect();
-        order.sort_by(|a, b| {
-            let da = self.distance(&self.observed[*a].point, &c.point);
-            let db = self.distance(&self.observed[*b].point, &c.point);
-            da.total_cmp(&db).then(a.cmp(b))
-        });
-        order.truncate(2 * n);
-        // A mismatch is affine only near the centre: farther points (the nominal, a retreat, the
-        // first long steps) would tilt the fitted gradients and stall the corrected model short
-        // of the cell's optimum.
-        let reach = FIT_REACH * self.radius;
-        order.retain(|i| self.distance(&self.observed[*i].point, &c.point) <= reach);
-        order.insert(0, center);
+        let c = &self.observed[order[0]];
         let displacements: Vec<Vec<f64>> = order
             .iter()
             .map(|i| {
@@ -497,14 +554,14 @@ impl Adaptation {
         let objective = fit(
             points
                 .iter()
-                .map(|o| o.measured.objective - o.model.evaluation.objective)
+                .map(|o| o.measured.objective - o.prediction().evaluation.objective)
                 .collect(),
             sigma(0),
         );
         // The model as the torque scale corrects it, at every point of the fit.
         let modelled: Vec<Vec<f64>> = points
             .iter()
-            .map(|o| o.model.scaled_constraints(scale))
+            .map(|o| o.prediction().scaled_constraints(scale))
             .collect();
         let constraints = (0..c.measured.constraints.len())
             .map(|j| {
@@ -705,7 +762,7 @@ mod tests {
         );
         let mut measured = 1;
         loop {
-            match a.next(&mut |x| model(x).map(Prediction::from), &[]) {
+            match a.next(&mut |x| model(x).map(Prediction::from), &mut |_| None, &[]) {
                 Next::Cycle(x) => {
                     let p = plant(&x);
                     let feasible = p.constraints[0] <= 1e-6;
@@ -786,6 +843,8 @@ mod tests {
         // Another search stopped short of x* = (−1, −1): its points, observed in any order,
         // make the fastest one within the aim the centre (not the infeasible x*-beyond point,
         // not the first), and count as no rejection; a small trust region then walks to x*.
+        // Observed without their predictions, the points are recalled only when a fit needs
+        // them, and the walk is the same to the bit.
         let model = shifted_model;
         let seen = [
             vec![0.0, 0.0],
@@ -794,47 +853,66 @@ mod tests {
             vec![-0.95, -0.9],
             vec![-0.5, -0.5],
         ];
-        let mut a = Adaptation::new(vec![-2.0; 2], vec![2.0; 2], 1e-6, 1e-9).with_radius(0.05);
-        for (tag, x) in seen.iter().enumerate() {
-            let p = plant(x);
-            let feasible = p.constraints[0] <= 1e-6;
-            a.observe(tag, x, p, model(x).unwrap().into(), &[], feasible);
-        }
-        assert_eq!(
-            a.center_tag(),
-            Some(3),
-            "x₀ + x₁ = −1.85 is the fastest within"
-        );
-        assert_eq!(a.rejections, 0);
-        assert!((a.radius() - 0.05).abs() < 1e-15);
-        let mut tag = seen.len();
-        let x = loop {
-            match a.next(&mut |x| model(x).map(Prediction::from), &[]) {
-                Next::Cycle(x) => {
-                    let p = plant(&x);
-                    let feasible = p.constraints[0] <= 1e-6;
-                    a.tell(
-                        tag,
-                        &x,
-                        Some(p),
-                        model(&x).map(Prediction::from),
-                        &[],
-                        feasible,
-                    );
-                    tag += 1;
-                    assert!(tag < 40, "no convergence");
-                }
-                Next::Converged => break a.observed[a.center.unwrap()].point.clone(),
-                Next::HandOver(reason) => panic!("{reason}"),
+        let run = |lazy: bool| {
+            let mut a = Adaptation::new(vec![-2.0; 2], vec![2.0; 2], 1e-6, 1e-9).with_radius(0.05);
+            for (tag, x) in seen.iter().enumerate() {
+                let p = plant(x);
+                let feasible = p.constraints[0] <= 1e-6;
+                let prediction = (!lazy).then(|| model(x).unwrap().into());
+                a.observe(tag, x, p, prediction, &[], feasible);
             }
+            assert_eq!(
+                a.center_tag(),
+                Some(3),
+                "x₀ + x₁ = −1.85 is the fastest within"
+            );
+            assert_eq!(a.rejections, 0);
+            assert!((a.radius() - 0.05).abs() < 1e-15);
+            let mut recalled = Vec::new();
+            let mut proposals = Vec::new();
+            let mut tag = seen.len();
+            let x = loop {
+                let mut recall = |tag: usize| {
+                    recalled.push(tag);
+                    model(&seen[tag]).map(|e| (Prediction::from(e), Vec::new()))
+                };
+                match a.next(&mut |x| model(x).map(Prediction::from), &mut recall, &[]) {
+                    Next::Cycle(x) => {
+                        proposals.push(x.clone());
+                        let p = plant(&x);
+                        let feasible = p.constraints[0] <= 1e-6;
+                        a.tell(
+                            tag,
+                            &x,
+                            Some(p),
+                            model(&x).map(Prediction::from),
+                            &[],
+                            feasible,
+                        );
+                        tag += 1;
+                        assert!(tag < 40, "no convergence");
+                    }
+                    Next::Converged => break a.observed[a.center.unwrap()].point.clone(),
+                    Next::HandOver(reason) => panic!("{reason}"),
+                }
+            };
+            (x, proposals, recalled)
         };
+        let (x, proposals, recalled) = run(false);
+        assert!(recalled.is_empty(), "{recalled:?}");
         assert!(plant(&x).constraints[0] <= 1e-6, "{x:?}");
         let distance = from_optimum(&x);
-        assert!(
-            distance < 1e-2,
-            "{x:?} after {} proposals",
-            tag - seen.len()
-        );
+        assert!(distance < 1e-2, "{x:?} after {} proposals", proposals.len());
+        let (lazy_x, lazy_proposals, mut recalled) = run(true);
+        assert_eq!(lazy_x, x);
+        assert_eq!(lazy_proposals, proposals);
+        // Each point at most once; (0, 0) and (−0.5, −0.5) lie beyond the fits' reach of
+        // 2 × 0.05 box widths from the centre, and are never asked for.
+        let asked = recalled.len();
+        recalled.sort_unstable();
+        recalled.dedup();
+        assert_eq!(recalled.len(), asked);
+        assert_eq!(recalled, vec![1, 2, 3]);
     }
 
     /// min x₀ + x₁ on [−2, 2]² s.t. torque heating + velocity heating ≤ 1, where the cell's
@@ -880,7 +958,7 @@ mod tests {
         let mut first = None;
         let mut measured = 1;
         loop {
-            match a.next(&mut heating_model, &[]) {
+            match a.next(&mut heating_model, &mut |_| None, &[]) {
                 Next::Cycle(x) => {
                     first.get_or_insert_with(|| x.clone());
                     tell(&mut a, measured, &x);

@@ -1998,19 +1998,22 @@ impl Engine {
             .min(MAX_CONFIRMATION_ATTEMPTS - POLISH_CONFIRMATIONS);
         // Set first: the measurements are then seen with the model's tighter margin.
         self.adaptation = Some(self.new_adaptation().with_radius(POLISH_RADIUS));
+        // The model's prediction of a row is recalled only if a fit needs it: most rows of a
+        // search lie too far from its result for any, and each would cost a planned cycle.
         for row in 0..self.rows.len() {
-            let seen = self.adaptation_observation(row);
-            let (Some(measured), Some(model)) = (seen.measured, seen.model) else {
+            let Some(measured) = self.measured_evaluation(row) else {
                 continue;
             };
-            let confirmed_hot = self.rows[row].confirmed == Some(false);
+            let entry = &self.rows[row];
+            let feasible = entry.feasible && !entry.failed && entry.confirmed != Some(false);
+            let point = entry.parameters().to_vec();
             self.adaptation.as_mut().expect("just set").observe(
                 row,
-                &seen.point,
+                &point,
                 measured,
-                model,
-                &seen.torque_scale,
-                seen.feasible && !confirmed_hot,
+                None,
+                &[],
+                feasible,
             );
         }
         self.message = Some(
@@ -2062,17 +2065,7 @@ impl Engine {
     fn adaptation_observation(&self, row: usize) -> AdaptationObservation {
         let entry = &self.rows[row];
         let point = entry.parameters().to_vec();
-        let measured = (!entry.failed && self.sample_count(row) > 0).then(|| {
-            let evaluations: Vec<Evaluation> =
-                self.kept(row).map(|s| self.objective(&Kept(s))).collect();
-            let count = evaluations.len() as f64;
-            Evaluation {
-                objective: evaluations.iter().map(|e| e.objective).sum::<f64>() / count,
-                constraints: (0..evaluations[0].constraints.len())
-                    .map(|j| evaluations.iter().map(|e| e.constraints[j]).sum::<f64>() / count)
-                    .collect(),
-            }
-        });
+        let measured = self.measured_evaluation(row);
         let model = self.model_prediction(&point);
         // Near a converged search's result its many cycles fit the mismatch locally, and a
         // scaled torque model only bends that fit (on the simple task with 20 % more friction
@@ -2090,6 +2083,30 @@ impl Engine {
             torque_scale,
             feasible: entry.feasible && !entry.failed,
         }
+    }
+
+    /// The mean evaluation of row `row`'s measured cycles as the optimizer sees it; `None` when
+    /// it failed or has none.
+    fn measured_evaluation(&self, row: usize) -> Option<Evaluation> {
+        let entry = &self.rows[row];
+        (!entry.failed && self.sample_count(row) > 0).then(|| {
+            let evaluations: Vec<Evaluation> =
+                self.kept(row).map(|s| self.objective(&Kept(s))).collect();
+            let count = evaluations.len() as f64;
+            Evaluation {
+                objective: evaluations.iter().map(|e| e.objective).sum::<f64>() / count,
+                constraints: (0..evaluations[0].constraints.len())
+                    .map(|j| evaluations.iter().map(|e| e.constraints[j]).sum::<f64>() / count)
+                    .collect(),
+            }
+        })
+    }
+
+    /// The model's prediction of row `row` and its measured torque scale, for a fit that
+    /// recalls a row observed without them.
+    fn recall_prediction(&self, row: usize) -> Option<(Prediction, Vec<f64>)> {
+        let seen = self.adaptation_observation(row);
+        seen.model.map(|model| (model, seen.torque_scale))
     }
 
     /// Per point, the torque heating of row `row`'s measured cycles over the model's
@@ -2156,7 +2173,11 @@ impl Engine {
         loop {
             let mut adaptation = self.adaptation.take().expect("adaptation runs");
             let noise = self.adaptation_noise(adaptation.center_tag());
-            let next = adaptation.next(&mut |x| self.model_evaluation(x), &noise);
+            let next = adaptation.next(
+                &mut |x| self.model_evaluation(x),
+                &mut |row| self.recall_prediction(row),
+                &noise,
+            );
             self.adaptation = Some(adaptation);
             match next {
                 Next::Cycle(point) => {
