@@ -235,6 +235,14 @@ impl Transaction {
             Self::Postgres(tx) => tx.commit().await,
         }
     }
+
+    /// Rolls back everything written through it.
+    pub async fn rollback(self) -> Result<(), sqlx::Error> {
+        match self {
+            Self::Sqlite(tx) => tx.rollback().await,
+            Self::Postgres(tx) => tx.rollback().await,
+        }
+    }
 }
 
 impl Conn for Transaction {

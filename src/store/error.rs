@@ -64,6 +64,12 @@ pub enum StoreError {
         /// Its revision now.
         revision: i64,
     },
+    /// A write of a session's progress found no session to write: it was deleted meanwhile.
+    #[error("database write failed: session {session_id} vanished")]
+    Vanished {
+        /// Key of the session.
+        session_id: i64,
+    },
     /// A value could not be serialized for storage.
     #[error("cannot encode a value for storage: {0}")]
     Encode(String),
