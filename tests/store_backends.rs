@@ -188,7 +188,9 @@ async fn measurements_round_trip_bit_for_bit_and_a_refused_one_is_rolled_back_al
         held_token: 1,
     };
     // Submitted together, so that they may share a transaction; the third repeats cycle 2
-    // from the revision that follows it, the fourth comes from a revision long gone.
+    // from the revision that follows it, the fourth comes from a revision long gone. In one
+    // transaction the repeat fails halfway (its row advanced, its measurement refused): the
+    // group is then written again with a savepoint per write, and only the repeat is undone.
     let (one, two, repeat, three, stale) = tokio::join!(
         store.commit_progress(write(1, torques[0], 0)),
         store.commit_progress(write(2, torques[1], 1)),
