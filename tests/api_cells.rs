@@ -414,13 +414,15 @@ async fn responses_are_gzipped_on_request() {
         cell["name"] = json!(format!("cell {k}"));
         server.create("/v1/cells", &cell).await;
     }
-    let reply = server
-        .client
-        .get(format!("{}/v1/cells", server.base))
-        .header("accept-encoding", "gzip")
-        .send()
-        .await
-        .unwrap();
+    // As a client that accepts gzip asks.
+    let get_gzip = |path: &str| {
+        server
+            .client
+            .get(format!("{}{path}", server.base))
+            .header("accept-encoding", "gzip")
+            .send()
+    };
+    let reply = get_gzip("/v1/cells").await.unwrap();
     assert_eq!(reply.status(), 200);
     assert_eq!(reply.headers()["content-encoding"], "gzip");
     assert!(reply.headers().contains_key("x-request-id"));
@@ -431,13 +433,7 @@ async fn responses_are_gzipped_on_request() {
         plain.text.len()
     );
     // A short answer, such as a gateway's `next` or the health check, goes out as it is.
-    let short = server
-        .client
-        .get(format!("{}/healthz", server.base))
-        .header("accept-encoding", "gzip")
-        .send()
-        .await
-        .unwrap();
+    let short = get_gzip("/healthz").await.unwrap();
     assert_eq!(short.status(), 200);
     assert!(!short.headers().contains_key("content-encoding"));
     let text = short.text().await.unwrap();

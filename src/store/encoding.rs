@@ -427,16 +427,21 @@ mod tests {
         out
     }
 
-    #[test]
-    fn every_value_comes_back_bit_for_bit() {
-        // Seeded: decimals as a PLC writes them, and values that are no short decimal at all.
-        let mut state = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = || {
+    /// Marsaglia's xorshift64 from `seed`: the tests' seeded bits.
+    fn xorshift(mut state: u64) -> impl FnMut() -> u64 {
+        move || {
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+            state
+        }
+    }
+
+    #[test]
+    fn every_value_comes_back_bit_for_bit() {
+        // Seeded: decimals as a PLC writes them, and values that are no short decimal at all.
+        let mut draw = xorshift(0x2545_f491_4f6c_dd1d);
+        let mut next = || (draw() >> 11) as f64 / (1u64 << 53) as f64;
         let n = 500;
         let timestamps: Vec<f64> = (0..n).map(|i| f64::from(i) * 0.0005).collect();
         let decimal: Vec<f64> = (0..n)
@@ -509,13 +514,8 @@ mod tests {
     #[test]
     fn the_reused_compressor_starts_every_measurement_afresh() {
         // Incompressible raw values make the stream outgrow its first buffer.
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            f64::from_bits((state >> 2) | 0x3ff0_0000_0000_0000)
-        };
+        let mut draw = xorshift(0x9e37_79b9_7f4a_7c15);
+        let mut next = || f64::from_bits((draw() >> 2) | 0x3ff0_0000_0000_0000);
         let big = Measurement::Completed {
             cycle: 3,
             cycle_time_s: 1.5,
